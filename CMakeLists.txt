@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.20)
+project(forcegrid VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(FORCEGRID_WERROR "Treat warnings as errors" ON)
+option(FORCEGRID_TESTS "Build the tests" ON)
+option(FORCEGRID_BENCH "Build the benchmarks" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenCASCADE REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# OpenCASCADE toolkits used by geometry/ and io/ (nowhere else).
+set(FORCEGRID_OCCT_LIBS
+  TKernel TKMath TKG2d TKG3d TKGeomBase TKBRep TKGeomAlgo TKTopAlgo TKPrim
+  TKBO TKShHealing TKBool TKOffset TKXSBase TKSTEPBase TKSTEPAttr TKSTEP209 TKSTEP TKIGES)
+
+function(forcegrid_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  if(FORCEGRID_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+# forcegrid_module(NAME SOURCES... DEPS ...): one static library per pipeline module.
+function(forcegrid_module name)
+  cmake_parse_arguments(M "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(forcegrid_${name} STATIC ${M_SOURCES})
+  add_library(forcegrid::${name} ALIAS forcegrid_${name})
+  target_include_directories(forcegrid_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(forcegrid_${name} PUBLIC ${M_DEPS} PRIVATE ${M_PRIVATE_DEPS})
+  forcegrid_warnings(forcegrid_${name})
+endfunction()
+
+add_subdirectory(src/forcegrid)
+add_subdirectory(apps/forcegrid)
+
+if(FORCEGRID_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(FORCEGRID_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,27 @@
+#pragma once
+// One function per subcommand: each adds itself to the app and runs from its callback.
+#include <CLI/CLI.hpp>
+
+namespace forcegrid::cli {
+
+//! Options every command shares.
+struct Common {
+  bool quiet = false;
+  bool progress_enabled() const;
+};
+
+void add_surfaces(CLI::App& app, Common& common);
+void add_export_surface(CLI::App& app, Common& common);
+void add_mesh(CLI::App& app, Common& common);
+void add_quality(CLI::App& app, Common& common);
+void add_demo(CLI::App& app, Common& common);
+
+//! Adds --size/--min/--max to a command; defaults h = 2.0 in [1.5, 3.0] (seed 1, section 4.3.1).
+struct SizeFlags {
+  double h = 2.0, h_min = -1, h_max = -1;
+  void add(CLI::App& cmd);
+  //! min defaults to 0.75 h and max to 1.5 h when not given.
+  void resolve();
+};
+
+}  // namespace forcegrid::cli

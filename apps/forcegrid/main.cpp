@@ -1,0 +1,56 @@
+// forcegrid: force-flow grids for free-form surfaces. See README.md and docs/.
+#include <unistd.h>
+
+#include <cstdio>
+#include <exception>
+
+#include "commands.h"
+#include "forcegrid/core/errors.h"
+
+namespace forcegrid::cli {
+
+bool Common::progress_enabled() const { return !quiet && ::isatty(STDERR_FILENO); }
+
+void SizeFlags::add(CLI::App& cmd) {
+  cmd.add_option("--size", h, "target rod length h [m]")->capture_default_str();
+  cmd.add_option("--min", h_min, "shortest admissible rod [m] (default 0.75 h)");
+  cmd.add_option("--max", h_max, "longest admissible rod [m] (default 1.5 h)");
+}
+
+void SizeFlags::resolve() {
+  if (h_min < 0) h_min = 0.75 * h;
+  if (h_max < 0) h_max = 1.5 * h;
+}
+
+}  // namespace forcegrid::cli
+
+int main(int argc, char** argv) {
+  using namespace forcegrid;
+  CLI::App app{"forcegrid: grids of steel rods that follow the flow of forces on free-form surfaces"};
+  app.require_subcommand(1);
+  app.fallthrough();
+  cli::Common common;
+  app.add_flag("-q,--quiet", common.quiet, "no progress output");
+  cli::add_demo(app, common);
+  cli::add_mesh(app, common);
+  cli::add_quality(app, common);
+  cli::add_surfaces(app, common);
+  cli::add_export_surface(app, common);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "forcegrid: error: %s (see 'forcegrid --help')\n", e.what());
+    return 2;
+  } catch (const InvalidInput& e) {
+    std::fprintf(stderr, "forcegrid: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "forcegrid: internal error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,28 @@
+forcegrid_module(core
+  SOURCES core/grid.cpp core/progress.cpp
+  DEPS Eigen3::Eigen)
+
+forcegrid_module(geometry
+  SOURCES geometry/face.cpp geometry/builtin_surfaces.cpp
+  DEPS forcegrid::core
+  PRIVATE_DEPS ${FORCEGRID_OCCT_LIBS})
+target_include_directories(forcegrid_geometry SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+# gcc 12 reports a false array-bounds warning inside NCollection_Array2 (OCCT 7.6 headers).
+target_compile_options(forcegrid_geometry PRIVATE -Wno-array-bounds)
+
+forcegrid_module(meshing
+  SOURCES meshing/boundary_division.cpp meshing/advancing_front.cpp meshing/optimize.cpp
+          meshing/quality.cpp meshing/surface_mesher.cpp
+  DEPS forcegrid::core forcegrid::geometry)
+
+forcegrid_module(io
+  SOURCES io/cad_files.cpp io/grid_writers.cpp io/grid_readers.cpp io/output_dir.cpp
+          io/report_json.cpp
+  DEPS forcegrid::core forcegrid::geometry forcegrid::meshing nlohmann_json::nlohmann_json
+  PRIVATE_DEPS ${FORCEGRID_OCCT_LIBS})
+target_include_directories(forcegrid_io SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+target_compile_options(forcegrid_io PRIVATE -Wno-array-bounds)
+
+forcegrid_module(pipeline
+  SOURCES pipeline/mesh_job.cpp
+  DEPS forcegrid::core forcegrid::geometry forcegrid::meshing forcegrid::io)

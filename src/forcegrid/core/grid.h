@@ -1,0 +1,39 @@
+#pragma once
+// The grid data model that passes between stages: nodes on the surface, triangular panels and the
+// rods (unique edges) that frame them.
+#include <array>
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "forcegrid/core/types.h"
+
+namespace forcegrid {
+
+enum class RodTag : std::uint8_t { interior = 0, boundary = 1, trajectory = 2 };
+std::string_view to_string(RodTag tag);
+
+struct Grid {
+  std::vector<Vec3> xyz;                     //!< #nodes positions in model space [m]
+  std::vector<Vec2> uv;                      //!< #nodes surface parameters, or empty when unknown
+  std::vector<std::array<int, 3>> triangles; //!< #triangles node indices, counter-clockwise in (u,v)
+  std::vector<std::array<int, 2>> rods;      //!< #rods node indices, a < b, sorted
+  std::vector<RodTag> rod_tags;              //!< #rods
+
+  int node_count() const { return static_cast<int>(xyz.size()); }
+};
+
+//! Rebuilds rods from the triangles: every unique edge once, sorted; edges used by one triangle only
+//! are tagged boundary, the others interior. Keeps the tag of rods that were tagged trajectory before.
+void rebuild_rods(Grid& grid);
+
+//! Number of rods meeting at each node: #nodes.
+std::vector<int> node_valence(const Grid& grid);
+
+//! Nodes lying on a boundary rod (an edge of exactly one triangle): #nodes flags.
+std::vector<std::uint8_t> boundary_nodes(const Grid& grid);
+
+//! Sum of the triangle areas in model space [m^2].
+double surface_area(const Grid& grid);
+
+}  // namespace forcegrid

@@ -1,0 +1,210 @@
+#include "forcegrid/geometry/face.h"
+
+#include <BRepBndLib.hxx>
+#include <BRepGProp.hxx>
+#include <BRepTools.hxx>
+#include <BRepTools_WireExplorer.hxx>
+#include <BRep_Tool.hxx>
+#include <Bnd_Box.hxx>
+#include <GCPnts_AbscissaPoint.hxx>
+#include <GProp_GProps.hxx>
+#include <ShapeFix_Face.hxx>
+#include <Standard_Failure.hxx>
+#include <TopExp.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Vertex.hxx>
+#include <TopoDS_Wire.hxx>
+#include <algorithm>
+#include <cmath>
+
+#include "forcegrid/core/errors.h"
+#include "forcegrid/geometry/face_occt.h"
+
+namespace forcegrid {
+namespace {
+
+Vec3 to_vec(const gp_Pnt& p) { return {p.X(), p.Y(), p.Z()}; }
+Vec3 to_vec(const gp_Vec& v) { return {v.X(), v.Y(), v.Z()}; }
+
+//! Signed area of a loop in (u,v), from samples of its pcurves.
+double signed_uv_area(const Face::Impl& impl, size_t loop) {
+  std::vector<Vec2> pts;
+  const auto& edges = impl.loops[loop].edges;
+  for (size_t k = 0; k < edges.size(); ++k) {
+    const auto& e = edges[k];
+    constexpr int samples = 32;
+    for (int i = 0; i < samples; ++i) {
+      double t = e.t_start + (e.t_end - e.t_start) * i / samples;
+      gp_Pnt2d p = impl.curves[loop][k].pcurve->Value(t);
+      pts.emplace_back(p.X(), p.Y());
+    }
+  }
+  double a = 0.0;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    const Vec2& p = pts[i];
+    const Vec2& q = pts[(i + 1) % pts.size()];
+    a += p.x() * q.y() - q.x() * p.y();
+  }
+  return 0.5 * a;
+}
+
+void reverse_loop(Face::Impl& impl, size_t loop) {
+  auto& edges = impl.loops[loop].edges;
+  auto& curves = impl.curves[loop];
+  std::reverse(edges.begin(), edges.end());
+  std::reverse(curves.begin(), curves.end());
+  for (auto& e : edges) std::swap(e.t_start, e.t_end);
+}
+
+}  // namespace
+
+Face make_face(const TopoDS_Face& input, const std::string& name) {
+  auto impl = std::make_shared<Face::Impl>();
+  impl->name = name;
+  try {
+    ShapeFix_Face fix(input);
+    fix.Perform();
+    impl->face = fix.Face();
+    const TopoDS_Face& f = impl->face;
+    if (BRep_Tool::Surface(f).IsNull()) throw GeometryError("face '" + name + "' has no surface");
+    impl->surface.Initialize(f, true);
+
+    double u0, u1, v0, v1;
+    BRepTools::UVBounds(f, u0, u1, v0, v1);
+    impl->uv_min = {u0, v0};
+    impl->uv_max = {u1, v1};
+
+    TopTools_IndexedMapOfShape edge_map;
+    TopExp::MapShapes(f, TopAbs_EDGE, edge_map);
+
+    TopoDS_Wire outer = BRepTools::OuterWire(f);
+    std::vector<TopoDS_Wire> wires;
+    if (!outer.IsNull()) wires.push_back(outer);
+    for (TopExp_Explorer ex(f, TopAbs_WIRE); ex.More(); ex.Next()) {
+      TopoDS_Wire w = TopoDS::Wire(ex.Current());
+      if (!w.IsSame(outer)) wires.push_back(w);
+    }
+    if (wires.empty()) throw GeometryError("face '" + name + "' has no boundary");
+
+    for (size_t wi = 0; wi < wires.size(); ++wi) {
+      BoundaryLoop loop;
+      loop.outer = (wi == 0);
+      std::vector<Face::Impl::EdgeCurves> curves;
+      for (BRepTools_WireExplorer we(wires[wi], f); we.More(); we.Next()) {
+        const TopoDS_Edge& edge = we.Current();
+        Face::Impl::EdgeCurves c;
+        double first = 0, last = 0;
+        c.pcurve = BRep_Tool::CurveOnSurface(edge, f, first, last);
+        if (c.pcurve.IsNull()) throw GeometryError("face '" + name + "': an edge has no curve in (u,v)");
+        BoundaryEdge e;
+        e.edge_index = edge_map.FindIndex(edge) - 1;
+        e.degenerate = BRep_Tool::Degenerated(edge);
+        e.seam = BRep_Tool::IsClosed(edge, f);
+        bool reversed = edge.Orientation() == TopAbs_REVERSED;
+        e.t_start = reversed ? last : first;
+        e.t_end = reversed ? first : last;
+        if (e.degenerate) {
+          c.pole = to_vec(BRep_Tool::Pnt(TopExp::FirstVertex(edge)));
+          e.length = 0.0;
+        } else {
+          c.curve.Initialize(edge);
+          e.length = GCPnts_AbscissaPoint::Length(c.curve, std::min(first, last), std::max(first, last));
+        }
+        loop.edges.push_back(e);
+        curves.push_back(c);
+      }
+      if (loop.edges.empty()) continue;
+      impl->loops.push_back(loop);
+      impl->curves.push_back(curves);
+    }
+    if (impl->loops.empty()) throw GeometryError("face '" + name + "' has no boundary edges");
+
+    // Orient: the face to the left of every loop in (u,v).
+    for (size_t l = 0; l < impl->loops.size(); ++l) {
+      double a = signed_uv_area(*impl, l);
+      if ((l == 0 && a < 0) || (l > 0 && a > 0)) reverse_loop(*impl, l);
+    }
+
+    GProp_GProps props;
+    BRepGProp::SurfaceProperties(f, props);
+    impl->area = props.Mass();
+    Bnd_Box box;
+    BRepBndLib::AddOptimal(f, box, false, false);
+    double x0, y0, z0, x1, y1, z1;
+    box.Get(x0, y0, z0, x1, y1, z1);
+    impl->box.min = {x0, y0, z0};
+    impl->box.max = {x1, y1, z1};
+  } catch (const Standard_Failure& e) {
+    throw GeometryError("face '" + name + "': OpenCASCADE failed: " + e.GetMessageString());
+  }
+  if (!(impl->area > 0.0) || !std::isfinite(impl->area))
+    throw GeometryError("face '" + name + "' has no area");
+  return Face(impl);
+}
+
+const TopoDS_Face& occt_face(const Face& face) { return face.impl().face; }
+
+Face::Face(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
+
+const std::string& Face::name() const { return impl_->name; }
+
+Vec3 Face::point(const Vec2& uv) const { return to_vec(impl_->surface.Value(uv.x(), uv.y())); }
+
+void Face::derivatives(const Vec2& uv, Vec3& p, Vec3& ru, Vec3& rv) const {
+  gp_Pnt P;
+  gp_Vec U, V;
+  impl_->surface.D1(uv.x(), uv.y(), P, U, V);
+  p = to_vec(P);
+  ru = to_vec(U);
+  rv = to_vec(V);
+}
+
+Vec3 Face::normal(const Vec2& uv) const {
+  Vec3 p, ru, rv;
+  derivatives(uv, p, ru, rv);
+  Vec3 n = ru.cross(rv);
+  double len = n.norm();
+  return len > 0 ? Vec3(n / len) : Vec3::Zero();
+}
+
+Vec2 Face::project(const Vec3& x, const Vec2& guess) const {
+  Vec2 uv = guess;
+  const Vec2 lo = impl_->uv_min, hi = impl_->uv_max;
+  for (int it = 0; it < 8; ++it) {
+    Vec3 p, ru, rv;
+    derivatives(uv, p, ru, rv);
+    Vec3 d = x - p;
+    Mat2 M;
+    M << ru.dot(ru), ru.dot(rv), ru.dot(rv), rv.dot(rv);
+    Vec2 g(ru.dot(d), rv.dot(d));
+    double det = M.determinant();
+    if (!(std::abs(det) > 1e-300)) break;
+    Vec2 step = M.inverse() * g;
+    uv += step;
+    uv = uv.cwiseMax(lo).cwiseMin(hi);
+    if (step.norm() < 1e-12 * (1.0 + (hi - lo).norm())) break;
+  }
+  return uv;
+}
+
+Vec2 Face::uv_min() const { return impl_->uv_min; }
+Vec2 Face::uv_max() const { return impl_->uv_max; }
+const std::vector<BoundaryLoop>& Face::loops() const { return impl_->loops; }
+
+Vec3 Face::edge_point(int loop, int k, double t) const {
+  const auto& c = impl_->curves[loop][k];
+  if (impl_->loops[loop].edges[k].degenerate) return c.pole;
+  return to_vec(c.curve.Value(t));
+}
+
+Vec2 Face::edge_uv(int loop, int k, double t) const {
+  gp_Pnt2d p = impl_->curves[loop][k].pcurve->Value(t);
+  return {p.X(), p.Y()};
+}
+
+double Face::area() const { return impl_->area; }
+Box3 Face::bounding_box() const { return impl_->box; }
+
+}  // namespace forcegrid

@@ -1,0 +1,30 @@
+#pragma once
+// CAD files in and out: STEP, IGES and BREP through OpenCASCADE, and built-in surfaces by name.
+// Lengths are read and written in metres (files in other units are converted on reading).
+#include <string>
+#include <vector>
+
+#include "forcegrid/geometry/face.h"
+
+namespace forcegrid {
+
+struct FaceInfo {
+  int index = 0;          //!< 1-based, as in "file.step#2"
+  std::string surface;    //!< surface type: plane, bspline, revolution, ...
+  double area_m2 = 0;
+  Box3 box;
+  int loops = 0, holes = 0, edges = 0;
+  bool has_seam = false, has_pole = false;
+};
+
+//! Every face of a CAD file, in file order. Throws InvalidInput / GeometryError on a bad file.
+std::vector<FaceInfo> list_faces(const std::string& path);
+
+//! A surface named as "builtin:NAME", "path.step#k", "path.stp", "path.igs", "path.iges" or
+//! "path.brep". Without #k the file must hold exactly one face.
+Face load_surface(const std::string& spec);
+
+//! Writes face to path; the format follows the extension (.step/.stp, .igs/.iges, .brep).
+void export_surface(const Face& face, const std::string& path);
+
+}  // namespace forcegrid

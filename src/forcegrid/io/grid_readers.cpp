@@ -1,0 +1,249 @@
+#include "forcegrid/io/grid_readers.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <unordered_map>
+
+#include "forcegrid/core/errors.h"
+
+namespace forcegrid {
+namespace {
+
+//! Line-by-line reader that names file and line in every error.
+class Lines {
+ public:
+  explicit Lines(const std::string& path) : path_(path), in_(path) {
+    if (!in_) throw InvalidInput("cannot read '" + path + "': no such file or not readable");
+  }
+  bool next(std::string& line) {
+    if (!std::getline(in_, line)) return false;
+    ++number_;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    return true;
+  }
+  std::string next_required(const char* what) {
+    std::string line;
+    if (!next(line)) fail(std::string("file ends before ") + what);
+    return line;
+  }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InvalidInput(path_ + ":" + std::to_string(number_) + ": " + what);
+  }
+
+ private:
+  std::string path_;
+  std::ifstream in_;
+  long number_ = 0;
+};
+
+template <class T> T parse(std::istringstream& s, Lines& lines, const char* what) {
+  T value;
+  if (!(s >> value)) lines.fail(std::string("expected ") + what);
+  if constexpr (std::is_floating_point_v<T>)
+    if (!std::isfinite(value)) lines.fail(std::string(what) + " is not finite");
+  return value;
+}
+
+constexpr long kMaxItems = 50'000'000;  // refuse absurd counts instead of exhausting memory
+
+long parse_count(std::istringstream& s, Lines& lines, const char* what) {
+  long n = parse<long>(s, lines, what);
+  if (n < 0 || n > kMaxItems) lines.fail(std::string(what) + " out of range");
+  return n;
+}
+
+//! Keeps the nodes the triangles use, in order of first appearance index, and renumbers.
+Grid compact(std::vector<Vec3> xyz, std::vector<std::array<int, 3>> triangles) {
+  std::vector<int> index(xyz.size(), -1);
+  Grid g;
+  std::vector<int> used(xyz.size(), 0);
+  for (const auto& t : triangles)
+    for (int v : t) used[v] = 1;
+  for (size_t i = 0; i < xyz.size(); ++i)
+    if (used[i]) {
+      index[i] = g.node_count();
+      g.xyz.push_back(xyz[i]);
+    }
+  for (auto& t : triangles) {
+    for (int& v : t) v = index[v];
+    g.triangles.push_back(t);
+  }
+  rebuild_rods(g);
+  return g;
+}
+
+Grid read_obj(const std::string& path) {
+  Lines lines(path);
+  std::vector<Vec3> xyz;
+  std::vector<std::array<int, 3>> tris;
+  std::vector<std::array<int, 2>> rods;
+  std::string line;
+  auto index = [&](const std::string& token) {
+    std::string head = token.substr(0, token.find('/'));
+    long v = 0;
+    size_t used = 0;
+    try {
+      v = std::stol(head, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != head.size() || head.empty()) lines.fail("bad vertex index '" + token + "'");
+    long n = static_cast<long>(xyz.size());
+    long i = v > 0 ? v - 1 : n + v;
+    if (v == 0 || i < 0 || i >= n) lines.fail("vertex index " + head + " out of range");
+    return static_cast<int>(i);
+  };
+  while (lines.next(line)) {
+    std::istringstream s(line);
+    std::string key;
+    if (!(s >> key) || key[0] == '#') continue;
+    if (key == "v") {
+      double x = parse<double>(s, lines, "x"), y = parse<double>(s, lines, "y"), z = parse<double>(s, lines, "z");
+      if (static_cast<long>(xyz.size()) >= kMaxItems) lines.fail("too many vertices");
+      xyz.emplace_back(x, y, z);
+    } else if (key == "f" || key == "l") {
+      std::vector<int> ids;
+      std::string token;
+      while (s >> token) ids.push_back(index(token));
+      if (key == "f") {
+        if (ids.size() < 3) lines.fail("a face needs at least 3 vertices");
+        for (size_t k = 1; k + 1 < ids.size(); ++k) {
+          std::array<int, 3> t{ids[0], ids[k], ids[k + 1]};
+          if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) lines.fail("a face repeats a vertex");
+          tris.push_back(t);
+        }
+      } else {
+        if (ids.size() < 2) lines.fail("a line needs at least 2 vertices");
+        for (size_t k = 0; k + 1 < ids.size(); ++k)
+          if (ids[k] != ids[k + 1]) rods.push_back({std::min(ids[k], ids[k + 1]), std::max(ids[k], ids[k + 1])});
+      }
+    }
+  }
+  if (!tris.empty()) return compact(std::move(xyz), std::move(tris));
+  if (rods.empty()) throw InvalidInput(path + ": no faces or lines: not a grid");
+  Grid g;
+  g.xyz = std::move(xyz);
+  std::sort(rods.begin(), rods.end());
+  rods.erase(std::unique(rods.begin(), rods.end()), rods.end());
+  g.rods = std::move(rods);
+  g.rod_tags.assign(g.rods.size(), RodTag::interior);
+  return g;
+}
+
+Grid read_msh(const std::string& path) {
+  Lines lines(path);
+  std::string line;
+  double version = 0;
+  std::unordered_map<long, int> node_index;
+  std::vector<Vec3> xyz;
+  std::vector<std::array<int, 3>> tris;
+  auto node_of = [&](long tag) {
+    auto it = node_index.find(tag);
+    if (it == node_index.end()) lines.fail("element refers to unknown node " + std::to_string(tag));
+    return it->second;
+  };
+  auto add_node = [&](long tag, const Vec3& p) {
+    if (!node_index.emplace(tag, static_cast<int>(xyz.size())).second)
+      lines.fail("node " + std::to_string(tag) + " defined twice");
+    xyz.push_back(p);
+  };
+  auto read_point = [&](std::istringstream& s) {
+    double x = parse<double>(s, lines, "x"), y = parse<double>(s, lines, "y"), z = parse<double>(s, lines, "z");
+    return Vec3(x, y, z);
+  };
+  while (lines.next(line)) {
+    if (line == "$MeshFormat") {
+      std::istringstream s(lines.next_required("the format line"));
+      version = parse<double>(s, lines, "version");
+      int binary = parse<int>(s, lines, "file type");
+      if (binary != 0) lines.fail("binary MSH is not supported: save as ASCII");
+      if (!(version >= 2.0 && version < 3.0) && !(version >= 4.0 && version < 5.0))
+        lines.fail("MSH version " + std::to_string(version) + " is not supported (2.2 or 4.1)");
+    } else if (line == "$Nodes") {
+      if (version == 0) lines.fail("$Nodes before $MeshFormat");
+      std::istringstream head(lines.next_required("the node count"));
+      if (version < 3) {
+        long n = parse_count(head, lines, "node count");
+        for (long i = 0; i < n; ++i) {
+          std::istringstream s(lines.next_required("a node"));
+          long tag = parse<long>(s, lines, "node tag");
+          add_node(tag, read_point(s));
+        }
+      } else {
+        long blocks = parse_count(head, lines, "block count");
+        for (long b = 0; b < blocks; ++b) {
+          std::istringstream bh(lines.next_required("a node block"));
+          parse<int>(bh, lines, "entity dimension");
+          parse<int>(bh, lines, "entity tag");
+          int parametric = parse<int>(bh, lines, "parametric flag");
+          long n = parse_count(bh, lines, "nodes in block");
+          (void)parametric;
+          std::vector<long> tags(n);
+          for (long i = 0; i < n; ++i) {
+            std::istringstream s(lines.next_required("a node tag"));
+            tags[i] = parse<long>(s, lines, "node tag");
+          }
+          for (long i = 0; i < n; ++i) {
+            std::istringstream s(lines.next_required("node coordinates"));
+            add_node(tags[i], read_point(s));
+          }
+        }
+      }
+    } else if (line == "$Elements") {
+      if (version == 0) lines.fail("$Elements before $MeshFormat");
+      std::istringstream head(lines.next_required("the element count"));
+      auto add_triangle = [&](std::istringstream& s) {
+        std::array<int, 3> t;
+        for (int& v : t) v = node_of(parse<long>(s, lines, "node tag"));
+        if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) lines.fail("a triangle repeats a node");
+        tris.push_back(t);
+      };
+      if (version < 3) {
+        long n = parse_count(head, lines, "element count");
+        for (long i = 0; i < n; ++i) {
+          std::istringstream s(lines.next_required("an element"));
+          parse<long>(s, lines, "element tag");
+          int type = parse<int>(s, lines, "element type");
+          int ntags = parse<int>(s, lines, "tag count");
+          if (ntags < 0 || ntags > 64) lines.fail("tag count out of range");
+          for (int k = 0; k < ntags; ++k) parse<long>(s, lines, "tag");
+          if (type == 2) add_triangle(s);
+        }
+      } else {
+        long blocks = parse_count(head, lines, "block count");
+        for (long b = 0; b < blocks; ++b) {
+          std::istringstream bh(lines.next_required("an element block"));
+          parse<int>(bh, lines, "entity dimension");
+          parse<int>(bh, lines, "entity tag");
+          int type = parse<int>(bh, lines, "element type");
+          long n = parse_count(bh, lines, "elements in block");
+          for (long i = 0; i < n; ++i) {
+            std::istringstream s(lines.next_required("an element"));
+            parse<long>(s, lines, "element tag");
+            if (type == 2) add_triangle(s);
+          }
+        }
+      }
+    }
+  }
+  if (tris.empty()) throw InvalidInput(path + ": no triangles: not a triangular grid");
+  return compact(std::move(xyz), std::move(tris));
+}
+
+}  // namespace
+
+Grid read_grid(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InvalidInput("cannot read '" + path + "': no such file");
+  if (ext == ".obj") return read_obj(path);
+  if (ext == ".msh") return read_msh(path);
+  throw InvalidInput("'" + path + "': unknown grid file type '" + ext + "' (use .obj or .msh)");
+}
+
+}  // namespace forcegrid

@@ -1,0 +1,124 @@
+#include "forcegrid/io/grid_writers.h"
+
+#include <cstdio>
+#include <fstream>
+#include <memory>
+
+#include "forcegrid/core/errors.h"
+
+namespace forcegrid {
+namespace {
+
+//! A FILE* that closes itself; full precision output with printf formats (fast, locale-free).
+struct File {
+  std::FILE* f;
+  explicit File(const std::filesystem::path& p) : f(std::fopen(p.c_str(), "w")) {
+    if (!f) throw InvalidInput("cannot write '" + p.string() + "'");
+  }
+  ~File() {
+    if (f) std::fclose(f);
+  }
+};
+
+double rod_length(const Grid& g, size_t i) { return (g.xyz[g.rods[i][1]] - g.xyz[g.rods[i][0]]).norm(); }
+
+}  // namespace
+
+void write_obj(const Grid& grid, const std::filesystem::path& path) {
+  File out(path);
+  std::fprintf(out.f, "# forcegrid grid: %d nodes, %zu triangles, %zu rods\n", grid.node_count(),
+               grid.triangles.size(), grid.rods.size());
+  for (const auto& p : grid.xyz) std::fprintf(out.f, "v %.17g %.17g %.17g\n", p.x(), p.y(), p.z());
+  for (const auto& t : grid.triangles) std::fprintf(out.f, "f %d %d %d\n", t[0] + 1, t[1] + 1, t[2] + 1);
+  for (const auto& r : grid.rods) std::fprintf(out.f, "l %d %d\n", r[0] + 1, r[1] + 1);
+}
+
+void write_vtu(const Grid& grid, const std::filesystem::path& path) {
+  File out(path);
+  std::FILE* f = out.f;
+  const size_t cells = grid.triangles.size() + grid.rods.size();
+  std::fprintf(f, "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n");
+  std::fprintf(f, "<UnstructuredGrid>\n<Piece NumberOfPoints=\"%d\" NumberOfCells=\"%zu\">\n", grid.node_count(), cells);
+  std::fprintf(f, "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n");
+  for (const auto& p : grid.xyz) std::fprintf(f, "%.17g %.17g %.17g\n", p.x(), p.y(), p.z());
+  std::fprintf(f, "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n");
+  for (const auto& t : grid.triangles) std::fprintf(f, "%d %d %d\n", t[0], t[1], t[2]);
+  for (const auto& r : grid.rods) std::fprintf(f, "%d %d\n", r[0], r[1]);
+  std::fprintf(f, "</DataArray>\n<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">\n");
+  long offset = 0;
+  for (size_t i = 0; i < grid.triangles.size(); ++i) std::fprintf(f, "%ld\n", offset += 3);
+  for (size_t i = 0; i < grid.rods.size(); ++i) std::fprintf(f, "%ld\n", offset += 2);
+  std::fprintf(f, "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n");
+  for (size_t i = 0; i < grid.triangles.size(); ++i) std::fprintf(f, "5\n");
+  for (size_t i = 0; i < grid.rods.size(); ++i) std::fprintf(f, "3\n");
+  std::fprintf(f, "</DataArray>\n</Cells>\n<CellData Scalars=\"kind\">\n");
+  std::fprintf(f, "<DataArray type=\"Int32\" Name=\"kind\" format=\"ascii\">\n");
+  for (size_t i = 0; i < grid.triangles.size(); ++i) std::fprintf(f, "0\n");
+  for (size_t i = 0; i < grid.rods.size(); ++i) std::fprintf(f, "1\n");
+  std::fprintf(f, "</DataArray>\n<DataArray type=\"Int32\" Name=\"tag\" format=\"ascii\">\n");
+  for (size_t i = 0; i < grid.triangles.size(); ++i) std::fprintf(f, "-1\n");
+  for (size_t i = 0; i < grid.rods.size(); ++i) std::fprintf(f, "%d\n", static_cast<int>(grid.rod_tags[i]));
+  std::fprintf(f, "</DataArray>\n<DataArray type=\"Float64\" Name=\"length_m\" format=\"ascii\">\n");
+  for (size_t i = 0; i < grid.triangles.size(); ++i) std::fprintf(f, "0\n");
+  for (size_t i = 0; i < grid.rods.size(); ++i) std::fprintf(f, "%.9g\n", rod_length(grid, i));
+  std::fprintf(f, "</DataArray>\n</CellData>\n<PointData>\n<DataArray type=\"Int32\" Name=\"valence\" format=\"ascii\">\n");
+  for (int v : node_valence(grid)) std::fprintf(f, "%d\n", v);
+  std::fprintf(f, "</DataArray>\n</PointData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n");
+}
+
+void write_nodes_csv(const Grid& grid, const std::filesystem::path& path) {
+  File out(path);
+  std::vector<int> valence = node_valence(grid);
+  std::vector<std::uint8_t> boundary = boundary_nodes(grid);
+  std::fprintf(out.f, "id,x,y,z,u,v,boundary,valence\n");
+  for (int i = 0; i < grid.node_count(); ++i) {
+    const Vec3& p = grid.xyz[i];
+    Vec2 uv = i < static_cast<int>(grid.uv.size()) ? grid.uv[i] : Vec2(NAN, NAN);
+    std::fprintf(out.f, "%d,%.12g,%.12g,%.12g,%.12g,%.12g,%d,%d\n", i, p.x(), p.y(), p.z(), uv.x(),
+                 uv.y(), boundary[i], valence[i]);
+  }
+}
+
+void write_members_csv(const Grid& grid, const std::filesystem::path& path) {
+  File out(path);
+  std::fprintf(out.f, "id,node_a,node_b,length_m,tag\n");
+  for (size_t i = 0; i < grid.rods.size(); ++i)
+    std::fprintf(out.f, "%zu,%d,%d,%.9g,%s\n", i, grid.rods[i][0], grid.rods[i][1], rod_length(grid, i),
+                 std::string(to_string(grid.rod_tags[i])).c_str());
+}
+
+void write_dxf(const Grid& grid, const std::filesystem::path& path) {
+  File out(path);
+  std::FILE* f = out.f;
+  std::fprintf(f, "0\nSECTION\n2\nENTITIES\n");
+  for (size_t i = 0; i < grid.rods.size(); ++i) {
+    const Vec3 &a = grid.xyz[grid.rods[i][0]], &b = grid.xyz[grid.rods[i][1]];
+    std::string layer = "RODS_" + std::string(to_string(grid.rod_tags[i]));
+    std::fprintf(f, "0\nLINE\n8\n%s\n10\n%.12g\n20\n%.12g\n30\n%.12g\n11\n%.12g\n21\n%.12g\n31\n%.12g\n",
+                 layer.c_str(), a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
+  }
+  for (const auto& t : grid.triangles) {
+    std::fprintf(f, "0\n3DFACE\n8\nPANELS\n");
+    for (int k = 0; k < 4; ++k) {
+      const Vec3& p = grid.xyz[t[std::min(k, 2)]];
+      std::fprintf(f, "%d\n%.12g\n%d\n%.12g\n%d\n%.12g\n", 10 + k, p.x(), 20 + k, p.y(), 30 + k, p.z());
+    }
+  }
+  std::fprintf(f, "0\nENDSEC\n0\nEOF\n");
+}
+
+void write_msh(const Grid& grid, const std::filesystem::path& path) {
+  File out(path);
+  std::FILE* f = out.f;
+  std::fprintf(f, "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n%d\n", grid.node_count());
+  for (int i = 0; i < grid.node_count(); ++i)
+    std::fprintf(f, "%d %.17g %.17g %.17g\n", i + 1, grid.xyz[i].x(), grid.xyz[i].y(), grid.xyz[i].z());
+  std::fprintf(f, "$EndNodes\n$Elements\n%zu\n", grid.triangles.size());
+  for (size_t i = 0; i < grid.triangles.size(); ++i) {
+    const auto& t = grid.triangles[i];
+    std::fprintf(f, "%zu 2 2 1 1 %d %d %d\n", i + 1, t[0] + 1, t[1] + 1, t[2] + 1);
+  }
+  std::fprintf(f, "$EndElements\n");
+}
+
+}  // namespace forcegrid

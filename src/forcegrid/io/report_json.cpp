@@ -1,0 +1,54 @@
+#include "forcegrid/io/report_json.h"
+
+#include <fstream>
+
+#include "forcegrid/core/errors.h"
+
+namespace forcegrid {
+
+nlohmann::json grid_section(const GridQuality& q, const QualityOptions& o) {
+  nlohmann::json j;
+  j["nodes"] = q.nodes;
+  j["rods"] = q.rods;
+  j["triangles"] = q.triangles;
+  j["size_m"] = {{"target", o.h}, {"min", o.h_min}, {"max", o.h_max}};
+  j["rod_length_m"] = {{"mean", q.rod_length.mean}, {"cv", q.rod_length.cv},
+                       {"min", q.rod_length.min}, {"max", q.rod_length.max}};
+  j["rods_in_range"] = q.rods_in_range;
+  j["et_mean"] = q.et_mean;
+  j["et_max"] = q.et_max;
+  j["et_total"] = q.et_total;
+  j["min_angle_deg"] = q.min_angle_deg;
+  j["irregular_valence_share"] = q.irregular_valence_share;
+  j["interior_nodes"] = q.interior_nodes;
+  j["area_m2"] = q.area_m2;
+  return j;
+}
+
+nlohmann::json surface_section(const Face& face) {
+  nlohmann::json j;
+  j["source"] = face.name();
+  j["area_m2"] = face.area();
+  Box3 b = face.bounding_box();
+  j["bounding_box_m"] = {{"min", {b.min.x(), b.min.y(), b.min.z()}}, {"max", {b.max.x(), b.max.y(), b.max.z()}}};
+  int holes = static_cast<int>(face.loops().size()) - 1;
+  bool seam = false, pole = false;
+  for (const auto& loop : face.loops())
+    for (const auto& e : loop.edges) {
+      seam |= e.seam;
+      pole |= e.degenerate;
+    }
+  j["loops"] = face.loops().size();
+  j["holes"] = holes;
+  j["seam"] = seam;
+  j["pole"] = pole;
+  return j;
+}
+
+void write_json(const nlohmann::json& j, const std::filesystem::path& path) {
+  std::ofstream out(path);
+  if (!out) throw InvalidInput("cannot write '" + path.string() + "'");
+  out << j.dump(2) << "\n";
+}
+
+}  // namespace forcegrid

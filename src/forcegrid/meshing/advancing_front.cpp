@@ -1,0 +1,400 @@
+#include "forcegrid/meshing/advancing_front.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <queue>
+#include <sstream>
+#include <unordered_map>
+
+#include "forcegrid/core/errors.h"
+#include "forcegrid/meshing/quality.h"
+
+namespace forcegrid {
+namespace {
+
+double orient(const Vec2& a, const Vec2& b, const Vec2& c) {
+  return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+}
+
+//! Proper crossing of segments pq and rs in the plane (touching at an end does not count).
+bool segments_cross(const Vec2& p, const Vec2& q, const Vec2& r, const Vec2& s, double eps) {
+  double o1 = orient(p, q, r), o2 = orient(p, q, s), o3 = orient(r, s, p), o4 = orient(r, s, q);
+  return ((o1 > eps && o2 < -eps) || (o1 < -eps && o2 > eps)) &&
+         ((o3 > eps && o4 < -eps) || (o3 < -eps && o4 > eps));
+}
+
+double point_segment_distance(const Vec3& p, const Vec3& a, const Vec3& b) {
+  Vec3 ab = b - a;
+  double len2 = ab.squaredNorm();
+  double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * ab)).norm();
+}
+
+//! Buckets of the parameter plane holding front nodes and segments, for local queries.
+class UvBins {
+ public:
+  UvBins(const Vec2& lo, const Vec2& hi, int nu, int nv)
+      : lo_(lo), nu_(nu), nv_(nv), inv_(nu / std::max(hi.x() - lo.x(), 1e-300),
+                                        nv / std::max(hi.y() - lo.y(), 1e-300)),
+        nodes_(nu * nv), segments_(nu * nv) {}
+
+  void add_node(int id, const Vec2& p) { nodes_[cell(ix(p.x()), iy(p.y()))].push_back(id); }
+  void add_segment(int id, const Vec2& p, const Vec2& q) {
+    for_cells(p.cwiseMin(q), p.cwiseMax(q), [&](int c) { segments_[c].push_back(id); });
+  }
+  template <class F> void nodes_in(const Vec2& lo, const Vec2& hi, F&& f) const {
+    for_cells(lo, hi, [&](int c) { for (int id : nodes_[c]) f(id); });
+  }
+  template <class F> void segments_in(const Vec2& lo, const Vec2& hi, F&& f) const {
+    for_cells(lo, hi, [&](int c) { for (int id : segments_[c]) f(id); });
+  }
+  //! Drops ids for which dead(id) holds from every bucket (amortised clean-up).
+  template <class F> void compact_segments(F&& dead) {
+    for (auto& v : segments_) v.erase(std::remove_if(v.begin(), v.end(), dead), v.end());
+  }
+
+ private:
+  Vec2 lo_;
+  int nu_, nv_;
+  Vec2 inv_;
+  std::vector<std::vector<int>> nodes_, segments_;
+  int ix(double u) const { return std::clamp(static_cast<int>((u - lo_.x()) * inv_.x()), 0, nu_ - 1); }
+  int iy(double v) const { return std::clamp(static_cast<int>((v - lo_.y()) * inv_.y()), 0, nv_ - 1); }
+  int cell(int i, int j) const { return j * nu_ + i; }
+  template <class F> void for_cells(const Vec2& lo, const Vec2& hi, F&& f) const {
+    int i0 = ix(lo.x()), i1 = ix(hi.x()), j0 = iy(lo.y()), j1 = iy(hi.y());
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) f(cell(i, j));
+  }
+};
+
+struct Segment {
+  int a, b;
+  double kind;
+  int layer;
+  double rho;
+  int retries = 0;
+  bool alive = true;
+};
+
+struct Candidate {
+  double quality;
+  int node;   //!< existing node, or -1 for the new point
+  Vec2 uv;
+  Vec3 xyz;
+};
+
+class Front {
+ public:
+  Front(const Face& face, std::vector<Vec2> uv, std::vector<Vec3> xyz,
+        const AdvancingFrontOptions& options)
+      : face_(face), opt_(options), bins_(make_bins(face, options)) {
+    mesh_.uv = std::move(uv);
+    mesh_.xyz = std::move(xyz);
+    front_count_.assign(mesh_.uv.size(), 0);
+    in_bins_.assign(mesh_.uv.size(), 0);
+    Vec2 span = face.uv_max() - face.uv_min();
+    uv_eps_ = 1e-12 * span.x() * span.y();
+  }
+
+  void add(int a, int b, double kind, int layer) {
+    auto key = pair_key(b, a);
+    if (auto it = index_.find(key); it != index_.end()) {  // opposite segment: the two cancel
+      kill(it->second);
+      return;
+    }
+    Segment s{a, b, kind, layer, 0.0};
+    s.rho = kind + (mesh_.xyz[a] - mesh_.xyz[b]).norm() + layer * opt_.layer_factor;
+    int id = static_cast<int>(segments_.size());
+    segments_.push_back(s);
+    index_[pair_key(a, b)] = id;
+    ++front_count_[a];
+    ++front_count_[b];
+    for (int n : {a, b})
+      if (!in_bins_[n]) {
+        in_bins_[n] = 1;
+        bins_.add_node(n, mesh_.uv[n]);
+      }
+    bins_.add_segment(id, mesh_.uv[a], mesh_.uv[b]);
+    queue_.push({s.rho, id});
+    ++alive_;
+  }
+
+  FrontMesh run(Progress& progress) {
+    const double expected = std::max(1.0, face_.area() / (0.433 * opt_.size.h * opt_.size.h));
+    const size_t limit = static_cast<size_t>(20.0 * face_.area() /
+                                             (0.433 * opt_.size.h_min * opt_.size.h_min)) + 10000;
+    size_t steps = 0;
+    while (alive_ > 0) {
+      if (queue_.empty()) throw MeshingError("advancing front: queue exhausted with open front");
+      auto [rho, id] = queue_.top();
+      queue_.pop();
+      Segment& s = segments_[id];
+      if (!s.alive || rho != s.rho) continue;
+      if (!advance(id)) {
+        if (++segments_[id].retries > 4) {
+          const Vec3& p = mesh_.xyz[segments_[id].a];
+          std::ostringstream msg;
+          msg << "advancing front could not close near (" << p.x() << ", " << p.y() << ", "
+              << p.z() << ")";
+          throw MeshingError(msg.str());
+        }
+        segments_[id].rho += 1000.0;
+        queue_.push({segments_[id].rho, id});
+        continue;
+      }
+      if (mesh_.triangles.size() > limit) throw MeshingError("advancing front: too many elements");
+      if ((++steps & 255) == 0) {
+        progress.update(std::min(1.0, mesh_.triangles.size() / expected));
+        if (dead_ > 4 * alive_ + 1024) {
+          bins_.compact_segments([&](int sid) { return !segments_[sid].alive; });
+          dead_ = 0;
+        }
+      }
+    }
+    return std::move(mesh_);
+  }
+
+ private:
+  const Face& face_;
+  AdvancingFrontOptions opt_;
+  UvBins bins_;
+  FrontMesh mesh_;
+  std::vector<Segment> segments_;
+  std::unordered_map<std::uint64_t, int> index_;
+  std::vector<int> front_count_;
+  std::vector<std::uint8_t> in_bins_;
+  std::priority_queue<std::pair<double, int>, std::vector<std::pair<double, int>>,
+                      std::greater<>> queue_;
+  int alive_ = 0, dead_ = 0;
+  double uv_eps_ = 0.0;
+
+  static std::uint64_t pair_key(int a, int b) {
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
+           static_cast<std::uint32_t>(b);
+  }
+
+  static UvBins make_bins(const Face& face, const AdvancingFrontOptions& o) {
+    // Bucket counts from the 3D lengths of the middle iso-lines, about one bucket per target size.
+    Vec2 lo = face.uv_min(), hi = face.uv_max();
+    auto iso_length = [&](bool along_u) {
+      double total = 0;
+      for (int line = 1; line <= 3; ++line) {
+        double f = line / 4.0;
+        Vec3 prev;
+        for (int i = 0; i <= 32; ++i) {
+          double g = i / 32.0;
+          Vec2 uv = along_u ? Vec2(lo.x() + g * (hi.x() - lo.x()), lo.y() + f * (hi.y() - lo.y()))
+                            : Vec2(lo.x() + f * (hi.x() - lo.x()), lo.y() + g * (hi.y() - lo.y()));
+          Vec3 p = face.point(uv);
+          if (i > 0) total += (p - prev).norm();
+          prev = p;
+        }
+      }
+      return total / 3.0;
+    };
+    int nu = std::clamp(static_cast<int>(iso_length(true) / o.size.h), 1, 400);
+    int nv = std::clamp(static_cast<int>(iso_length(false) / o.size.h), 1, 400);
+    Vec2 pad = 1e-9 * (hi - lo);
+    return UvBins(lo - pad, hi + pad, nu, nv);
+  }
+
+  void kill(int id) {
+    Segment& s = segments_[id];
+    s.alive = false;
+    index_.erase(pair_key(s.a, s.b));
+    --front_count_[s.a];
+    --front_count_[s.b];
+    --alive_;
+    ++dead_;
+  }
+
+  //! uv box that holds the surface disc of radius r around uv (from the metric there).
+  void uv_box(const Vec2& uv, double r, Vec2& lo, Vec2& hi) const {
+    Vec3 p, ru, rv;
+    face_.derivatives(uv, p, ru, rv);
+    Mat2 M;
+    M << ru.dot(ru), ru.dot(rv), ru.dot(rv), rv.dot(rv);
+    double det = M.determinant();
+    Vec2 half;
+    if (det > 1e-300 * (1 + M.trace() * M.trace())) {
+      Mat2 inv = M.inverse();
+      half = {r * std::sqrt(std::max(inv(0, 0), 0.0)), r * std::sqrt(std::max(inv(1, 1), 0.0))};
+    } else {
+      half = face_.uv_max() - face_.uv_min();
+    }
+    half *= 1.2;
+    lo = uv - half;
+    hi = uv + half;
+  }
+
+  //! New point for base a->b: the apex of the isosceles triangle with sides d on the surface.
+  bool ideal_point(int a, int b, double d, double height_scale, Vec2& uv_out, Vec3& xyz_out) const {
+    const Vec2 &ua = mesh_.uv[a], &ub = mesh_.uv[b];
+    const Vec3 &xa = mesh_.xyz[a], &xb = mesh_.xyz[b];
+    Vec2 e = ub - ua;
+    Vec2 left_uv(-e.y(), e.x());
+    Vec2 m = 0.5 * (ua + ub);
+    Vec3 p, ru, rv;
+    face_.derivatives(m, p, ru, rv);
+    Vec3 n = ru.cross(rv);
+    if (n.norm() < 1e-12 * (ru.squaredNorm() + rv.squaredNorm() + 1e-300)) {  // singular point
+      m += 1e-3 * left_uv;
+      face_.derivatives(m, p, ru, rv);
+      n = ru.cross(rv);
+    }
+    if (!(n.norm() > 0)) return false;
+    n.normalize();
+    Vec3 t = xb - xa;
+    if (t.norm() < 1e-9 * d) t = ru * e.x() + rv * e.y();
+    if (!(t.norm() > 0)) return false;
+    double L = (xb - xa).norm();
+    Vec3 w = n.cross(t.normalized());
+    double height = std::sqrt(std::max(d * d - 0.25 * L * L, 0.04 * d * d)) * height_scale;
+    Mat2 M;
+    M << ru.dot(ru), ru.dot(rv), ru.dot(rv), rv.dot(rv);
+    Vec2 rhs(ru.dot(w), rv.dot(w));
+    Vec2 delta = M.inverse() * rhs * height;
+    Vec2 start = 0.5 * (ua + ub) + delta;
+    Vec2 uv = start;
+    // Newton on |r(uv) - xa| = |r(uv) - xb| = side, side the length that gives this height.
+    double side = std::sqrt(height * height + 0.25 * L * L);
+    bool converged = false;
+    if (L > 1e-9 * d) {
+      for (int it = 0; it < 6; ++it) {
+        face_.derivatives(uv, p, ru, rv);
+        Vec2 f((p - xa).squaredNorm() - side * side, (p - xb).squaredNorm() - side * side);
+        Mat2 J;
+        J << 2 * (p - xa).dot(ru), 2 * (p - xa).dot(rv), 2 * (p - xb).dot(ru), 2 * (p - xb).dot(rv);
+        if (std::abs(J.determinant()) < 1e-300) break;
+        Vec2 step = J.inverse() * f;
+        uv -= step;
+        if (f.cwiseAbs().maxCoeff() < 1e-6 * side * side) {
+          converged = true;
+          break;
+        }
+      }
+      // Accept the refined point only when it stayed on the left and near the first estimate.
+      if (!converged || orient(ua, ub, uv) <= 0 || (uv - start).norm() > 2.0 * delta.norm()) uv = start;
+    }
+    uv_out = uv;
+    xyz_out = face_.point(uv);
+    return true;
+  }
+
+  //! True when triangle (a, b, c) with c at uv_c can be added to the front's region.
+  bool valid(int a, int b, int c, const Vec2& uv_c, const Vec3& xyz_c, bool new_point, double d) const {
+    const Vec2 &ua = mesh_.uv[a], &ub = mesh_.uv[b];
+    double area2 = orient(ua, ub, uv_c);
+    if (!(area2 > uv_eps_)) return false;
+    // A front segment a->c or c->b already bounds unmeshed region on the triangle's side.
+    if (!new_point && (index_.count(pair_key(a, c)) || index_.count(pair_key(c, b)))) return false;
+    // Bounding box of the triangle, padded, for the local queries.
+    Vec2 lo = ua.cwiseMin(ub).cwiseMin(uv_c), hi = ua.cwiseMax(ub).cwiseMax(uv_c);
+    Vec2 pad = 0.05 * (hi - lo);
+    if (new_point) {
+      Vec2 blo, bhi;
+      uv_box(uv_c, 0.7 * d, blo, bhi);
+      lo = lo.cwiseMin(blo);
+      hi = hi.cwiseMax(bhi);
+    }
+    lo -= pad;
+    hi += pad;
+    bool ok = true;
+    const double eps = 1e-10 * area2;
+    bins_.nodes_in(lo, hi, [&](int n) {
+      if (!ok || front_count_[n] == 0 || n == a || n == b || n == c) return;
+      const Vec2& q = mesh_.uv[n];
+      // Inside or on the triangle (its edges included) blocks it.
+      if (orient(ua, ub, q) >= -eps && orient(ub, uv_c, q) >= -eps && orient(uv_c, ua, q) >= -eps) {
+        ok = false;
+        return;
+      }
+      if (new_point && (mesh_.xyz[n] - xyz_c).norm() < 0.55 * d) ok = false;
+    });
+    if (!ok) return false;
+    const double seg_eps = 1e-12 * area2;
+    bins_.segments_in(lo, hi, [&](int sid) {
+      if (!ok) return;
+      const Segment& s = segments_[sid];
+      if (!s.alive) return;
+      const Vec2 &p = mesh_.uv[s.a], &q = mesh_.uv[s.b];
+      if (s.a != a && s.b != a && s.a != c && s.b != c && segments_cross(ua, uv_c, p, q, seg_eps))
+        ok = false;
+      else if (s.a != b && s.b != b && s.a != c && s.b != c && segments_cross(uv_c, ub, p, q, seg_eps))
+        ok = false;
+      else if (new_point && s.a != a && s.b != a && s.a != b && s.b != b &&
+               point_segment_distance(xyz_c, mesh_.xyz[s.a], mesh_.xyz[s.b]) < 0.3 * d)
+        ok = false;
+    });
+    return ok;
+  }
+
+  bool advance(int id) {
+    const Segment s = segments_[id];
+    const Vec3 &xa = mesh_.xyz[s.a], &xb = mesh_.xyz[s.b];
+    const double L = (xb - xa).norm();
+    const double target = opt_.size.at(0.5 * (xa + xb));
+    const bool degenerate = L < 1e-9 * target;
+    double d = target;
+    if (L > 0.3 * target) d = std::clamp(target, 0.6 * L, 1.6 * L);
+
+    for (int pass = 0; pass < 3; ++pass) {
+      std::vector<Candidate> candidates;
+      const double height_scale = pass == 0 ? 1.0 : pass == 1 ? 0.6 : 0.35;
+      Vec2 puv;
+      Vec3 pxyz;
+      if (ideal_point(s.a, s.b, d, height_scale, puv, pxyz)) {
+        double q = degenerate ? 0.0 : element_quality(xa, xb, pxyz, target);
+        candidates.push_back({q, -1, puv, pxyz});
+      }
+      if (!degenerate) {
+        const double radius = (pass == 0 ? opt_.search_radius : 3.0) * d;
+        const Vec3 mid = 0.5 * (xa + xb);
+        Vec2 lo, hi;
+        uv_box(0.5 * (mesh_.uv[s.a] + mesh_.uv[s.b]), radius, lo, hi);
+        bins_.nodes_in(lo, hi, [&](int n) {
+          if (front_count_[n] == 0 || n == s.a || n == s.b) return;
+          if ((mesh_.xyz[n] - mid).norm() > radius) return;
+          if (orient(mesh_.uv[s.a], mesh_.uv[s.b], mesh_.uv[n]) <= 0) return;
+          double q = element_quality(xa, xb, mesh_.xyz[n], target);
+          if (std::isfinite(q)) candidates.push_back({q, n, mesh_.uv[n], mesh_.xyz[n]});
+        });
+      }
+      std::sort(candidates.begin(), candidates.end(), [](const Candidate& x, const Candidate& y) {
+        return x.quality != y.quality ? x.quality < y.quality : x.node < y.node;
+      });
+      for (const Candidate& cand : candidates) {
+        bool is_new = cand.node < 0;
+        int c = is_new ? static_cast<int>(mesh_.uv.size()) : cand.node;
+        if (!valid(s.a, s.b, c, cand.uv, cand.xyz, is_new, d)) continue;
+        if (is_new) {
+          mesh_.uv.push_back(cand.uv);
+          mesh_.xyz.push_back(cand.xyz);
+          front_count_.push_back(0);
+          in_bins_.push_back(0);
+        }
+        kill(id);
+        mesh_.triangles.push_back({s.a, s.b, c});
+        add(s.a, c, s.kind, s.layer + 1);
+        add(c, s.b, s.kind, s.layer + 1);
+        return true;
+      }
+    }
+    return false;
+  }
+};
+
+}  // namespace
+
+FrontMesh advance_front(const Face& face, std::vector<Vec2> uv, std::vector<Vec3> xyz,
+                        const std::vector<FrontSegment>& front, const AdvancingFrontOptions& options,
+                        Progress& progress) {
+  Front f(face, std::move(uv), std::move(xyz), options);
+  for (const auto& s : front) f.add(s.a, s.b, s.kind, s.layer);
+  return f.run(progress);
+}
+
+}  // namespace forcegrid

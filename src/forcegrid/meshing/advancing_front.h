@@ -1,0 +1,45 @@
+#pragma once
+// Advancing-front triangulation of a face in its parameter plane, with lengths measured on the
+// surface (seed 1, section 4.3.3; Lee & Hobbs 1998; Tristano, Owen & Canann 1998).
+//
+// The front is a set of directed segments with the unmeshed region on their left in (u,v). The base
+// segment is the one of least priority rho = v + l + n R (seed eq. 5): v the kind of the segment
+// (0 advanced from a trajectory, 10 from the boundary), l its 3D length [m], n its layer (generations
+// from the starting front), R an amplification factor. From the base a triangle is made with either
+// a new node, placed so that its two new rods have the target length on the surface, or an existing
+// front node, whichever makes the better element by the seed's E(T); then the front is updated.
+#include <array>
+#include <vector>
+
+#include "forcegrid/core/progress.h"
+#include "forcegrid/geometry/face.h"
+#include "forcegrid/meshing/size_field.h"
+
+namespace forcegrid {
+
+struct FrontSegment {
+  int a = 0, b = 0;   //!< node indices; the unmeshed region is to the left of a -> b in (u,v)
+  double kind = 10.0; //!< v in rho = v + l + n R
+  int layer = 0;      //!< n in rho
+};
+
+struct AdvancingFrontOptions {
+  SizeField size;
+  double layer_factor = 10.0;  //!< R in rho = v + l + n R
+  //! Existing front nodes within this multiple of the target size of the base midpoint are candidates.
+  double search_radius = 1.6;
+};
+
+struct FrontMesh {
+  std::vector<Vec2> uv;                      //!< #nodes
+  std::vector<Vec3> xyz;                     //!< #nodes [m]
+  std::vector<std::array<int, 3>> triangles; //!< #triangles, counter-clockwise in (u,v)
+};
+
+//! Meshes the region enclosed by front. uv, xyz: the #nodes the segments refer to (kept in the
+//! result in the same order; new nodes follow). Throws MeshingError if the front cannot be closed.
+FrontMesh advance_front(const Face& face, std::vector<Vec2> uv, std::vector<Vec3> xyz,
+                        const std::vector<FrontSegment>& front, const AdvancingFrontOptions& options,
+                        Progress& progress);
+
+}  // namespace forcegrid

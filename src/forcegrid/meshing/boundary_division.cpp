@@ -1,0 +1,104 @@
+#include "forcegrid/meshing/boundary_division.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace forcegrid {
+namespace {
+
+//! Integral of ds / h along the samples: #samples cumulative values.
+std::vector<double> size_weighted_length(const std::vector<Vec3>& x, const std::vector<double>& h) {
+  std::vector<double> s(x.size(), 0.0);
+  for (size_t i = 1; i < x.size(); ++i)
+    s[i] = s[i - 1] + (x[i] - x[i - 1]).norm() * 2.0 / (h[i] + h[i - 1]);
+  return s;
+}
+
+//! Number of (u,v) segments for a degenerate edge: the length of the ring one target size inside
+//! the pole, divided by the size, at least 3.
+int degenerate_segments(const Face& face, int l, int k, const BoundaryEdge& e, double size) {
+  constexpr int samples = 24;
+  std::vector<Vec3> ring;
+  for (int i = 0; i <= samples; ++i) {
+    double t = e.t_start + (e.t_end - e.t_start) * i / samples;
+    double dt = (e.t_end - e.t_start) * 1e-4;
+    Vec2 uv = face.edge_uv(l, k, t);
+    Vec2 tangent = face.edge_uv(l, k, t + dt) - face.edge_uv(l, k, t - dt);
+    Vec2 left(-tangent.y(), tangent.x());
+    if (left.norm() == 0.0) continue;
+    left.normalize();
+    Vec3 p, ru, rv;
+    Vec2 probe = uv + left * 1e-6 * (face.uv_max() - face.uv_min()).norm();
+    face.derivatives(probe, p, ru, rv);
+    double speed = (ru * left.x() + rv * left.y()).norm();
+    if (!(speed > 0.0)) continue;
+    ring.push_back(face.point(uv + left * (size / speed)));
+  }
+  double length = 0.0;
+  for (size_t i = 1; i < ring.size(); ++i) length += (ring[i] - ring[i - 1]).norm();
+  return std::max(3, static_cast<int>(std::lround(length / size)));
+}
+
+}  // namespace
+
+std::vector<double> divide_by_arc_length(const std::vector<double>& t, const std::vector<Vec3>& x,
+                                         const std::vector<double>& h, int segments) {
+  std::vector<double> s = size_weighted_length(x, h);
+  std::vector<double> out{t.front()};
+  size_t j = 1;
+  for (int i = 1; i < segments; ++i) {
+    double target = s.back() * i / segments;
+    while (j + 1 < s.size() && s[j] < target) ++j;
+    double span = s[j] - s[j - 1];
+    double w = span > 0 ? (target - s[j - 1]) / span : 0.0;
+    out.push_back(t[j - 1] + w * (t[j] - t[j - 1]));
+  }
+  out.push_back(t.back());
+  return out;
+}
+
+BoundaryDivision divide_boundary(const Face& face, const SizeField& size) {
+  BoundaryDivision out;
+  const auto& loops = face.loops();
+  for (int l = 0; l < static_cast<int>(loops.size()); ++l) {
+    std::vector<int> loop_nodes;
+    for (int k = 0; k < static_cast<int>(loops[l].edges.size()); ++k) {
+      const BoundaryEdge& e = loops[l].edges[k];
+      // Work in increasing parameter so that both sides of a seam get identical points.
+      double lo = std::min(e.t_start, e.t_end), hi = std::max(e.t_start, e.t_end);
+      std::vector<double> params;
+      if (e.degenerate) {
+        int n = degenerate_segments(face, l, k, e, size.at(face.edge_point(l, k, lo)));
+        for (int i = 0; i <= n; ++i) params.push_back(lo + (hi - lo) * i / n);
+      } else {
+        int samples = std::clamp(static_cast<int>(16.0 * e.length / size.h_min) + 32, 64, 20000);
+        std::vector<double> t(samples + 1), h(samples + 1);
+        std::vector<Vec3> x(samples + 1);
+        for (int i = 0; i <= samples; ++i) {
+          t[i] = lo + (hi - lo) * i / samples;
+          x[i] = face.edge_point(l, k, t[i]);
+          h[i] = size.at(x[i]);
+        }
+        double weighted = size_weighted_length(x, h).back();
+        bool closed = (x.front() - x.back()).norm() < 1e-9 * (1.0 + e.length);
+        int n = std::max(closed ? 3 : 1, static_cast<int>(std::lround(weighted)));
+        params = divide_by_arc_length(t, x, h, n);
+      }
+      if (e.t_start > e.t_end) std::reverse(params.begin(), params.end());
+      for (size_t i = 0; i + 1 < params.size(); ++i) {  // the end is the next edge's start
+        BoundaryNode node;
+        node.uv = face.edge_uv(l, k, params[i]);
+        node.xyz = face.edge_point(l, k, params[i]);
+        node.loop = l;
+        node.edge = k;
+        node.on_degenerate = e.degenerate;
+        loop_nodes.push_back(static_cast<int>(out.nodes.size()));
+        out.nodes.push_back(node);
+      }
+    }
+    out.loops.push_back(loop_nodes);
+  }
+  return out;
+}
+
+}  // namespace forcegrid

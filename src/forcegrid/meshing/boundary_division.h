@@ -1,0 +1,34 @@
+#pragma once
+// Division of a face's boundary loops into front nodes by 3D arc length and the size field
+// (seed 1, section 4.3.2). A degenerate edge (a pole) gets as many (u,v) segments as the ring of
+// rods around the pole needs; its nodes are one point in 3D and are merged after meshing.
+#include <vector>
+
+#include "forcegrid/geometry/face.h"
+#include "forcegrid/meshing/size_field.h"
+
+namespace forcegrid {
+
+struct BoundaryNode {
+  Vec2 uv = Vec2::Zero();
+  Vec3 xyz = Vec3::Zero();
+  int loop = 0;            //!< loop index in Face::loops()
+  int edge = 0;            //!< edge position in that loop
+  bool on_degenerate = false;
+};
+
+struct BoundaryDivision {
+  std::vector<BoundaryNode> nodes;       //!< #nodes
+  std::vector<std::vector<int>> loops;   //!< per loop, node indices in loop order (closed implicitly)
+};
+
+//! Divides every loop of face so that each segment is about size.at(x) long in 3D.
+BoundaryDivision divide_boundary(const Face& face, const SizeField& size);
+
+//! Divides one curve, given by samples of its parameter t, 3D point and size, into n segments of
+//! equal size-weighted arc length. Returns the n+1 parameters, first and last included.
+//! t, x: #samples parameters and points (increasing t); segments: n >= 1.
+std::vector<double> divide_by_arc_length(const std::vector<double>& t, const std::vector<Vec3>& x,
+                                         const std::vector<double>& h, int segments);
+
+}  // namespace forcegrid

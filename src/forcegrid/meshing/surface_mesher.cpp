@@ -1,0 +1,144 @@
+#include "forcegrid/meshing/surface_mesher.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+
+#include "forcegrid/core/errors.h"
+#include "forcegrid/meshing/boundary_division.h"
+
+namespace forcegrid {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+void check_size(const Face& face, const SizeField& s) {
+  auto bad = [](const char* what, double value, const char* why) {
+    std::ostringstream msg;
+    msg << "grid size " << what << " = " << value << " " << why;
+    throw InvalidInput(msg.str());
+  };
+  for (auto [name, value] : {std::pair{"h", s.h}, {"min", s.h_min}, {"max", s.h_max}}) {
+    if (!std::isfinite(value)) bad(name, value, "is not a finite number");
+    if (value <= 0) bad(name, value, "must be positive");
+  }
+  if (s.h_min > s.h) bad("min", s.h_min, "is larger than the target size");
+  if (s.h_max < s.h) bad("max", s.h_max, "is smaller than the target size");
+  const double extent = face.bounding_box().diagonal();
+  if (s.h_min < 1e-6 * extent) bad("min", s.h_min, "is below 1e-6 of the face's extent");
+  if (s.h > extent) bad("h", s.h, "is larger than the surface");
+  // Bound the work: no more than about 20 million triangles.
+  if (face.area() / (0.433 * s.h_min * s.h_min) > 2e7)
+    bad("min", s.h_min, "would need more than 20 million triangles on this face");
+}
+
+std::vector<int> merge_coincident_nodes(FrontMesh& mesh, const std::vector<int>& candidates,
+                                        double tol) {
+  const int n = static_cast<int>(mesh.xyz.size());
+  std::vector<int> rep(n);
+  std::iota(rep.begin(), rep.end(), 0);
+  std::vector<int> order = candidates;
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return mesh.xyz[a].x() != mesh.xyz[b].x() ? mesh.xyz[a].x() < mesh.xyz[b].x() : a < b;
+  });
+  for (size_t i = 0; i < order.size(); ++i) {
+    int a = order[i];
+    if (rep[a] != a) continue;
+    for (size_t j = i + 1; j < order.size() && mesh.xyz[order[j]].x() - mesh.xyz[a].x() <= tol; ++j) {
+      int b = order[j];
+      if (rep[b] == b && (mesh.xyz[b] - mesh.xyz[a]).norm() <= tol) rep[b] = a;
+    }
+  }
+  // Resolve to the smallest index of each group, then compact.
+  for (int i = 0; i < n; ++i) {
+    int r = i;
+    while (rep[r] != r) r = rep[r];
+    rep[i] = r;
+  }
+  std::vector<int> used(n, 0);
+  std::vector<std::array<int, 3>> triangles;
+  for (auto t : mesh.triangles) {
+    for (int& v : t) v = rep[v];
+    if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) continue;
+    triangles.push_back(t);
+    for (int v : t) used[v] = 1;
+  }
+  std::vector<int> new_index(n, -1);
+  FrontMesh out;
+  for (int i = 0; i < n; ++i)
+    if (used[i] && rep[i] == i) {
+      new_index[i] = static_cast<int>(out.xyz.size());
+      out.xyz.push_back(mesh.xyz[i]);
+      out.uv.push_back(mesh.uv[i]);
+    }
+  for (int i = 0; i < n; ++i) new_index[i] = new_index[rep[i]];
+  for (auto& t : triangles)
+    for (int& v : t) v = new_index[v];
+  out.triangles = std::move(triangles);
+  mesh = std::move(out);
+  return new_index;
+}
+
+SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, Progress& progress) {
+  check_size(face, options.size);
+  SurfaceMesh result;
+  auto t0 = std::chrono::steady_clock::now();
+  BoundaryDivision division = divide_boundary(face, options.size);
+  std::vector<Vec2> uv;
+  std::vector<Vec3> xyz;
+  std::vector<FrontSegment> front;
+  for (const auto& node : division.nodes) {
+    uv.push_back(node.uv);
+    xyz.push_back(node.xyz);
+  }
+  for (const auto& loop : division.loops)
+    for (size_t i = 0; i < loop.size(); ++i)
+      front.push_back({loop[i], loop[(i + 1) % loop.size()], 10.0, 0});
+  const int boundary_count = static_cast<int>(division.nodes.size());
+  result.boundary_nodes = boundary_count;
+  result.timings.divide_s = seconds_since(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  AdvancingFrontOptions af;
+  af.size = options.size;
+  af.layer_factor = options.layer_factor;
+  progress.begin("advancing front");
+  FrontMesh mesh = advance_front(face, std::move(uv), std::move(xyz), front, af, progress);
+  progress.end();
+  result.timings.front_s = seconds_since(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  if (options.optimize) {
+    std::vector<std::uint8_t> fixed(mesh.uv.size(), 0), no_valence(mesh.uv.size(), 0);
+    for (int i = 0; i < boundary_count; ++i) {
+      fixed[i] = 1;
+      const auto& node = division.nodes[i];
+      const auto& edge = face.loops()[node.loop].edges[node.edge];
+      no_valence[i] = edge.degenerate || edge.seam;
+    }
+    OptimizeOptions oo;
+    oo.size = options.size;
+    oo.rounds = options.optimize_rounds;
+    result.optimization = optimize_mesh(face, mesh, fixed, {}, no_valence, oo);
+  }
+  result.timings.optimize_s = seconds_since(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  std::vector<int> candidates(boundary_count);
+  std::iota(candidates.begin(), candidates.end(), 0);
+  merge_coincident_nodes(mesh, candidates, 1e-7 * face.bounding_box().diagonal());
+  result.grid.xyz = std::move(mesh.xyz);
+  result.grid.uv = std::move(mesh.uv);
+  result.grid.triangles = std::move(mesh.triangles);
+  rebuild_rods(result.grid);
+  result.timings.merge_s = seconds_since(t0);
+  return result;
+}
+
+}  // namespace forcegrid

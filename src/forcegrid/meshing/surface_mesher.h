@@ -1,0 +1,43 @@
+#pragma once
+// The plain surface mesher: boundary division, advancing front, optimisation, then the split copies
+// of seam and pole nodes merged into one node each.
+#include "forcegrid/core/grid.h"
+#include "forcegrid/core/progress.h"
+#include "forcegrid/geometry/face.h"
+#include "forcegrid/meshing/advancing_front.h"
+#include "forcegrid/meshing/optimize.h"
+
+namespace forcegrid {
+
+struct MeshOptions {
+  SizeField size;
+  double layer_factor = 10.0;  //!< R of the front priority
+  bool optimize = true;
+  int optimize_rounds = 4;
+};
+
+struct MeshTimings {
+  double divide_s = 0, front_s = 0, optimize_s = 0, merge_s = 0;
+};
+
+struct SurfaceMesh {
+  Grid grid;
+  OptimizeResult optimization;
+  MeshTimings timings;
+  int boundary_nodes = 0;
+};
+
+//! Triangular grid on face with rods of about options.size.h. Throws InvalidInput for a size that
+//! does not fit the face, MeshingError if meshing fails.
+SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, Progress& progress);
+
+//! Checks a size field against a face: finite, positive, ordered, not below 1e-6 of the face's
+//! extent and not larger than the face. Throws InvalidInput naming the offending value.
+void check_size(const Face& face, const SizeField& size);
+
+//! Merges nodes that coincide in 3D (within tol [m]) and drops the triangles that collapse.
+//! Returns the old-to-new node map.
+std::vector<int> merge_coincident_nodes(FrontMesh& mesh, const std::vector<int>& candidates,
+                                        double tol);
+
+}  // namespace forcegrid

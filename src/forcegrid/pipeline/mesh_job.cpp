@@ -1,0 +1,69 @@
+#include "forcegrid/pipeline/mesh_job.h"
+
+#include <chrono>
+
+#include "forcegrid/io/cad_files.h"
+#include "forcegrid/io/grid_readers.h"
+#include "forcegrid/io/grid_writers.h"
+#include "forcegrid/io/output_dir.h"
+#include "forcegrid/io/report_json.h"
+
+namespace forcegrid {
+
+void write_grid_files(const Grid& grid, const StagedOutput& out) {
+  write_obj(grid, out.path("grid.obj"));
+  write_vtu(grid, out.path("grid.vtu"));
+  write_nodes_csv(grid, out.path("nodes.csv"));
+  write_members_csv(grid, out.path("members.csv"));
+  write_dxf(grid, out.path("grid.dxf"));
+  write_msh(grid, out.path("grid.msh"));
+}
+
+MeshJobResult run_mesh_job(const MeshJob& job, Progress& progress) {
+  using clock = std::chrono::steady_clock;
+  auto seconds = [](clock::time_point t0) { return std::chrono::duration<double>(clock::now() - t0).count(); };
+  auto t_start = clock::now();
+
+  auto t0 = clock::now();
+  Face face = load_surface(job.surface);
+  double load_s = seconds(t0);
+  check_size(face, job.mesh.size);
+
+  StagedOutput out(job.out);
+  MeshJobResult r;
+  r.mesh = mesh_surface(face, job.mesh, progress);
+  QualityOptions qo{job.mesh.size.h, job.mesh.size.h_min, job.mesh.size.h_max};
+  r.quality = measure_quality(r.mesh.grid, qo);
+
+  t0 = clock::now();
+  write_grid_files(r.mesh.grid, out);
+  double write_s = seconds(t0);
+
+  nlohmann::json report;
+  report["surface"] = surface_section(face);
+  report["grid"] = grid_section(r.quality, qo);
+  report["grid"]["face_area_m2"] = face.area();
+  report["grid"]["method"] = "advancing_front";
+  report["grid"]["optimization"] = {{"et_total_before", r.mesh.optimization.et_total_before},
+                                    {"et_total_after", r.mesh.optimization.et_total_after},
+                                    {"moves", r.mesh.optimization.moves},
+                                    {"swaps", r.mesh.optimization.swaps}};
+  const auto& t = r.mesh.timings;
+  report["timings"] = {{"load_s", load_s},       {"divide_s", t.divide_s}, {"front_s", t.front_s},
+                       {"optimize_s", t.optimize_s}, {"merge_s", t.merge_s}, {"write_s", write_s},
+                       {"total_s", seconds(t_start)}};
+  write_json(report, out.path("report.json"));
+  out.commit();
+  r.report = std::move(report);
+  return r;
+}
+
+nlohmann::json quality_report(const std::string& grid_path, const QualityOptions& options) {
+  Grid grid = read_grid(grid_path);
+  nlohmann::json j;
+  j["grid"] = grid_section(measure_quality(grid, options), options);
+  j["grid"]["source"] = grid_path;
+  return j;
+}
+
+}  // namespace forcegrid

@@ -1,0 +1,35 @@
+#pragma once
+// The mesh job behind `forcegrid mesh` and (for now) `forcegrid demo`: load a surface, mesh it,
+// measure the grid and write every grid output plus report.json, all or nothing.
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "forcegrid/core/progress.h"
+#include "forcegrid/meshing/quality.h"
+#include "forcegrid/meshing/surface_mesher.h"
+
+namespace forcegrid {
+
+struct MeshJob {
+  std::string surface = "builtin:sun-valley";  //!< as in DESIGN.md: path.step#k, builtin:NAME, ...
+  MeshOptions mesh;
+  std::filesystem::path out = "out";
+};
+
+struct MeshJobResult {
+  SurfaceMesh mesh;
+  GridQuality quality;
+  nlohmann::json report;  //!< what was written to report.json
+};
+
+MeshJobResult run_mesh_job(const MeshJob& job, Progress& progress);
+
+//! Writes grid.obj, grid.vtu, nodes.csv, members.csv, grid.dxf and grid.msh into a staging folder.
+void write_grid_files(const Grid& grid, const class StagedOutput& out);
+
+//! Quality of any grid file (OBJ or MSH), judged with the same ruler as forcegrid's own grids.
+nlohmann::json quality_report(const std::string& grid_path, const QualityOptions& options);
+
+}  // namespace forcegrid

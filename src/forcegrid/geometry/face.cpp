@@ -8,6 +8,7 @@
 #include <Bnd_Box.hxx>
 #include <GCPnts_AbscissaPoint.hxx>
 #include <GProp_GProps.hxx>
+#include <Geom_Surface.hxx>
 #include <ShapeFix_Face.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp.hxx>
@@ -75,6 +76,16 @@ Face make_face(const TopoDS_Face& input, const std::string& name) {
     BRepTools::UVBounds(f, u0, u1, v0, v1);
     impl->uv_min = {u0, v0};
     impl->uv_max = {u1, v1};
+    Handle(Geom_Surface) geom = BRep_Tool::Surface(f);
+    double su0, su1, sv0, sv1;
+    geom->Bounds(su0, su1, sv0, sv1);
+    // Closed in a direction (periodic, or a closed B-spline) and the face spans the whole period.
+    if ((geom->IsUPeriodic() || geom->IsUClosed()) && std::isfinite(su1 - su0) &&
+        u1 - u0 > (1 - 1e-9) * (su1 - su0))
+      impl->periods.x() = geom->IsUPeriodic() ? geom->UPeriod() : su1 - su0;
+    if ((geom->IsVPeriodic() || geom->IsVClosed()) && std::isfinite(sv1 - sv0) &&
+        v1 - v0 > (1 - 1e-9) * (sv1 - sv0))
+      impl->periods.y() = geom->IsVPeriodic() ? geom->VPeriod() : sv1 - sv0;
 
     TopTools_IndexedMapOfShape edge_map;
     TopExp::MapShapes(f, TopAbs_EDGE, edge_map);
@@ -171,7 +182,7 @@ Vec3 Face::normal(const Vec2& uv) const {
 
 Vec2 Face::project(const Vec3& x, const Vec2& guess) const {
   Vec2 uv = guess;
-  const Vec2 lo = impl_->uv_min, hi = impl_->uv_max;
+  const Vec2 lo = impl_->uv_min, hi = impl_->uv_max;  // for the convergence scale
   for (int it = 0; it < 8; ++it) {
     Vec3 p, ru, rv;
     derivatives(uv, p, ru, rv);
@@ -182,11 +193,26 @@ Vec2 Face::project(const Vec3& x, const Vec2& guess) const {
     double det = M.determinant();
     if (!(std::abs(det) > 1e-300)) break;
     Vec2 step = M.inverse() * g;
-    uv += step;
-    uv = uv.cwiseMax(lo).cwiseMin(hi);
-    if (step.norm() < 1e-12 * (1.0 + (hi - lo).norm())) break;
+    uv = wrap(uv + step);
+    if (step.norm() < 1e-10 * (hi - lo).norm()) break;
   }
   return uv;
+}
+
+Vec2 Face::periods() const { return impl_->periods; }
+
+Vec2 Face::wrap(const Vec2& uv) const {
+  Vec2 out = uv;
+  for (int k = 0; k < 2; ++k) {
+    const double lo = impl_->uv_min[k], hi = impl_->uv_max[k], period = impl_->periods[k];
+    if (period > 0) {
+      out[k] = lo + std::fmod(out[k] - lo, period);
+      if (out[k] < lo) out[k] += period;
+    } else {
+      out[k] = std::clamp(out[k], lo, hi);
+    }
+  }
+  return out;
 }
 
 Vec2 Face::uv_min() const { return impl_->uv_min; }

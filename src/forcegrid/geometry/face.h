@@ -41,6 +41,12 @@ class Face {
   //! The (u,v) of the surface point closest to x, found by Newton steps from guess.
   Vec2 project(const Vec3& x, const Vec2& guess) const;
 
+  //! Periods of the surface in u and v (0 where it is not closed): a closed surface is evaluated
+  //! across its seam by wrapping the parameter.
+  Vec2 periods() const;
+  //! uv wrapped into the face's parameter range where the surface is closed, clamped elsewhere.
+  Vec2 wrap(const Vec2& uv) const;
+
   //! Parameter range of the face: [umin, vmin] and [umax, vmax].
   Vec2 uv_min() const;
   Vec2 uv_max() const;

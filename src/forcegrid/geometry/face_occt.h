@@ -22,6 +22,7 @@ struct Face::Impl {
   };
   std::vector<std::vector<EdgeCurves>> curves;
   Vec2 uv_min = Vec2::Zero(), uv_max = Vec2::Zero();
+  Vec2 periods = Vec2::Zero();
   double area = 0.0;
   Box3 box;
 };

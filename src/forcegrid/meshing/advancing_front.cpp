@@ -14,6 +14,10 @@
 namespace forcegrid {
 namespace {
 
+//! A new node closer than this multiple of the target size to a front node is refused: the
+//! triangle then closes on the existing node, which keeps converging fronts from making short rods.
+constexpr double kNodeClearance = 0.75;
+
 double orient(const Vec2& a, const Vec2& b, const Vec2& c) {
   return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
 }
@@ -106,7 +110,7 @@ class Front {
       return;
     }
     Segment s{a, b, kind, layer, 0.0};
-    s.rho = kind + (mesh_.xyz[a] - mesh_.xyz[b]).norm() + layer * opt_.layer_factor;
+    s.rho = kind + (mesh_.xyz[a] - mesh_.xyz[b]).norm() + std::min(layer, opt_.layer_cap) * opt_.layer_factor;
     int id = static_cast<int>(segments_.size());
     segments_.push_back(s);
     index_[pair_key(a, b)] = id;
@@ -312,7 +316,7 @@ class Front {
         ok = false;
         return;
       }
-      if (new_point && (mesh_.xyz[n] - xyz_c).norm() < 0.55 * d) ok = false;
+      if (new_point && (mesh_.xyz[n] - xyz_c).norm() < kNodeClearance * d) ok = false;
     });
     if (!ok) return false;
     const double seg_eps = 1e-12 * area2;
@@ -350,16 +354,20 @@ class Front {
         double q = degenerate ? 0.0 : element_quality(xa, xb, pxyz, target);
         candidates.push_back({q, -1, puv, pxyz});
       }
-      if (!degenerate) {
+      {
         const double radius = (pass == 0 ? opt_.search_radius : 3.0) * d;
         const Vec3 mid = 0.5 * (xa + xb);
         Vec2 lo, hi;
-        uv_box(0.5 * (mesh_.uv[s.a] + mesh_.uv[s.b]), radius, lo, hi);
+        uv_box(degenerate && !candidates.empty() ? candidates[0].uv : 0.5 * (mesh_.uv[s.a] + mesh_.uv[s.b]),
+               radius, lo, hi);
         bins_.nodes_in(lo, hi, [&](int n) {
           if (front_count_[n] == 0 || n == s.a || n == s.b) return;
           if ((mesh_.xyz[n] - mid).norm() > radius) return;
           if (orient(mesh_.uv[s.a], mesh_.uv[s.b], mesh_.uv[n]) <= 0) return;
-          double q = element_quality(xa, xb, mesh_.xyz[n], target);
+          // A degenerate base (at a pole) collapses whatever the apex: rank existing nodes by how
+          // close they are to the ideal point, after the ideal point itself.
+          double q = degenerate ? (candidates.empty() ? 1.0 : 1.0 + (mesh_.xyz[n] - candidates[0].xyz).norm() / d)
+                                : element_quality(xa, xb, mesh_.xyz[n], target);
           if (std::isfinite(q)) candidates.push_back({q, n, mesh_.uv[n], mesh_.xyz[n]});
         });
       }

@@ -3,9 +3,9 @@
 // surface (seed 1, section 4.3.3; Lee & Hobbs 1998; Tristano, Owen & Canann 1998).
 //
 // The front is a set of directed segments with the unmeshed region on their left in (u,v). The base
-// segment is the one of least priority rho = v + l + n R (seed eq. 5): v the kind of the segment
-// (0 advanced from a trajectory, 10 from the boundary), l its 3D length [m], n its layer (generations
-// from the starting front), R an amplification factor. From the base a triangle is made with either
+// segment is the one of least priority rho = v + l + min(n, n_cap) R (seed eq. 5 with n_cap = inf):
+// v the kind of the segment (0 advanced from a trajectory, 10 from the boundary), l its 3D length
+// [m], n its layer (generations from the starting front), R an amplification factor. From the base a triangle is made with either
 // a new node, placed so that its two new rods have the target length on the surface, or an existing
 // front node, whichever makes the better element by the seed's E(T); then the front is updated.
 #include <array>
@@ -25,7 +25,9 @@ struct FrontSegment {
 
 struct AdvancingFrontOptions {
   SizeField size;
-  double layer_factor = 10.0;  //!< R in rho = v + l + n R
+  double layer_factor = 10.0;  //!< R in rho = v + l + n R [m]
+  //! n is counted up to this layer: 1 makes the boundary row first and then shortest-first.
+  int layer_cap = 1 << 30;
   //! Existing front nodes within this multiple of the target size of the base midpoint are candidates.
   double search_radius = 1.6;
 };

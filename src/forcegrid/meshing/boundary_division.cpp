@@ -91,6 +91,8 @@ BoundaryDivision divide_boundary(const Face& face, const SizeField& size) {
         node.xyz = face.edge_point(l, k, params[i]);
         node.loop = l;
         node.edge = k;
+        node.t = params[i];
+        node.at_vertex = (i == 0);
         node.on_degenerate = e.degenerate;
         loop_nodes.push_back(static_cast<int>(out.nodes.size()));
         out.nodes.push_back(node);

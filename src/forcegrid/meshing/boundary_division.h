@@ -14,6 +14,8 @@ struct BoundaryNode {
   Vec3 xyz = Vec3::Zero();
   int loop = 0;            //!< loop index in Face::loops()
   int edge = 0;            //!< edge position in that loop
+  double t = 0.0;          //!< parameter on that edge
+  bool at_vertex = false;  //!< the first node of its edge: a vertex of the face, never moved
   bool on_degenerate = false;
 };
 

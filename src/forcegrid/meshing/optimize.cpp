@@ -10,21 +10,33 @@
 namespace forcegrid {
 namespace {
 
-double orient(const Vec2& a, const Vec2& b, const Vec2& c) {
-  return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
-}
+using Edge = std::pair<int, int>;
+constexpr double kDegree = M_PI / 180.0;
+// Smoothing: around a node whose worst angle is below kPoorAngle, a move that opens that angle by
+// kAngleGain is taken even if the local sum of E(T) grows, by at most kEtMargin.
+constexpr double kPoorAngle = 45.0 * kDegree;
+constexpr double kAngleGain = 0.5 * kDegree;
+constexpr double kEtMargin = 0.02;
+// Swaps: one that lowers the valence defect may raise the worse E(T) of the pair by kSwapEtGrowth
+// but not beyond kSwapEtLimit; a triangle with an angle below kSliverAngle is swapped whenever that
+// opens its angle by kSliverGain, valence regardless.
+constexpr double kSwapEtGrowth = 1.5;
+constexpr double kSwapEtLimit = 3.0;
+constexpr double kSliverAngle = 25.0 * kDegree;
+constexpr double kSliverGain = 3.0 * kDegree;
+Edge edge_key(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
 
 class Optimizer {
  public:
-  Optimizer(const Face& face, FrontMesh& mesh, const std::vector<std::uint8_t>& fixed,
-            const std::vector<std::array<int, 2>>& locked, const std::vector<std::uint8_t>& no_valence,
-            const OptimizeOptions& options)
-      : face_(face), m_(mesh), fixed_(fixed), no_valence_(no_valence), opt_(options) {
-    for (const auto& e : locked) locked_.insert({std::min(e[0], e[1]), std::max(e[0], e[1])});
-    Vec2 span = face.uv_max() - face.uv_min();
-    uv_eps_ = 1e-14 * span.x() * span.y();
+  Optimizer(const Face& face, FrontMesh& mesh, const MeshConstraints& c, const OptimizeOptions& options)
+      : face_(face), m_(mesh), fixed_(c.fixed), sliding_(c.sliding), opt_(options) {
+    fixed_.resize(m_.xyz.size(), 0);
+    sliding_.resize(m_.xyz.size());
+    for (const auto& e : c.locked_edges) locked_.insert(edge_key(e[0], e[1]));
+    normal_.resize(m_.xyz.size());
+    for (size_t i = 0; i < m_.xyz.size(); ++i) normal_[i] = face_.normal(m_.uv[i]);
     build_adjacency();
-    ideal_valence();
+    classify_nodes();
   }
 
   OptimizeResult run() {
@@ -36,6 +48,7 @@ class Optimizer {
         int moved = smooth_sweep();
         r.moves += moved;
         changed += moved;
+        if (moved < 0.01 * m_.xyz.size()) break;  // converged: further sweeps change little
       }
       if (opt_.swaps) {
         int swapped = swap_sweep();
@@ -52,13 +65,13 @@ class Optimizer {
  private:
   const Face& face_;
   FrontMesh& m_;
-  const std::vector<std::uint8_t>& fixed_;
-  const std::vector<std::uint8_t>& no_valence_;
+  std::vector<std::uint8_t> fixed_;
+  std::vector<SlidingNode> sliding_;
   OptimizeOptions opt_;
-  std::set<std::pair<int, int>> locked_;
+  std::set<Edge> locked_;
+  std::vector<Vec3> normal_;  //!< surface normal at each node (zero at a pole)
   std::vector<std::vector<int>> node_tris_;
   std::vector<int> valence_, ideal_;
-  double uv_eps_ = 0;
 
   double tri_quality(const std::array<int, 3>& t) const {
     const Vec3 &a = m_.xyz[t[0]], &b = m_.xyz[t[1]], &c = m_.xyz[t[2]];
@@ -70,156 +83,247 @@ class Optimizer {
     return s;
   }
 
-  void build_adjacency() {
-    node_tris_.assign(m_.uv.size(), {});
-    for (int t = 0; t < static_cast<int>(m_.triangles.size()); ++t)
-      for (int n : m_.triangles[t]) node_tris_[n].push_back(t);
-    std::set<std::pair<int, int>> edges;
-    for (const auto& t : m_.triangles)
-      for (int k = 0; k < 3; ++k)
-        edges.insert({std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])});
-    valence_.assign(m_.uv.size(), 0);
-    for (const auto& e : edges) {
-      ++valence_[e.first];
-      ++valence_[e.second];
-    }
+  //! The triangle faces the way the surface does, within 72 degrees.
+  bool upright(const std::array<int, 3>& t) const {
+    Vec3 n = (m_.xyz[t[1]] - m_.xyz[t[0]]).cross(m_.xyz[t[2]] - m_.xyz[t[0]]);
+    Vec3 s = normal_[t[0]] + normal_[t[1]] + normal_[t[2]];
+    double ns = n.norm() * s.norm();
+    return ns > 0 && n.dot(s) > 0.3 * ns;
   }
 
-  //! Interior nodes aim at 6 rods; a boundary node at one more than the 60-degree sectors of its
-  //! angle (4 on a straight boundary, 3 at a right-angle corner).
-  void ideal_valence() {
-    std::map<std::pair<int, int>, int> count;
+  void build_adjacency() {
+    node_tris_.assign(m_.xyz.size(), {});
+    for (int t = 0; t < static_cast<int>(m_.triangles.size()); ++t)
+      for (int n : m_.triangles[t]) node_tris_[n].push_back(t);
+  }
+
+  //! Fixes boundary and singular nodes; interior nodes aim at 6 rods, a boundary node at one more
+  //! than the 60-degree sectors of its angle (4 on a straight boundary, 3 at a right-angle corner).
+  void classify_nodes() {
+    std::map<Edge, int> count;
     for (const auto& t : m_.triangles)
-      for (int k = 0; k < 3; ++k) ++count[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}];
-    std::vector<std::uint8_t> on_boundary(m_.uv.size(), 0);
-    for (const auto& [e, c] : count)
+      for (int k = 0; k < 3; ++k) ++count[edge_key(t[k], t[(k + 1) % 3])];
+    std::vector<std::uint8_t> on_boundary(m_.xyz.size(), 0);
+    valence_.assign(m_.xyz.size(), 0);
+    for (const auto& [e, c] : count) {
+      ++valence_[e.first];
+      ++valence_[e.second];
       if (c == 1) on_boundary[e.first] = on_boundary[e.second] = 1;
-    std::vector<double> angle(m_.uv.size(), 0.0);
+    }
+    std::vector<double> angle(m_.xyz.size(), 0.0);
     for (const auto& t : m_.triangles)
       for (int k = 0; k < 3; ++k) {
         const Vec3& p = m_.xyz[t[k]];
         Vec3 u = m_.xyz[t[(k + 1) % 3]] - p, v = m_.xyz[t[(k + 2) % 3]] - p;
         angle[t[k]] += std::atan2(u.cross(v).norm(), u.dot(v));
       }
-    ideal_.assign(m_.uv.size(), 6);
-    for (size_t i = 0; i < ideal_.size(); ++i)
-      if (on_boundary[i])
+    ideal_.assign(m_.xyz.size(), 6);
+    for (size_t i = 0; i < ideal_.size(); ++i) {
+      if (on_boundary[i]) {
         ideal_[i] = std::max(2, static_cast<int>(std::lround(angle[i] / (M_PI / 3.0)))) + 1;
+        if (sliding_[i].loop < 0) fixed_[i] = 1;
+      } else {
+        sliding_[i].loop = -1;  // interior after merging (a seam node): moves on the surface
+      }
+      if (normal_[i].squaredNorm() == 0.0) fixed_[i] = 1;  // a pole: its (u,v) is not unique
+    }
   }
 
-  //! Sum of E(T) over the triangles around node i, and whether they are all positive in (u,v).
+  //! The (u,v) step whose image in node i's tangent plane is closest to the 3D step delta.
+  //! d/dt of the boundary edge's 3D point at the sliding node.
+  Vec3 edge_tangent(const SlidingNode& n) const {
+    const auto& e = face_.loops()[n.loop].edges[n.edge];
+    double dt = 1e-6 * std::abs(e.t_end - e.t_start);
+    return (face_.edge_point(n.loop, n.edge, n.t + dt) - face_.edge_point(n.loop, n.edge, n.t - dt)) /
+           (2 * dt);
+  }
+  double edge_clamp(const SlidingNode& n, double t) const {
+    const auto& e = face_.loops()[n.loop].edges[n.edge];
+    return std::clamp(t, std::min(e.t_start, e.t_end), std::max(e.t_start, e.t_end));
+  }
+
+  //! Returned as a 2x3 map: delta_uv = T * delta.
+  Eigen::Matrix<double, 2, 3> tangent_map(int i) const {
+    Vec3 p, ru, rv;
+    face_.derivatives(m_.uv[i], p, ru, rv);
+    Mat2 M;
+    M << ru.dot(ru), ru.dot(rv), ru.dot(rv), rv.dot(rv);
+    Eigen::Matrix<double, 2, 3> J;
+    J.row(0) = ru.transpose();
+    J.row(1) = rv.transpose();
+    if (!(M.determinant() > 0)) return Eigen::Matrix<double, 2, 3>::Zero();
+    return M.inverse() * J;
+  }
+
+  void evaluate(const Vec2& uv, Vec3& xyz, Vec3& normal) const {
+    Vec3 ru, rv;
+    face_.derivatives(uv, xyz, ru, rv);
+    normal = ru.cross(rv);
+    double len = normal.norm();
+    normal = len > 0 ? Vec3(normal / len) : Vec3::Zero();
+  }
+
+  double angle_of(const std::array<int, 3>& t) const { return min_angle(m_.xyz[t[0]], m_.xyz[t[1]], m_.xyz[t[2]]); }
+
+  double local_min_angle(int i) const {
+    double a = M_PI;
+    for (int t : node_tris_[i]) a = std::min(a, angle_of(m_.triangles[t]));
+    return a;
+  }
+
   bool local(int i, double& sum) const {
     sum = 0;
     for (int t : node_tris_[i]) {
-      const auto& tri = m_.triangles[t];
-      if (!(orient(m_.uv[tri[0]], m_.uv[tri[1]], m_.uv[tri[2]]) > uv_eps_)) return false;
-      sum += tri_quality(tri);
+      if (!upright(m_.triangles[t])) return false;
+      sum += tri_quality(m_.triangles[t]);
     }
     return std::isfinite(sum);
   }
 
+  //! Two Laplacian-type targets for node i: the centroid of its neighbours, and the average of the
+  //! points at the target length from each neighbour along the present rod (which evens lengths).
   int smooth_sweep() {
     int moved = 0;
-    for (int i = 0; i < static_cast<int>(m_.uv.size()); ++i) {
+    std::vector<int> ring;
+    for (int i = 0; i < static_cast<int>(m_.xyz.size()); ++i) {
       if (fixed_[i] || node_tris_[i].empty()) continue;
-      Vec3 centroid = Vec3::Zero();
-      int count = 0;
+      ring.clear();
       for (int t : node_tris_[i])
         for (int n : m_.triangles[t])
-          if (n != i) {
-            centroid += m_.xyz[n];
-            ++count;
-          }
-      centroid /= count;  // each neighbour counted twice around an interior node: same average
+          if (n != i) ring.push_back(n);
+      std::sort(ring.begin(), ring.end());
+      ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+      const Vec3 old_xyz = m_.xyz[i];
+      const double h = opt_.size.at(old_xyz);
+      Vec3 centroid = Vec3::Zero(), spring = Vec3::Zero();
+      for (int n : ring) {
+        centroid += m_.xyz[n];
+        Vec3 r = old_xyz - m_.xyz[n];
+        double len = r.norm();
+        spring += len > 0 ? Vec3(m_.xyz[n] + r * (h / len)) : m_.xyz[n];
+      }
+      centroid /= ring.size();
+      spring /= ring.size();
       double before;
       if (!local(i, before)) continue;
       const Vec2 old_uv = m_.uv[i];
-      const Vec3 old_xyz = m_.xyz[i];
-      for (double step : {1.0, 0.5}) {
-        Vec3 target = old_xyz + step * (centroid - old_xyz);
-        m_.uv[i] = face_.project(target, old_uv);
-        m_.xyz[i] = face_.point(m_.uv[i]);
-        double after;
-        if (local(i, after) && after < before - 1e-12 * before) {
-          ++moved;
-          break;
+      const Vec3 old_normal = normal_[i];
+      double best = before - 1e-12 * before;
+      Vec2 best_uv = old_uv;
+      double best_t = sliding_[i].t;
+      const SlidingNode slide = sliding_[i];
+      const Eigen::Matrix<double, 2, 3> T = tangent_map(i);
+      double best_angle = local_min_angle(i);
+      Vec3 curve_tangent = Vec3::Zero();
+      if (slide.loop >= 0) curve_tangent = edge_tangent(slide);
+      for (const Vec3& goal : {centroid, spring})
+        for (double step : {1.0, 0.5}) {
+          const Vec3 delta = step * (goal - old_xyz);
+          double t = slide.t;
+          if (slide.loop >= 0) {
+            // Along the boundary edge only: one Newton step of the projection onto the curve.
+            double tt = curve_tangent.squaredNorm();
+            if (!(tt > 0)) continue;
+            t = edge_clamp(slide, slide.t + curve_tangent.dot(delta) / tt);
+            m_.uv[i] = face_.edge_uv(slide.loop, slide.edge, t);
+          } else {
+            // One Newton step of the projection from the node's tangent plane: the node lands
+            // exactly on the surface; only its distance from the (heuristic) goal is approximate.
+            m_.uv[i] = face_.wrap(old_uv + T * delta);
+          }
+          evaluate(m_.uv[i], m_.xyz[i], normal_[i]);
+          if (slide.loop >= 0) m_.xyz[i] = face_.edge_point(slide.loop, slide.edge, t);
+          double after;
+          if (normal_[i].squaredNorm() > 0 && local(i, after)) {
+            double angle = local_min_angle(i);
+            // E(T) decreases (seed 1, 4.4); or the worst angle around a poor node opens up
+            // while the local E(T) stays within a small margin.
+            bool accept = after < best ||
+                          (best_angle < kPoorAngle && angle > best_angle + kAngleGain &&
+                           after < (1.0 + kEtMargin) * before);
+            if (accept) {
+              best = std::min(best, after);
+              best_angle = angle;
+              best_uv = m_.uv[i];
+              best_t = t;
+            }
+          }
         }
-        m_.uv[i] = old_uv;
+      m_.uv[i] = best_uv;
+      if (best_uv == old_uv) {
         m_.xyz[i] = old_xyz;
+        normal_[i] = old_normal;
+      } else {
+        evaluate(best_uv, m_.xyz[i], normal_[i]);
+        if (slide.loop >= 0) {
+          sliding_[i].t = best_t;
+          m_.xyz[i] = face_.edge_point(slide.loop, slide.edge, best_t);
+        }
+        ++moved;
       }
     }
     return moved;
   }
 
-  int cost(int n, int delta) const {
-    if (no_valence_[n]) return 0;
-    return std::abs(valence_[n] + delta - ideal_[n]);
-  }
+  int cost(int n, int delta) const { return std::abs(valence_[n] + delta - ideal_[n]); }
 
   int swap_sweep() {
-    // Edge -> (triangle, triangle) for the current triangulation.
-    std::map<std::pair<int, int>, std::array<int, 2>> edge_tris;
+    std::map<Edge, std::array<int, 2>> edge_tris;
     for (int t = 0; t < static_cast<int>(m_.triangles.size()); ++t)
       for (int k = 0; k < 3; ++k) {
-        int a = m_.triangles[t][k], b = m_.triangles[t][(k + 1) % 3];
-        auto key = std::make_pair(std::min(a, b), std::max(a, b));
-        auto [it, inserted] = edge_tris.try_emplace(key, std::array<int, 2>{t, -1});
+        auto [it, inserted] = edge_tris.try_emplace(
+            edge_key(m_.triangles[t][k], m_.triangles[t][(k + 1) % 3]), std::array<int, 2>{t, -1});
         if (!inserted) it->second[1] = t;
       }
     std::vector<std::uint8_t> touched(m_.triangles.size(), 0);
     int swaps = 0;
-    for (const auto& [edge, tris] : edge_tris) {
+    for (auto& [edge, tris] : edge_tris) {
       if (tris[1] < 0 || touched[tris[0]] || touched[tris[1]] || locked_.count(edge)) continue;
       auto& t1 = m_.triangles[tris[0]];
       auto& t2 = m_.triangles[tris[1]];
-      // Rotate t1 to (a, b, c) and t2 to (b, a, d).
-      int k1 = 0;
-      while (!(t1[k1] == edge.first || t1[k1] == edge.second) ||
-             !(t1[(k1 + 1) % 3] == edge.first || t1[(k1 + 1) % 3] == edge.second))
+      int k1 = 0;  // rotate t1 to (a, b, c) with a -> b the shared edge
+      while (!((t1[k1] == edge.first || t1[k1] == edge.second) &&
+               (t1[(k1 + 1) % 3] == edge.first || t1[(k1 + 1) % 3] == edge.second)))
         ++k1;
       int a = t1[k1], b = t1[(k1 + 1) % 3], c = t1[(k1 + 2) % 3];
       int d = -1;
       for (int n : t2)
         if (n != a && n != b) d = n;
       if (d < 0 || c == d) continue;
-      auto cd = std::make_pair(std::min(c, d), std::max(c, d));
+      Edge cd = edge_key(c, d);
       if (edge_tris.count(cd)) continue;
       std::array<int, 3> n1{c, a, d}, n2{d, b, c};
-      if (!(orient(m_.uv[c], m_.uv[a], m_.uv[d]) > uv_eps_) ||
-          !(orient(m_.uv[d], m_.uv[b], m_.uv[c]) > uv_eps_))
-        continue;
+      if (!upright(n1) || !upright(n2)) continue;
       int dv = cost(a, -1) + cost(b, -1) + cost(c, 1) + cost(d, 1) - cost(a, 0) - cost(b, 0) -
                cost(c, 0) - cost(d, 0);
       double q1 = tri_quality(t1), q2 = tri_quality(t2);
       double p1 = tri_quality(n1), p2 = tri_quality(n2);
       double old_max = std::max(q1, q2), new_max = std::max(p1, p2);
-      bool better = (dv < 0 && new_max <= 1.25 * old_max && new_max < 2.0) ||
-                    (dv == 0 && p1 + p2 < q1 + q2 - 1e-9);
+      double old_angle = std::min(angle_of(t1), angle_of(t2)), new_angle = std::min(angle_of(n1), angle_of(n2));
+      bool better = (dv < 0 && new_max <= kSwapEtGrowth * old_max && new_max < kSwapEtLimit) ||
+                    (dv == 0 && p1 + p2 < q1 + q2 - 1e-9) ||
+                    (old_angle < kSliverAngle && new_angle > old_angle + kSliverGain);
       if (!better) continue;
       t1 = n1;
       t2 = n2;
-      edge_tris[cd] = tris;  // visited later or not at all: its triangles are touched
       touched[tris[0]] = touched[tris[1]] = 1;
+      edge_tris[cd] = tris;  // visited later or not at all: its triangles are touched
       --valence_[a];
       --valence_[b];
       ++valence_[c];
       ++valence_[d];
       ++swaps;
     }
-    if (swaps) {
-      build_adjacency();
-    }
+    if (swaps) build_adjacency();
     return swaps;
   }
 };
 
 }  // namespace
 
-OptimizeResult optimize_mesh(const Face& face, FrontMesh& mesh, const std::vector<std::uint8_t>& fixed,
-                             const std::vector<std::array<int, 2>>& locked_edges,
-                             const std::vector<std::uint8_t>& no_valence,
+OptimizeResult optimize_mesh(const Face& face, FrontMesh& mesh, const MeshConstraints& constraints,
                              const OptimizeOptions& options) {
-  Optimizer o(face, mesh, fixed, locked_edges, no_valence, options);
+  Optimizer o(face, mesh, constraints, options);
   return o.run();
 }
 

@@ -1,7 +1,10 @@
 #pragma once
-// Grid optimisation (seed 1, section 4.4): Laplacian smoothing that accepts a move only when the
-// local sum of E(T) decreases, nodes re-projected onto the surface; edge swaps where they improve
-// valence without spoiling E(T) or improve E(T) without spoiling valence.
+// Grid optimisation (seed 1, section 4.4) on the merged grid, so that it works across seams: Laplacian
+// smoothing that accepts a move only when the local sum of E(T) decreases, the node re-projected
+// onto the surface; edge swaps where they improve valence without spoiling E(T), or improve E(T)
+// without spoiling valence. Orientation is judged in 3D against the surface normal, so triangles
+// spanning a seam or touching a pole are judged like any other.
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -13,8 +16,8 @@ namespace forcegrid {
 
 struct OptimizeOptions {
   SizeField size;
-  int rounds = 4;           //!< smoothing + swapping rounds
-  int smoothing_sweeps = 3; //!< smoothing sweeps per round
+  int rounds = 4;            //!< smoothing + swapping rounds
+  int smoothing_sweeps = 3;  //!< smoothing sweeps per round
   bool swaps = true;
 };
 
@@ -23,12 +26,23 @@ struct OptimizeResult {
   int moves = 0, swaps = 0;
 };
 
-//! Optimises mesh in place. fixed: #nodes flags of nodes that must not move (boundary, trajectory);
-//! locked_edges: node pairs (either order) that must stay rods; no_valence: #nodes flags of nodes
-//! whose valence is not a target (the split copies of a pole or seam, merged afterwards).
-OptimizeResult optimize_mesh(const Face& face, FrontMesh& mesh, const std::vector<std::uint8_t>& fixed,
-                             const std::vector<std::array<int, 2>>& locked_edges,
-                             const std::vector<std::uint8_t>& no_valence,
+//! A boundary node that may slide along its boundary edge: edge k of loop l at parameter t.
+struct SlidingNode {
+  int loop = -1;  //!< -1: the node does not slide
+  int edge = -1;
+  double t = 0.0;
+};
+
+struct MeshConstraints {
+  std::vector<std::uint8_t> fixed;              //!< #nodes flags (or empty): nodes that must not move
+  std::vector<std::array<int, 2>> locked_edges; //!< node pairs that must stay rods (trajectories)
+  //! #nodes (or empty): boundary nodes that may move along their edge. Other boundary nodes, and
+  //! poles, are fixed whatever `fixed` says.
+  std::vector<SlidingNode> sliding;
+};
+
+//! Optimises mesh in place (a conforming mesh: seam and pole copies already merged).
+OptimizeResult optimize_mesh(const Face& face, FrontMesh& mesh, const MeshConstraints& constraints,
                              const OptimizeOptions& options);
 
 }  // namespace forcegrid

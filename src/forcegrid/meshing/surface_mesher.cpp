@@ -107,37 +107,40 @@ SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, Progress&
   t0 = std::chrono::steady_clock::now();
   AdvancingFrontOptions af;
   af.size = options.size;
-  af.layer_factor = options.layer_factor;
+  af.layer_factor = options.layer_factor_per_h * options.size.h;
+  af.layer_cap = options.layer_cap;
   progress.begin("advancing front");
   FrontMesh mesh = advance_front(face, std::move(uv), std::move(xyz), front, af, progress);
   progress.end();
   result.timings.front_s = seconds_since(t0);
 
   t0 = std::chrono::steady_clock::now();
+  std::vector<int> candidates(boundary_count);
+  std::iota(candidates.begin(), candidates.end(), 0);
+  std::vector<int> merged = merge_coincident_nodes(mesh, candidates, 1e-7 * face.bounding_box().diagonal());
+  result.timings.merge_s = seconds_since(t0);
+
+  t0 = std::chrono::steady_clock::now();
   if (options.optimize) {
-    std::vector<std::uint8_t> fixed(mesh.uv.size(), 0), no_valence(mesh.uv.size(), 0);
+    MeshConstraints constraints;
+    constraints.sliding.resize(mesh.xyz.size());
     for (int i = 0; i < boundary_count; ++i) {
-      fixed[i] = 1;
-      const auto& node = division.nodes[i];
-      const auto& edge = face.loops()[node.loop].edges[node.edge];
-      no_valence[i] = edge.degenerate || edge.seam;
+      const BoundaryNode& node = division.nodes[i];
+      const BoundaryEdge& edge = face.loops()[node.loop].edges[node.edge];
+      if (node.at_vertex || edge.seam || edge.degenerate || merged[i] < 0) continue;
+      constraints.sliding[merged[i]] = {node.loop, node.edge, node.t};
     }
     OptimizeOptions oo;
     oo.size = options.size;
     oo.rounds = options.optimize_rounds;
-    result.optimization = optimize_mesh(face, mesh, fixed, {}, no_valence, oo);
+    result.optimization = optimize_mesh(face, mesh, constraints, oo);
   }
   result.timings.optimize_s = seconds_since(t0);
 
-  t0 = std::chrono::steady_clock::now();
-  std::vector<int> candidates(boundary_count);
-  std::iota(candidates.begin(), candidates.end(), 0);
-  merge_coincident_nodes(mesh, candidates, 1e-7 * face.bounding_box().diagonal());
   result.grid.xyz = std::move(mesh.xyz);
   result.grid.uv = std::move(mesh.uv);
   result.grid.triangles = std::move(mesh.triangles);
   rebuild_rods(result.grid);
-  result.timings.merge_s = seconds_since(t0);
   return result;
 }
 

@@ -11,7 +11,10 @@ namespace forcegrid {
 
 struct MeshOptions {
   SizeField size;
-  double layer_factor = 10.0;  //!< R of the front priority
+  //! Front priority rho = v + l + min(n, layer_cap) R with R = layer_factor_per_h * h: the default
+  //! meshes the row along the boundary first, then always the shortest segment (plain grid).
+  double layer_factor_per_h = 1.0;
+  int layer_cap = 1;
   bool optimize = true;
   int optimize_rounds = 4;
 };

@@ -1,1 +1,26 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# forcegrid_test(NAME SOURCES... LIBS ...): one test executable per module, each test case a CTest test.
+function(forcegrid_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  forcegrid_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)
+endfunction()
+
+forcegrid_test(core_tests SOURCES core/grid_test.cpp LIBS forcegrid::core)
+forcegrid_test(geometry_tests SOURCES geometry/face_test.cpp LIBS forcegrid::geometry)
+forcegrid_test(meshing_tests
+  SOURCES meshing/quality_test.cpp meshing/boundary_division_test.cpp meshing/surface_mesher_test.cpp
+  LIBS forcegrid::meshing forcegrid::io)
+forcegrid_test(io_tests
+  SOURCES io/cad_files_test.cpp io/grid_files_test.cpp io/output_dir_test.cpp
+  LIBS forcegrid::io forcegrid::meshing ${FORCEGRID_OCCT_LIBS})
+target_include_directories(io_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+target_compile_options(io_tests PRIVATE -Wno-array-bounds)
+forcegrid_test(cli_tests SOURCES cli/cli_test.cpp LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(cli_tests PRIVATE FORCEGRID_BIN="$<TARGET_FILE:forcegrid>")
+add_dependencies(cli_tests forcegrid)

@@ -59,6 +59,35 @@ void reverse_loop(Face::Impl& impl, size_t loop) {
   for (auto& e : edges) std::swap(e.t_start, e.t_end);
 }
 
+//! Some files (IGES, say) carry a seam as two distinct edges on the same 3D curve: mark any two
+//! edges of a loop whose 3D points coincide as seams, like OCCT's closed edges.
+void mark_geometric_seams(Face::Impl& impl) {
+  const double tol = 1e-7 * (1.0 + impl.box.diagonal());
+  for (size_t l = 0; l < impl.loops.size(); ++l) {
+    auto& edges = impl.loops[l].edges;
+    auto samples = [&](size_t k) {
+      std::vector<Vec3> pts;
+      for (int i = 0; i <= 4; ++i) {
+        double t = edges[k].t_start + (edges[k].t_end - edges[k].t_start) * i / 4.0;
+        pts.push_back(to_vec(impl.curves[l][k].curve.Value(t)));
+      }
+      return pts;
+    };
+    for (size_t a = 0; a < edges.size(); ++a)
+      for (size_t b = a + 1; b < edges.size(); ++b) {
+        if (edges[a].degenerate || edges[b].degenerate || (edges[a].seam && edges[b].seam)) continue;
+        if (std::abs(edges[a].length - edges[b].length) > 1e-6 * (1 + edges[a].length)) continue;
+        auto pa = samples(a), pb = samples(b);
+        bool same = true, reversed = true;
+        for (size_t i = 0; i < pa.size(); ++i) {
+          same &= (pa[i] - pb[i]).norm() < tol;
+          reversed &= (pa[i] - pb[pb.size() - 1 - i]).norm() < tol;
+        }
+        if (same || reversed) edges[a].seam = edges[b].seam = true;
+      }
+  }
+}
+
 }  // namespace
 
 Face make_face(const TopoDS_Face& input, const std::string& name) {
@@ -147,6 +176,7 @@ Face make_face(const TopoDS_Face& input, const std::string& name) {
     box.Get(x0, y0, z0, x1, y1, z1);
     impl->box.min = {x0, y0, z0};
     impl->box.max = {x1, y1, z1};
+    mark_geometric_seams(*impl);
   } catch (const Standard_Failure& e) {
     throw GeometryError("face '" + name + "': OpenCASCADE failed: " + e.GetMessageString());
   }

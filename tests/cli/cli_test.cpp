@@ -1,0 +1,150 @@
+// End-to-end: runs the real forcegrid binary on real files and checks exit codes, messages and outputs.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+Result run(const std::string& args) {
+  fs::path err_file = fs::path(::testing::TempDir()) / "cli_stderr.txt";
+  std::string cmd = std::string(FORCEGRID_BIN) + " " + args + " 2> " + err_file.string();
+  Result r;
+  FILE* p = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(err_file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  r.err = ss.str();
+  return r;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path fresh(const std::string& name) {
+  fs::path p = fs::path(::testing::TempDir()) / ("cli_" + name);
+  fs::remove_all(p);
+  return p;
+}
+
+int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+TEST(Cli, MeshWritesEveryOutputAndTheReport) {
+  fs::path out = fresh("mesh");
+  Result r = run("mesh builtin:hypar --size 2 --min 1.5 --max 3 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"grid.obj", "grid.vtu", "nodes.csv", "members.csv", "grid.dxf", "grid.msh", "report.json"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  auto j = nlohmann::json::parse(slurp(out / "report.json"));
+  for (const char* k : {"nodes", "rods", "triangles", "rod_length_m", "rods_in_range", "et_mean", "et_max",
+                        "min_angle_deg", "irregular_valence_share", "area_m2", "face_area_m2"})
+    EXPECT_TRUE(j["grid"].contains(k)) << k;
+  for (const char* k : {"mean", "cv", "min", "max"}) EXPECT_TRUE(j["grid"]["rod_length_m"].contains(k)) << k;
+  EXPECT_TRUE(j.contains("surface"));
+  EXPECT_TRUE(j["timings"].contains("total_s"));
+  EXPECT_NEAR(j["grid"]["area_m2"].get<double>(), j["grid"]["face_area_m2"].get<double>(),
+              0.005 * j["grid"]["face_area_m2"].get<double>());
+}
+
+TEST(Cli, QualityJudgesAGridFileLikeTheMeshReport) {
+  fs::path out = fresh("quality");
+  ASSERT_EQ(run("mesh builtin:dome --out " + out.string()).code, 0);
+  auto report = nlohmann::json::parse(slurp(out / "report.json"))["grid"];
+  for (const char* file : {"grid.obj", "grid.msh"}) {
+    Result q = run("quality " + (out / file).string() + " --size 2 --min 1.5 --max 3");
+    ASSERT_EQ(q.code, 0) << q.err;
+    auto j = nlohmann::json::parse(q.out)["grid"];
+    EXPECT_EQ(j["nodes"], report["nodes"]) << file;
+    EXPECT_EQ(j["rods"], report["rods"]) << file;
+    EXPECT_NEAR(j["et_mean"].get<double>(), report["et_mean"].get<double>(), 1e-9) << file;
+    EXPECT_NEAR(j["rod_length_m"]["cv"].get<double>(), report["rod_length_m"]["cv"].get<double>(), 1e-9);
+  }
+}
+
+TEST(Cli, SameInputGivesByteIdenticalGrids) {
+  fs::path a = fresh("det_a"), b = fresh("det_b");
+  ASSERT_EQ(run("mesh builtin:canopy-hole --out " + a.string()).code, 0);
+  ASSERT_EQ(run("mesh builtin:canopy-hole --out " + b.string()).code, 0);
+  for (const char* f : {"grid.obj", "grid.vtu", "nodes.csv", "members.csv", "grid.dxf", "grid.msh"})
+    EXPECT_EQ(slurp(a / f), slurp(b / f)) << f;
+}
+
+TEST(Cli, ExportListAndMeshAStepFile) {
+  fs::path dir = fresh("step");
+  fs::create_directories(dir);
+  fs::path step = dir / "dome.step";
+  ASSERT_EQ(run("export-surface builtin:dome " + step.string()).code, 0);
+  Result list = run("surfaces " + step.string());
+  ASSERT_EQ(list.code, 0) << list.err;
+  EXPECT_NE(list.out.find("#1"), std::string::npos);
+  EXPECT_NE(list.out.find("pole"), std::string::npos);
+  EXPECT_EQ(run("mesh " + step.string() + "#1 --out " + (dir / "out").string()).code, 0);
+}
+
+struct BadCase {
+  std::string args, expected;  // expected: a phrase of the one-line message
+};
+
+TEST(Cli, BadInputExitsTwoWithOneLineAndLeavesNothing) {
+  fs::path dir = fresh("bad");
+  fs::create_directories(dir);
+  std::ofstream(dir / "junk.step") << "not a step file\n";
+  fs::path single = dir / "one.brep";
+  ASSERT_EQ(run("export-surface builtin:plate " + single.string()).code, 0);
+  const std::string out_flag = " --out " + (dir / "out").string();
+  const std::vector<BadCase> cases = {
+      {"mesh " + (dir / "missing.step").string() + out_flag, "no such file"},
+      {"mesh " + (dir / "junk.step").string() + out_flag, "not a readable STEP file"},
+      {"mesh " + single.string() + "#3" + out_flag, "out of range"},
+      {"mesh builtin:nowhere" + out_flag, "unknown built-in surface"},
+      {"mesh builtin:plate --size -2" + out_flag, "must be positive"},
+      {"mesh builtin:plate --size 0" + out_flag, "must be positive"},
+      {"mesh builtin:plate --size nan" + out_flag, "not a finite number"},
+      {"mesh builtin:plate --size 500" + out_flag, "larger than the surface"},
+      {"mesh builtin:plate --size 2 --min 2.5" + out_flag, "larger than the target"},
+      {"mesh builtin:plate --size 1e-9" + out_flag, "1e-6"},
+      {"mesh builtin:plate --size abc" + out_flag, "--size"},
+      {"mesh" + out_flag, "SURFACE"},
+      {"quality " + (dir / "nothing.obj").string(), "no such file"},
+      {"frobnicate", "frobnicate"},
+  };
+  for (const auto& c : cases) {
+    fs::path out = dir / "out";
+    Result r = run(c.args);
+    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.err;
+    EXPECT_EQ(lines(r.err), 1) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_FALSE(fs::exists(out)) << c.args << ": output folder left behind";
+  }
+}
+
+TEST(Cli, HelpOnEveryCommand) {
+  for (const char* cmd : {"", "mesh ", "quality ", "surfaces ", "export-surface ", "demo "}) {
+    Result r = run(std::string(cmd) + "--help");
+    EXPECT_EQ(r.code, 0) << cmd;
+    EXPECT_NE(r.out.find("--"), std::string::npos) << cmd;
+  }
+}
+
+}  // namespace

@@ -1,6 +1,7 @@
 // End-to-end: runs the real forcegrid binary on real files and checks exit codes, messages and outputs.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -19,7 +20,10 @@ struct Result {
 };
 
 Result run(const std::string& args) {
-  fs::path err_file = fs::path(::testing::TempDir()) / "cli_stderr.txt";
+  // One stderr file per call and process: ctest runs the test cases in parallel.
+  static int calls = 0;
+  fs::path err_file = fs::path(::testing::TempDir()) /
+                      ("cli_stderr_" + std::to_string(::getpid()) + "_" + std::to_string(++calls) + ".txt");
   std::string cmd = std::string(FORCEGRID_BIN) + " " + args + " 2> " + err_file.string();
   Result r;
   FILE* p = popen(cmd.c_str(), "r");
@@ -32,6 +36,7 @@ Result run(const std::string& args) {
   std::stringstream ss;
   ss << in.rdbuf();
   r.err = ss.str();
+  fs::remove(err_file);
   return r;
 }
 

@@ -133,7 +133,9 @@ SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, Progress&
     OptimizeOptions oo;
     oo.size = options.size;
     oo.rounds = options.optimize_rounds;
+    progress.begin("optimisation");
     result.optimization = optimize_mesh(face, mesh, constraints, oo);
+    progress.end();
   }
   result.timings.optimize_s = seconds_since(t0);
 

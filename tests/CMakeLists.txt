@@ -24,3 +24,9 @@ target_compile_options(io_tests PRIVATE -Wno-array-bounds)
 forcegrid_test(cli_tests SOURCES cli/cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(cli_tests PRIVATE FORCEGRID_BIN="$<TARGET_FILE:forcegrid>")
 add_dependencies(cli_tests forcegrid)
+
+# Property tests over generated faces (the generator builds faces with OpenCASCADE).
+forcegrid_test(property_tests SOURCES meshing/random_faces_test.cpp support/random_faces.cpp
+  LIBS forcegrid::meshing forcegrid::geometry ${FORCEGRID_OCCT_LIBS})
+target_include_directories(property_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+target_compile_options(property_tests PRIVATE -Wno-array-bounds)

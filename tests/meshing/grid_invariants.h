@@ -31,7 +31,7 @@ inline std::vector<std::string> check_grid(const Face& face, const Grid& g, doub
   // Orientation: in (u,v), unwrapping periodic coordinates, for triangles clear of a pole (where
   // (u,v) is not unique); in 3D against the surface normal for all.
   std::vector<bool> singular(g.xyz.size(), false);
-  for (size_t i = 0; i < g.xyz.size(); ++i) singular[i] = face.normal(g.uv[i]).squaredNorm() == 0.0;
+  for (size_t i = 0; i < g.xyz.size(); ++i) singular[i] = face.normal(g.uv[i]).squaredNorm() == 0.0;  // poles
   for (size_t t = 0; t < g.triangles.size(); ++t) {
     const auto& tri = g.triangles[t];
     Vec2 uv[3];

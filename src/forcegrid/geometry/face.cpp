@@ -207,7 +207,9 @@ Vec3 Face::normal(const Vec2& uv) const {
   derivatives(uv, p, ru, rv);
   Vec3 n = ru.cross(rv);
   double len = n.norm();
-  return len > 0 ? Vec3(n / len) : Vec3::Zero();
+  // Singular (a pole, a collapsed edge): r_u or r_v vanishes to rounding.
+  if (!(len > 1e-9 * (ru.squaredNorm() + rv.squaredNorm()))) return Vec3::Zero();
+  return n / len;
 }
 
 Vec2 Face::project(const Vec3& x, const Vec2& guess) const {

@@ -36,7 +36,8 @@ class Face {
   Vec3 point(const Vec2& uv) const;
   //! Position and first derivatives r_u, r_v at uv [m, m per unit of u and v].
   void derivatives(const Vec2& uv, Vec3& p, Vec3& ru, Vec3& rv) const;
-  //! Unit normal r_u x r_v / |r_u x r_v| (zero vector at a singular point).
+  //! Unit normal r_u x r_v / |r_u x r_v|; the zero vector at a singular point (a pole), where
+  //! |r_u x r_v| < 1e-9 (|r_u|^2 + |r_v|^2).
   Vec3 normal(const Vec2& uv) const;
   //! The (u,v) of the surface point closest to x, found by Newton steps from guess.
   Vec2 project(const Vec3& x, const Vec2& guess) const;

@@ -99,6 +99,7 @@ class Front {
     mesh_.xyz = std::move(xyz);
     front_count_.assign(mesh_.uv.size(), 0);
     in_bins_.assign(mesh_.uv.size(), 0);
+    for (const Vec2& p : mesh_.uv) normal_.push_back(face_.normal(p));
     Vec2 span = face.uv_max() - face.uv_min();
     uv_eps_ = 1e-12 * span.x() * span.y();
   }
@@ -170,6 +171,7 @@ class Front {
   std::unordered_map<std::uint64_t, int> index_;
   std::vector<int> front_count_;
   std::vector<std::uint8_t> in_bins_;
+  std::vector<Vec3> normal_;  //!< surface normal at each node (zero at a pole)
   std::priority_queue<std::pair<double, int>, std::vector<std::pair<double, int>>,
                       std::greater<>> queue_;
   int alive_ = 0, dead_ = 0;
@@ -288,11 +290,25 @@ class Front {
     return true;
   }
 
+  //! The 3D triangle faces the way the surface does (its normal within acos(min_cos) of the surface
+  //! normals at its corners). Near a pole or a fold a
+  //! triangle that is fine in (u,v) can stand across the surface in 3D: such a triangle is refused.
+  bool upright(int a, int b, const Vec3& xyz_c, const Vec3& normal_c, double min_cos) const {
+    Vec3 n = (mesh_.xyz[b] - mesh_.xyz[a]).cross(xyz_c - mesh_.xyz[a]);
+    Vec3 s = normal_[a] + normal_[b] + normal_c;
+    return n.dot(s) > min_cos * n.norm() * s.norm() && n.norm() > 0;
+  }
+
   //! True when triangle (a, b, c) with c at uv_c can be added to the front's region.
-  bool valid(int a, int b, int c, const Vec2& uv_c, const Vec3& xyz_c, bool new_point, double d) const {
+  bool valid(int a, int b, int c, const Vec2& uv_c, const Vec3& xyz_c, bool new_point, double d,
+             bool degenerate_base, double min_cos) const {
     const Vec2 &ua = mesh_.uv[a], &ub = mesh_.uv[b];
     double area2 = orient(ua, ub, uv_c);
     if (!(area2 > uv_eps_)) return false;
+    if (!degenerate_base) {
+      Vec3 nc = new_point ? face_.normal(uv_c) : normal_[c];
+      if (!upright(a, b, xyz_c, nc, min_cos)) return false;
+    }
     // A front segment a->c or c->b already bounds unmeshed region on the triangle's side.
     if (!new_point && (index_.count(pair_key(a, c)) || index_.count(pair_key(c, b)))) return false;
     // Bounding box of the triangle, padded, for the local queries.
@@ -377,12 +393,16 @@ class Front {
       for (const Candidate& cand : candidates) {
         bool is_new = cand.node < 0;
         int c = is_new ? static_cast<int>(mesh_.uv.size()) : cand.node;
-        if (!valid(s.a, s.b, c, cand.uv, cand.xyz, is_new, d)) continue;
+        // 80 degrees at first; the last pass only asks that the triangle not face backwards
+        // (closing a front may need a sliver, whose normal is ill-defined; swaps mend it later).
+        const double min_cos = pass < 2 ? 0.17 : 0.0;
+        if (!valid(s.a, s.b, c, cand.uv, cand.xyz, is_new, d, degenerate, min_cos)) continue;
         if (is_new) {
           mesh_.uv.push_back(cand.uv);
           mesh_.xyz.push_back(cand.xyz);
           front_count_.push_back(0);
           in_bins_.push_back(0);
+          normal_.push_back(face_.normal(cand.uv));
         }
         kill(id);
         mesh_.triangles.push_back({s.a, s.b, c});

@@ -156,11 +156,8 @@ class Optimizer {
   }
 
   void evaluate(const Vec2& uv, Vec3& xyz, Vec3& normal) const {
-    Vec3 ru, rv;
-    face_.derivatives(uv, xyz, ru, rv);
-    normal = ru.cross(rv);
-    double len = normal.norm();
-    normal = len > 0 ? Vec3(normal / len) : Vec3::Zero();
+    xyz = face_.point(uv);
+    normal = face_.normal(uv);
   }
 
   double angle_of(const std::array<int, 3>& t) const { return min_angle(m_.xyz[t[0]], m_.xyz[t[1]], m_.xyz[t[2]]); }

@@ -124,10 +124,13 @@ SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, Progress&
   if (options.optimize) {
     MeshConstraints constraints;
     constraints.sliding.resize(mesh.xyz.size());
+    constraints.fixed.assign(mesh.xyz.size(), 0);
     for (int i = 0; i < boundary_count; ++i) {
       const BoundaryNode& node = division.nodes[i];
       const BoundaryEdge& edge = face.loops()[node.loop].edges[node.edge];
-      if (node.at_vertex || edge.seam || edge.degenerate || merged[i] < 0) continue;
+      if (merged[i] < 0) continue;
+      if (edge.degenerate) constraints.fixed[merged[i]] = 1;  // a pole: its (u,v) is not unique
+      if (node.at_vertex || edge.seam || edge.degenerate) continue;
       constraints.sliding[merged[i]] = {node.loop, node.edge, node.t};
     }
     OptimizeOptions oo;

@@ -1,0 +1,20 @@
+#pragma once
+// Seeded generator of random, valid faces for property tests: B-spline patches from smooth random
+// control nets (with and without holes), surfaces of revolution with and without a pole, lofts of
+// ellipses, anisotropic patches. Same seed, same face.
+#include <cstdint>
+#include <string>
+
+#include "forcegrid/geometry/face.h"
+
+namespace forcegrid::testing {
+
+struct RandomFace {
+  Face face;
+  std::string description;  //!< what was generated, for failure messages
+  double size = 1.0;        //!< a target rod length that suits the face [m]
+};
+
+RandomFace random_face(std::uint64_t seed);
+
+}  // namespace forcegrid::testing

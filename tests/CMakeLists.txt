@@ -30,3 +30,5 @@ forcegrid_test(property_tests SOURCES meshing/random_faces_test.cpp support/rand
   LIBS forcegrid::meshing forcegrid::geometry ${FORCEGRID_OCCT_LIBS})
 target_include_directories(property_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_compile_options(property_tests PRIVATE -Wno-array-bounds)
+
+forcegrid_test(fem_tests SOURCES fem/shell_element_test.cpp fem/benchmarks_test.cpp LIBS forcegrid::fem)

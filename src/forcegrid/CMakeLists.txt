@@ -15,6 +15,10 @@ forcegrid_module(meshing
           meshing/quality.cpp meshing/surface_mesher.cpp
   DEPS forcegrid::core forcegrid::geometry)
 
+forcegrid_module(fem
+  SOURCES fem/shell_element.cpp fem/shell_model.cpp
+  DEPS forcegrid::core)
+
 forcegrid_module(io
   SOURCES io/cad_files.cpp io/grid_writers.cpp io/grid_readers.cpp io/output_dir.cpp
           io/report_json.cpp

@@ -1,0 +1,146 @@
+#include "forcegrid/fem/shell_model.h"
+
+#include <chrono>
+#include <sstream>
+
+#include <Eigen/SparseCholesky>
+
+#include "forcegrid/core/errors.h"
+
+namespace forcegrid {
+namespace {
+
+double since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::array<Vec3, 3> corners(const ShellModel& m, const std::array<int, 3>& t) {
+  return {m.xyz[t[0]], m.xyz[t[1]], m.xyz[t[2]]};
+}
+
+}  // namespace
+
+void ShellModel::resize(int nodes) {
+  xyz.resize(nodes, Vec3::Zero());
+  fixed.assign(6 * nodes, 0);
+  load = Eigen::VectorXd::Zero(6 * nodes);
+}
+
+std::vector<std::string> free_rigid_motions(const ShellModel& m) {
+  const int n = m.node_count();
+  Vec3 c = Vec3::Zero();
+  for (const auto& p : m.xyz) c += p;
+  c /= std::max(n, 1);
+  double scale = 0;
+  for (const auto& p : m.xyz) scale = std::max(scale, (p - c).norm());
+  scale = std::max(scale, 1e-12);
+  // Rows: each restraint applied to the six rigid motions (rotations scaled to unit size).
+  std::vector<Eigen::Matrix<double, 1, 6>> rows;
+  auto rigid = [&](int node, int dof, int mode) {
+    Vec3 r = (m.xyz[node] - c) / scale;
+    Vec3 axis = Vec3::Unit(mode % 3);
+    if (mode < 3) return dof < 3 ? axis(dof) : 0.0;
+    return dof < 3 ? axis.cross(r)(dof) : axis(dof - 3) / scale;
+  };
+  for (int i = 0; i < n; ++i)
+    for (int d = 0; d < 6; ++d)
+      if (m.fixed[6 * i + d]) {
+        Eigen::Matrix<double, 1, 6> row;
+        for (int k = 0; k < 6; ++k) row(k) = rigid(i, d, k);
+        rows.push_back(row);
+      }
+  for (const auto& s : m.skew) {
+    Eigen::Matrix<double, 1, 6> row;
+    for (int k = 0; k < 6; ++k) {
+      Vec3 t(rigid(s.node, 0, k), rigid(s.node, 1, k), rigid(s.node, 2, k));
+      row(k) = s.direction.normalized().dot(t);
+    }
+    rows.push_back(row);
+  }
+  Eigen::Matrix<double, 6, 6> G = Eigen::Matrix<double, 6, 6>::Zero();
+  for (const auto& r : rows) G += r.transpose() * r;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(G);
+  std::vector<std::string> out;
+  const char* names[6] = {"translation along x", "translation along y", "translation along z",
+                          "rotation about x", "rotation about y", "rotation about z"};
+  const double tol = 1e-10 * std::max(1.0, eig.eigenvalues().maxCoeff());
+  for (int k = 0; k < 6; ++k) {
+    if (eig.eigenvalues()(k) > tol) continue;
+    Eigen::Matrix<double, 6, 1> v = eig.eigenvectors().col(k);
+    int best;
+    v.cwiseAbs().maxCoeff(&best);
+    std::ostringstream s;
+    s << names[best];
+    if (v.cwiseAbs().maxCoeff() < 0.99 * v.norm()) s << " (combined with other motions)";
+    out.push_back(s.str());
+  }
+  return out;
+}
+
+ShellSolution solve_shell(const ShellModel& m) {
+  const int n = m.node_count();
+  if (auto free = free_rigid_motions(m); !free.empty()) {
+    std::string list;
+    for (const auto& f : free) list += (list.empty() ? "" : ", ") + f;
+    throw InvalidInput("supports leave the shell free to move: " + list);
+  }
+  auto t0 = std::chrono::steady_clock::now();
+  // Free freedoms get consecutive indices; held ones are eliminated.
+  std::vector<int> index(6 * n, -1);
+  int dofs = 0;
+  for (int i = 0; i < 6 * n; ++i)
+    if (!m.fixed[i]) index[i] = dofs++;
+  std::vector<Eigen::Triplet<double>> trip;
+  trip.reserve(m.triangles.size() * 18 * 18);
+  double max_diag = 0;
+  for (const auto& tri : m.triangles) {
+    Mat18 K = shell_stiffness(corners(m, tri), m.section);
+    for (int a = 0; a < 18; ++a) {
+      int ga = index[6 * tri[a / 6] + a % 6];
+      if (ga < 0) continue;
+      max_diag = std::max(max_diag, K(a, a));
+      for (int b = 0; b < 18; ++b) {
+        int gb = index[6 * tri[b / 6] + b % 6];
+        if (gb >= 0) trip.emplace_back(ga, gb, K(a, b));
+      }
+    }
+  }
+  // Skew supports by a stiff spring along their direction.
+  const double penalty = 1e8 * max_diag;
+  for (const auto& s : m.skew) {
+    Vec3 d = s.direction.normalized();
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) {
+        int ga = index[6 * s.node + a], gb = index[6 * s.node + b];
+        if (ga >= 0 && gb >= 0) trip.emplace_back(ga, gb, penalty * d(a) * d(b));
+      }
+  }
+  Eigen::SparseMatrix<double> K(dofs, dofs);
+  K.setFromTriplets(trip.begin(), trip.end());
+  Eigen::VectorXd f(dofs);
+  for (int i = 0; i < 6 * n; ++i)
+    if (index[i] >= 0) f(index[i]) = m.load(i);
+  ShellSolution sol;
+  sol.dofs = dofs;
+  sol.assemble_s = since(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(K);
+  if (ldlt.info() != Eigen::Success) throw MeshingError("shell stiffness could not be factorised");
+  Eigen::VectorXd x = ldlt.solve(f);
+  if (ldlt.info() != Eigen::Success || !x.allFinite()) throw MeshingError("shell solve failed");
+  sol.solve_s = since(t0);
+
+  sol.u = Eigen::VectorXd::Zero(6 * n);
+  for (int i = 0; i < 6 * n; ++i)
+    if (index[i] >= 0) sol.u(i) = x(index[i]);
+  sol.elements.reserve(m.triangles.size());
+  for (const auto& tri : m.triangles) {
+    Vec18 ue;
+    for (int a = 0; a < 18; ++a) ue(a) = sol.u(6 * tri[a / 6] + a % 6);
+    sol.elements.push_back(shell_resultants(corners(m, tri), m.section, ue));
+  }
+  return sol;
+}
+
+}  // namespace forcegrid

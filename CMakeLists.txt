@@ -17,6 +17,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenCASCADE REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# SuiteSparse CHOLMOD (supernodal sparse Cholesky) for the shell and frame solves.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 
 # OpenCASCADE toolkits used by geometry/ and io/ (nowhere else).
 set(FORCEGRID_OCCT_LIBS

@@ -17,12 +17,13 @@ forcegrid_test(meshing_tests
   SOURCES meshing/quality_test.cpp meshing/boundary_division_test.cpp meshing/surface_mesher_test.cpp
   LIBS forcegrid::meshing forcegrid::io)
 forcegrid_test(io_tests
-  SOURCES io/cad_files_test.cpp io/grid_files_test.cpp io/output_dir_test.cpp
+  SOURCES io/cad_files_test.cpp io/grid_files_test.cpp io/output_dir_test.cpp io/project_file_test.cpp
   LIBS forcegrid::io forcegrid::meshing ${FORCEGRID_OCCT_LIBS})
 target_include_directories(io_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_compile_options(io_tests PRIVATE -Wno-array-bounds)
 forcegrid_test(cli_tests SOURCES cli/cli_test.cpp LIBS nlohmann_json::nlohmann_json)
-target_compile_definitions(cli_tests PRIVATE FORCEGRID_BIN="$<TARGET_FILE:forcegrid>")
+target_compile_definitions(cli_tests PRIVATE FORCEGRID_BIN="$<TARGET_FILE:forcegrid>"
+                                            FORCEGRID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_tests forcegrid)
 
 # Property tests over generated faces (the generator builds faces with OpenCASCADE).
@@ -32,3 +33,4 @@ target_include_directories(property_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_D
 target_compile_options(property_tests PRIVATE -Wno-array-bounds)
 
 forcegrid_test(fem_tests SOURCES fem/shell_element_test.cpp fem/benchmarks_test.cpp LIBS forcegrid::fem)
+forcegrid_test(pipeline_tests SOURCES pipeline/analyze_test.cpp LIBS forcegrid::pipeline)

@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", common.quiet, "no progress output");
   cli::add_demo(app, common);
   cli::add_mesh(app, common);
+  cli::add_analyze(app, common);
   cli::add_quality(app, common);
   cli::add_surfaces(app, common);
   cli::add_export_surface(app, common);

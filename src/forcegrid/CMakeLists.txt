@@ -1,5 +1,5 @@
 forcegrid_module(core
-  SOURCES core/grid.cpp core/progress.cpp
+  SOURCES core/grid.cpp core/progress.cpp core/predicate.cpp
   DEPS Eigen3::Eigen)
 
 forcegrid_module(geometry
@@ -16,17 +16,20 @@ forcegrid_module(meshing
   DEPS forcegrid::core forcegrid::geometry)
 
 forcegrid_module(fem
-  SOURCES fem/shell_element.cpp fem/shell_model.cpp
-  DEPS forcegrid::core)
+  SOURCES fem/shell_element.cpp fem/shell_model.cpp fem/loads.cpp fem/stress_recovery.cpp
+  DEPS forcegrid::core
+  PRIVATE_DEPS ${CHOLMOD_LIBRARY})
+target_include_directories(forcegrid_fem SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
 
 forcegrid_module(io
   SOURCES io/cad_files.cpp io/grid_writers.cpp io/grid_readers.cpp io/output_dir.cpp
-          io/report_json.cpp
-  DEPS forcegrid::core forcegrid::geometry forcegrid::meshing nlohmann_json::nlohmann_json
+          io/report_json.cpp io/project_file.cpp io/stress_writers.cpp
+  DEPS forcegrid::core forcegrid::geometry forcegrid::meshing forcegrid::fem nlohmann_json::nlohmann_json
+       tomlplusplus::tomlplusplus
   PRIVATE_DEPS ${FORCEGRID_OCCT_LIBS})
 target_include_directories(forcegrid_io SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_compile_options(forcegrid_io PRIVATE -Wno-array-bounds)
 
 forcegrid_module(pipeline
-  SOURCES pipeline/mesh_job.cpp
+  SOURCES pipeline/mesh_job.cpp pipeline/analyze_job.cpp
   DEPS forcegrid::core forcegrid::geometry forcegrid::meshing forcegrid::io)

@@ -144,8 +144,37 @@ TEST(Cli, BadInputExitsTwoWithOneLineAndLeavesNothing) {
   }
 }
 
+TEST(Cli, AnalyzeWritesTheStressFieldAndReport) {
+  fs::path out = fresh("analyze");
+  Result r = run("analyze " + std::string(FORCEGRID_SOURCE_DIR) + "/examples/dome.toml --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"stress.vtu", "stress.csv", "fe_mesh.obj", "report.json"}) EXPECT_TRUE(fs::exists(out / f)) << f;
+  auto j = nlohmann::json::parse(slurp(out / "report.json"))["fem"];
+  for (const char* k : {"dofs", "elements", "max_displacement_m", "n1_max", "n2_min", "solve_s"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_LT(j["n2_min"].get<double>(), 0.0) << "a dome under gravity is compressed";
+  std::string csv = slurp(out / "stress.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "x,y,z,u,v,N1,N2,d1x,d1y,d1z,d2x,d2y,d2z,isotropic");
+}
+
+TEST(Cli, AnalyzeNamesTheFileLineAndKeyOfABadProject) {
+  fs::path dir = fresh("bad_project");
+  fs::create_directories(dir);
+  std::ofstream(dir / "p.toml") << "[surface]\nsource = \"builtin:dome\"\n[[support]]\nloops = [0]\ntyp = \"fixed\"\n";
+  Result r = run("analyze " + (dir / "p.toml").string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("p.toml:5: unknown key 'typ'"), std::string::npos) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  std::ofstream(dir / "q.toml") << "[surface]\nsource = \"builtin:dome\"\n[[support]]\nwhere = \"z > 100\"\n";
+  r = run("analyze " + (dir / "q.toml").string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("q.toml:3 [[support]]: selects no boundary node"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 TEST(Cli, HelpOnEveryCommand) {
-  for (const char* cmd : {"", "mesh ", "quality ", "surfaces ", "export-surface ", "demo "}) {
+  for (const char* cmd : {"", "mesh ", "quality ", "surfaces ", "export-surface ", "demo ", "analyze "}) {
     Result r = run(std::string(cmd) + "--help");
     EXPECT_EQ(r.code, 0) << cmd;
     EXPECT_NE(r.out.find("--"), std::string::npos) << cmd;

@@ -3,7 +3,7 @@
 #include <chrono>
 #include <sstream>
 
-#include <Eigen/SparseCholesky>
+#include <Eigen/CholmodSupport>
 
 #include "forcegrid/core/errors.h"
 
@@ -63,7 +63,8 @@ std::vector<std::string> free_rigid_motions(const ShellModel& m) {
   std::vector<std::string> out;
   const char* names[6] = {"translation along x", "translation along y", "translation along z",
                           "rotation about x", "rotation about y", "rotation about z"};
-  const double tol = 1e-10 * std::max(1.0, eig.eigenvalues().maxCoeff());
+  // A motion restrained a million times more weakly than the best-held one counts as free.
+  const double tol = 1e-6 * std::max(1e-300, eig.eigenvalues().maxCoeff());
   for (int k = 0; k < 6; ++k) {
     if (eig.eigenvalues()(k) > tol) continue;
     Eigen::Matrix<double, 6, 1> v = eig.eigenvectors().col(k);
@@ -125,10 +126,13 @@ ShellSolution solve_shell(const ShellModel& m) {
   sol.assemble_s = since(t0);
 
   t0 = std::chrono::steady_clock::now();
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(K);
-  if (ldlt.info() != Eigen::Success) throw MeshingError("shell stiffness could not be factorised");
-  Eigen::VectorXd x = ldlt.solve(f);
-  if (ldlt.info() != Eigen::Success || !x.allFinite()) throw MeshingError("shell solve failed");
+  // CHOLMOD's supernodal Cholesky (SuiteSparse): K is symmetric positive definite once the
+  // supports hold every rigid motion (checked above).
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> llt(K);
+  if (llt.info() != Eigen::Success)
+    throw MeshingError("shell stiffness is not positive definite: a part of the shell is not held");
+  Eigen::VectorXd x = llt.solve(f);
+  if (llt.info() != Eigen::Success || !x.allFinite()) throw MeshingError("shell solve failed");
   sol.solve_s = since(t0);
 
   sol.u = Eigen::VectorXd::Zero(6 * n);

@@ -119,6 +119,21 @@ SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, Progress&
   std::iota(candidates.begin(), candidates.end(), 0);
   std::vector<int> merged = merge_coincident_nodes(mesh, candidates, 1e-7 * face.bounding_box().diagonal());
   result.timings.merge_s = seconds_since(t0);
+  result.node_loop.assign(mesh.xyz.size(), -1);
+  result.node_edges.assign(mesh.xyz.size(), {-1, -1});
+  for (int i = 0; i < boundary_count; ++i) {
+    const BoundaryNode& node = division.nodes[i];
+    const auto& loop = face.loops()[node.loop];
+    const BoundaryEdge& edge = loop.edges[node.edge];
+    if (merged[i] < 0 || edge.seam || edge.degenerate) continue;
+    result.node_loop[merged[i]] = node.loop;
+    auto& e = result.node_edges[merged[i]];
+    e[0] = edge.edge_index;
+    if (node.at_vertex) {
+      const BoundaryEdge& prev = loop.edges[(node.edge + loop.edges.size() - 1) % loop.edges.size()];
+      if (!prev.seam && !prev.degenerate) e[1] = prev.edge_index;
+    }
+  }
 
   t0 = std::chrono::steady_clock::now();
   if (options.optimize) {

@@ -25,6 +25,10 @@ struct MeshTimings {
 
 struct SurfaceMesh {
   Grid grid;
+  //! #nodes: the boundary loop a node lies on (-1 inside), and the face edge indices
+  //! (BoundaryEdge::edge_index) of the one or two edges it lies on (-1 for none).
+  std::vector<int> node_loop;
+  std::vector<std::array<int, 2>> node_edges;
   OptimizeResult optimization;
   MeshTimings timings;
   int boundary_nodes = 0;

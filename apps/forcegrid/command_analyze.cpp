@@ -1,0 +1,33 @@
+// forcegrid analyze PROJECT.toml --out DIR: the shell pre-analysis (principal membrane forces).
+#include <cstdio>
+
+#include "commands.h"
+#include "forcegrid/io/project_file.h"
+#include "forcegrid/pipeline/analyze_job.h"
+
+namespace forcegrid::cli {
+
+void add_analyze(CLI::App& app, Common& common) {
+  auto* cmd = app.add_subcommand("analyze", "shell analysis of a project: principal membrane forces");
+  struct Args {
+    std::string project;
+    std::string out;
+  };
+  auto a = std::make_shared<Args>();
+  cmd->add_option("PROJECT", a->project, "project file (.toml)")->required();
+  cmd->add_option("--out", a->out, "output folder (default: [output] dir of the project)");
+  cmd->callback([a, &common] {
+    Project p = read_project(a->project);
+    std::string out = a->out.empty() ? p.output_dir : a->out;
+    Progress progress(common.progress_enabled());
+    Analysis r = run_analyze_job(p, out, progress);
+    if (!common.quiet)
+      std::printf("shell: %d dofs, %zu elements; max displacement %.4g m; N1 max %.4g, N2 min %.4g kN/m; "
+                  "solve %.2f s\noutputs in %s/ (stress.vtu, stress.csv, fe_mesh.obj, report.json)\n",
+                  r.solution.dofs, r.model.triangles.size(), r.report["max_displacement_m"].get<double>(),
+                  r.report["n1_max"].get<double>(), r.report["n2_min"].get<double>(), r.solution.solve_s,
+                  out.c_str());
+  });
+}
+
+}  // namespace forcegrid::cli

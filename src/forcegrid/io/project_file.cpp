@@ -1,0 +1,226 @@
+#include "forcegrid/io/project_file.h"
+
+#include <filesystem>
+#include <set>
+#include <sstream>
+#include <toml++/toml.h>
+
+#include "forcegrid/core/errors.h"
+
+namespace forcegrid {
+namespace {
+
+class Reader {
+ public:
+  explicit Reader(std::string path) : path_(std::move(path)) {}
+
+  [[noreturn]] void fail(const toml::node* at, const std::string& what) const {
+    std::ostringstream s;
+    s << path_;
+    if (at && at->source().begin.line) s << ":" << at->source().begin.line;
+    s << ": " << what;
+    throw InvalidInput(s.str());
+  }
+
+  void only(const toml::table& t, const std::string& where, std::set<std::string> keys) const {
+    for (const auto& [k, v] : t)
+      if (!keys.count(std::string(k.str())))
+        fail(&v, "unknown key '" + std::string(k.str()) + "' in " + where);
+  }
+
+  double number(const toml::table& t, const char* key, double fallback, const std::string& where) const {
+    const toml::node* n = t.get(key);
+    if (!n) return fallback;
+    if (auto d = n->value<double>(); d && (n->is_floating_point() || n->is_integer())) {
+      if (!std::isfinite(*d)) fail(n, where + "." + key + " must be a finite number");
+      return *d;
+    }
+    fail(n, where + "." + key + " must be a number");
+  }
+  std::string text(const toml::table& t, const char* key, const std::string& fallback, const std::string& where) const {
+    const toml::node* n = t.get(key);
+    if (!n) return fallback;
+    if (!n->is_string()) fail(n, where + "." + key + " must be a string");
+    return *n->value<std::string>();
+  }
+  Vec3 vec3(const toml::table& t, const char* key, const Vec3& fallback, const std::string& where) const {
+    const toml::node* n = t.get(key);
+    if (!n) return fallback;
+    const toml::array* a = n->as_array();
+    if (!a || a->size() != 3) fail(n, where + "." + key + " must be a list of 3 numbers");
+    Vec3 v;
+    for (int i = 0; i < 3; ++i) {
+      auto d = (*a)[i].value<double>();
+      if (!d || !std::isfinite(*d)) fail(n, where + "." + key + " must be a list of 3 numbers");
+      v(i) = *d;
+    }
+    return v;
+  }
+  std::vector<int> ints(const toml::table& t, const char* key, const std::string& where) const {
+    std::vector<int> out;
+    const toml::node* n = t.get(key);
+    if (!n) return out;
+    const toml::array* a = n->as_array();
+    if (!a) fail(n, where + "." + key + " must be a list of whole numbers");
+    for (const auto& x : *a) {
+      auto i = x.value<int64_t>();
+      if (!x.is_integer() || !i || *i < 0) fail(n, where + "." + key + " must be a list of whole numbers from 0");
+      out.push_back(static_cast<int>(*i));
+    }
+    return out;
+  }
+
+  BoundarySelection selection(const toml::table& t, const std::string& where) const {
+    BoundarySelection s;
+    s.describe = where;
+    if (const toml::node* w = t.get("where")) {
+      if (!w->is_string()) fail(w, where + ".where must be a string such as \"z < 0.01\"");
+      try {
+        s.where = parse_predicate(*w->value<std::string>());
+      } catch (const InvalidInput& e) {
+        fail(w, e.what());
+      }
+    }
+    s.loops = ints(t, "loops", where);
+    s.edges = ints(t, "edges", where);
+    return s;
+  }
+
+ private:
+  std::string path_;
+};
+
+const toml::table* table(const toml::table& root, const char* key, const Reader& r) {
+  const toml::node* n = root.get(key);
+  if (!n) return nullptr;
+  if (!n->is_table()) r.fail(n, std::string("[") + key + "] must be a table");
+  return n->as_table();
+}
+
+}  // namespace
+
+Project read_project(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InvalidInput("cannot read '" + path + "': no such file");
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream s;
+    s << path << ":" << e.source().begin.line << ": " << e.description();
+    throw InvalidInput(s.str());
+  }
+  Reader r(path);
+  Project p;
+  p.path = path;
+  r.only(root, "the project", {"surface", "grid", "material", "support", "load", "combination",
+                               "trajectories", "frame", "output", "fem"});
+
+  const toml::table* surface = table(root, "surface", r);
+  if (!surface) throw InvalidInput(path + ": missing [surface] with source = \"file.step#1\" or \"builtin:NAME\"");
+  r.only(*surface, "[surface]", {"source"});
+  p.surface = r.text(*surface, "source", "", "surface");
+  if (p.surface.empty()) r.fail(surface, "[surface] needs source = \"file.step#1\" or \"builtin:NAME\"");
+  if (p.surface.rfind("builtin:", 0) != 0 && std::filesystem::path(p.surface).is_relative())
+    p.surface = (std::filesystem::path(path).parent_path() / p.surface).string();
+
+  if (const toml::table* g = table(root, "grid", r)) {
+    r.only(*g, "[grid]", {"size", "min", "max"});
+    p.grid.h = r.number(*g, "size", 2.0, "grid");
+    p.grid.h_min = r.number(*g, "min", 0.75 * p.grid.h, "grid");
+    p.grid.h_max = r.number(*g, "max", 1.5 * p.grid.h, "grid");
+  }
+  if (const toml::table* f = table(root, "fem", r)) {
+    r.only(*f, "[fem]", {"size"});
+    p.fe_size = r.number(*f, "size", 0.0, "fem");
+    if (!(p.fe_size > 0)) r.fail(f->get("size"), "fem.size must be positive");
+  }
+  if (const toml::table* m = table(root, "material", r)) {
+    r.only(*m, "[material]", {"E", "nu", "thickness"});
+    p.material.E = r.number(*m, "E", p.material.E, "material");
+    p.material.nu = r.number(*m, "nu", p.material.nu, "material");
+    p.material.thickness = r.number(*m, "thickness", p.material.thickness, "material");
+    if (!(p.material.E > 0)) r.fail(m->get("E"), "material.E must be positive");
+    if (!(p.material.nu > -1 && p.material.nu < 0.5)) r.fail(m->get("nu"), "material.nu must lie in (-1, 0.5)");
+    if (!(p.material.thickness > 0)) r.fail(m->get("thickness"), "material.thickness must be positive");
+  }
+
+  auto array_of_tables = [&](const char* key) {
+    std::vector<const toml::table*> out;
+    const toml::node* n = root.get(key);
+    if (!n) return out;
+    const toml::array* a = n->as_array();
+    if (!a) r.fail(n, std::string("[[") + key + "]] must be an array of tables");
+    for (const auto& e : *a) {
+      if (!e.is_table()) r.fail(&e, std::string("[[") + key + "]] must be an array of tables");
+      out.push_back(e.as_table());
+    }
+    return out;
+  };
+  for (const toml::table* s : array_of_tables("support")) {
+    std::string where = path + ":" + std::to_string(s->source().begin.line) + " [[support]]";
+    r.only(*s, "[[support]]", {"where", "loops", "edges", "type", "dofs"});
+    SupportSpec spec;
+    spec.select = r.selection(*s, where);
+    spec.type = r.text(*s, "type", "fixed", "support");
+    if (spec.type != "fixed" && spec.type != "pinned" && spec.type != "roller")
+      r.fail(s->get("type"), "support.type must be fixed, pinned or roller");
+    if (const toml::node* d = s->get("dofs")) {
+      const toml::array* a = d->as_array();
+      if (!a) r.fail(d, "support.dofs must be a list such as [\"ux\", \"uz\"]");
+      for (const auto& x : *a) {
+        auto name = x.value<std::string>();
+        static const std::set<std::string> known{"ux", "uy", "uz", "rx", "ry", "rz"};
+        if (!name || !known.count(*name)) r.fail(d, "support.dofs entries must be ux, uy, uz, rx, ry or rz");
+        spec.dofs.push_back(*name);
+      }
+    }
+    if (!spec.select.where && spec.select.loops.empty() && spec.select.edges.empty())
+      r.fail(s, "[[support]] needs where, loops or edges");
+    p.supports.push_back(spec);
+  }
+  for (const toml::table* l : array_of_tables("load")) {
+    std::string where = path + ":" + std::to_string(l->source().begin.line) + " [[load]]";
+    r.only(*l, "[[load]]", {"name", "type", "value", "direction", "vector", "point", "radial", "where", "loops", "edges"});
+    LoadSpec spec;
+    spec.describe = where;
+    spec.type = r.text(*l, "type", "", "load");
+    static const std::set<std::string> types{"self_weight", "snow", "wind", "point", "line"};
+    if (!types.count(spec.type)) r.fail(l, "load.type must be self_weight, snow, wind, point or line");
+    spec.name = r.text(*l, "name", spec.type, "load");
+    spec.value = r.number(*l, "value", 0.0, "load");
+    spec.direction = r.vec3(*l, "direction", Vec3::UnitX(), "load");
+    if (spec.type == "wind" && spec.direction.norm() == 0) r.fail(l->get("direction"), "load.direction must not be zero");
+    spec.vector = r.vec3(*l, "vector", Vec3::Zero(), "load");
+    spec.point = r.vec3(*l, "point", Vec3::Zero(), "load");
+    spec.radial = r.number(*l, "radial", 0.0, "load");
+    spec.select = r.selection(*l, where);
+    if (spec.type == "point" && !l->get("point")) r.fail(l, "a point load needs point = [x, y, z]");
+    if (spec.type == "line" && !spec.select.where && spec.select.loops.empty() && spec.select.edges.empty())
+      r.fail(l, "a line load needs where, loops or edges");
+    p.loads.push_back(spec);
+  }
+  if (const toml::table* c = table(root, "combination", r))
+    for (const auto& [k, v] : *c) {
+      auto d = v.value<double>();
+      if (!d || !std::isfinite(*d)) r.fail(&v, "combination." + std::string(k.str()) + " must be a number");
+      p.combination[std::string(k.str())] = *d;
+    }
+  if (const toml::table* t = table(root, "trajectories", r)) {
+    r.only(*t, "[trajectories]", {"family", "spacing", "seeds"});
+    p.trajectory_family = r.text(*t, "family", p.trajectory_family, "trajectories");
+    p.trajectory_spacing = r.number(*t, "spacing", 0.0, "trajectories");
+  }
+  if (const toml::table* f = table(root, "frame", r)) {
+    r.only(*f, "[frame]", {"design_strength", "catalogue"});
+    p.design_strength = r.number(*f, "design_strength", p.design_strength, "frame");
+    p.catalogue = r.text(*f, "catalogue", p.catalogue, "frame");
+  }
+  if (const toml::table* o = table(root, "output", r)) {
+    r.only(*o, "[output]", {"dir"});
+    p.output_dir = r.text(*o, "dir", p.output_dir, "output");
+  }
+  return p;
+}
+
+}  // namespace forcegrid

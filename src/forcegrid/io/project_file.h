@@ -1,0 +1,59 @@
+#pragma once
+// The project file (TOML): one design — surface, grid size, shell material, supports, loads and
+// their combination, trajectories, frame, output. Keys are those of ../shared/DESIGN.md; an unknown
+// key, a value of the wrong type or a missing file is InvalidInput naming file, line and key.
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "forcegrid/core/predicate.h"
+#include "forcegrid/fem/shell_element.h"
+#include "forcegrid/meshing/size_field.h"
+
+namespace forcegrid {
+
+//! Boundary nodes chosen by a predicate, by boundary loop or by edge index (any that are given).
+struct BoundarySelection {
+  std::optional<NodePredicate> where;
+  std::vector<int> loops, edges;
+  std::string describe;  //!< "project.toml:12 [[support]]" for messages
+};
+
+struct SupportSpec {
+  BoundarySelection select;
+  std::string type = "fixed";     //!< fixed | pinned | roller
+  std::vector<std::string> dofs;  //!< instead of type: ux uy uz rx ry rz
+};
+
+struct LoadSpec {
+  std::string name;
+  std::string type;  //!< self_weight | snow | wind | point | line
+  double value = 0;  //!< [kN/m^2] for area loads
+  Vec3 direction = Vec3::UnitX();  //!< wind: blowing toward
+  Vec3 vector = Vec3::Zero();      //!< point [kN], line [kN/m]
+  Vec3 point = Vec3::Zero();       //!< point load position [m]
+  double radial = 0;               //!< line: outward horizontal [kN/m]
+  BoundarySelection select;        //!< line loads
+  std::string describe;
+};
+
+struct Project {
+  std::string path;                 //!< the file itself
+  std::string surface;              //!< surface spec, relative paths resolved against the file
+  SizeField grid{2.0, 1.5, 3.0, {}};
+  double fe_size = 0;               //!< h_fe [m]; 0: h / 2
+  ShellSection material;
+  std::vector<SupportSpec> supports;
+  std::vector<LoadSpec> loads;
+  std::map<std::string, double> combination;  //!< factor per load name (missing: 1)
+  std::string trajectory_family = "dominant";
+  double trajectory_spacing = 0;    //!< [m]; 0: 8 h
+  double design_strength = 310e3;   //!< [kN/m^2]
+  std::string catalogue = "rhs";
+  std::string output_dir = "out";
+};
+
+Project read_project(const std::string& path);
+
+}  // namespace forcegrid

@@ -1,0 +1,70 @@
+#include "forcegrid/io/stress_writers.h"
+
+#include <cstdio>
+
+#include "forcegrid/core/errors.h"
+
+namespace forcegrid {
+namespace {
+
+struct File {
+  std::FILE* f;
+  explicit File(const std::filesystem::path& p) : f(std::fopen(p.c_str(), "w")) {
+    if (!f) throw InvalidInput("cannot write '" + p.string() + "'");
+  }
+  ~File() { std::fclose(f); }
+};
+
+}  // namespace
+
+void write_stress_vtu(const Grid& g, const std::vector<NodalStress>& s, const Eigen::VectorXd& u,
+                      const std::filesystem::path& path) {
+  File out(path);
+  std::FILE* f = out.f;
+  std::fprintf(f, "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n");
+  std::fprintf(f, "<UnstructuredGrid>\n<Piece NumberOfPoints=\"%d\" NumberOfCells=\"%zu\">\n", g.node_count(), g.triangles.size());
+  std::fprintf(f, "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n");
+  for (const auto& p : g.xyz) std::fprintf(f, "%.12g %.12g %.12g\n", p.x(), p.y(), p.z());
+  std::fprintf(f, "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n");
+  for (const auto& t : g.triangles) std::fprintf(f, "%d %d %d\n", t[0], t[1], t[2]);
+  std::fprintf(f, "</DataArray>\n<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">\n");
+  for (size_t i = 0; i < g.triangles.size(); ++i) std::fprintf(f, "%zu\n", 3 * (i + 1));
+  std::fprintf(f, "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n");
+  for (size_t i = 0; i < g.triangles.size(); ++i) std::fprintf(f, "5\n");
+  std::fprintf(f, "</DataArray>\n</Cells>\n<PointData Scalars=\"N1\" Vectors=\"d1\">\n");
+  auto scalar = [&](const char* name, auto get) {
+    std::fprintf(f, "<DataArray type=\"Float64\" Name=\"%s\" format=\"ascii\">\n", name);
+    for (const auto& n : s) std::fprintf(f, "%.9g\n", double(get(n)));
+    std::fprintf(f, "</DataArray>\n");
+  };
+  auto vector = [&](const char* name, auto get) {
+    std::fprintf(f, "<DataArray type=\"Float64\" Name=\"%s\" NumberOfComponents=\"3\" format=\"ascii\">\n", name);
+    for (size_t i = 0; i < s.size(); ++i) {
+      Vec3 v = get(i);
+      std::fprintf(f, "%.9g %.9g %.9g\n", v.x(), v.y(), v.z());
+    }
+    std::fprintf(f, "</DataArray>\n");
+  };
+  scalar("N1", [](const NodalStress& n) { return n.N1; });
+  scalar("N2", [](const NodalStress& n) { return n.N2; });
+  scalar("isotropic", [](const NodalStress& n) { return n.isotropic ? 1.0 : 0.0; });
+  vector("d1", [&](size_t i) { return s[i].d1; });
+  vector("d2", [&](size_t i) { return s[i].d2; });
+  vector("displacement", [&](size_t i) { return Vec3(u.segment<3>(6 * i)); });
+  std::fprintf(f, "</PointData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n");
+}
+
+void write_stress_csv(const Grid& g, const std::vector<NodalStress>& s, const std::filesystem::path& path) {
+  File out(path);
+  std::fprintf(out.f, "x,y,z,u,v,N1,N2,d1x,d1y,d1z,d2x,d2y,d2z,isotropic\n");
+  for (int i = 0; i < g.node_count(); ++i) {
+    const Vec3& p = g.xyz[i];
+    Vec2 uv = i < int(g.uv.size()) ? g.uv[i] : Vec2(NAN, NAN);
+    const NodalStress& n = s[i];
+    std::fprintf(out.f, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%d\n", p.x(), p.y(), p.z(),
+                 uv.x(), uv.y(), n.N1, n.N2, n.d1.x(), n.d1.y(), n.d1.z(), n.d2.x(), n.d2.y(), n.d2.z(),
+                 n.isotropic ? 1 : 0);
+  }
+}
+
+}  // namespace forcegrid

@@ -1,0 +1,32 @@
+#pragma once
+// Shell pre-analysis of a project (seed 1, section 4.1): FE mesh of the face at h_fe (default h/2),
+// supports and loads from the project, linear solve, membrane forces recovered at the nodes.
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "forcegrid/fem/shell_model.h"
+#include "forcegrid/fem/stress_recovery.h"
+#include "forcegrid/geometry/face.h"
+#include "forcegrid/io/project_file.h"
+#include "forcegrid/meshing/surface_mesher.h"
+
+namespace forcegrid {
+
+struct Analysis {
+  SurfaceMesh fe;                     //!< the FE mesh
+  ShellModel model;                   //!< supports and combined loads applied
+  ShellSolution solution;
+  std::vector<NodalStress> nodal;     //!< #FE nodes
+  nlohmann::json report;              //!< the "fem" section
+};
+
+//! Nodes of the FE mesh's boundary chosen by sel; InvalidInput naming sel if none is.
+std::vector<int> select_boundary_nodes(const SurfaceMesh& fe, const BoundarySelection& sel);
+
+Analysis analyze(const Project& p, const Face& face, Progress& progress);
+
+//! `forcegrid analyze`: analysis plus stress.vtu, stress.csv, fe_mesh.obj and report.json in out.
+Analysis run_analyze_job(const Project& p, const std::filesystem::path& out, Progress& progress);
+
+}  // namespace forcegrid

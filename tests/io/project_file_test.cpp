@@ -1,0 +1,87 @@
+#include "forcegrid/io/project_file.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "forcegrid/core/errors.h"
+
+namespace forcegrid {
+namespace {
+
+std::string write(const std::string& name, const std::string& text) {
+  std::string path = (std::filesystem::path(::testing::TempDir()) / ("project_" + name + ".toml")).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    read_project(write("bad", text));
+  } catch (const InvalidInput& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ProjectFile, ReadsTheDesignKeys) {
+  Project p = read_project(write("ok", R"(
+[surface]
+source = "builtin:sun-valley"
+[grid]
+size = 2.0
+min = 1.5
+max = 3.0
+[material]
+E = 2.1e8
+nu = 0.3
+thickness = 0.1
+[[support]]
+where = "z < 0.01"
+type = "fixed"
+[[load]]
+name = "W"
+type = "wind"
+value = 0.6
+direction = [1.0, 0.0, 0.0]
+[combination]
+W = 1.5
+)"));
+  EXPECT_EQ(p.surface, "builtin:sun-valley");
+  EXPECT_DOUBLE_EQ(p.grid.h_max, 3.0);
+  ASSERT_EQ(p.supports.size(), 1u);
+  ASSERT_TRUE(p.supports[0].select.where.has_value());
+  EXPECT_TRUE((*p.supports[0].select.where)(Vec3(5, 5, 0.0)));
+  EXPECT_FALSE((*p.supports[0].select.where)(Vec3(5, 5, 0.02)));
+  ASSERT_EQ(p.loads.size(), 1u);
+  EXPECT_EQ(p.loads[0].type, "wind");
+  EXPECT_DOUBLE_EQ(p.combination.at("W"), 1.5);
+}
+
+TEST(ProjectFile, ErrorsNameFileLineAndKey) {
+  std::string e = error_of("[surface]\nsource = \"builtin:dome\"\n[grid]\nsize = 2.0\nsizes = 3\n");
+  EXPECT_NE(e.find(":5:"), std::string::npos) << e;
+  EXPECT_NE(e.find("unknown key 'sizes'"), std::string::npos) << e;
+  e = error_of("[surface]\nsource = \"builtin:dome\"\n[grid]\nsize = \"big\"\n");
+  EXPECT_NE(e.find(":4:"), std::string::npos) << e;
+  EXPECT_NE(e.find("grid.size must be a number"), std::string::npos) << e;
+  e = error_of("[surface]\nsource = \"builtin:dome\"\n[[support]]\nwhere = \"q < 1\"\n");
+  EXPECT_NE(e.find(":4:"), std::string::npos) << e;
+  EXPECT_NE(e.find("not x, y or z"), std::string::npos) << e;
+  e = error_of("[grid]\nsize = 2\n");
+  EXPECT_NE(e.find("missing [surface]"), std::string::npos) << e;
+  e = error_of("[surface\nsource = 1\n");
+  EXPECT_NE(e.find(":1:"), std::string::npos) << e;
+  e = error_of("[surface]\nsource = \"builtin:dome\"\n[[load]]\ntype = \"earthquake\"\n");
+  EXPECT_NE(e.find("load.type must be"), std::string::npos) << e;
+  EXPECT_THROW(read_project("/nonexistent/project.toml"), InvalidInput);
+}
+
+TEST(ProjectFile, RelativeSurfacePathsFollowTheProject) {
+  Project p = read_project(write("rel", "[surface]\nsource = \"roof.step#2\"\n"));
+  EXPECT_EQ(p.surface, (std::filesystem::path(::testing::TempDir()) / "roof.step#2").string());
+}
+
+}  // namespace
+}  // namespace forcegrid

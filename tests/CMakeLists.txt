@@ -33,4 +33,4 @@ target_include_directories(property_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_D
 target_compile_options(property_tests PRIVATE -Wno-array-bounds)
 
 forcegrid_test(fem_tests SOURCES fem/shell_element_test.cpp fem/benchmarks_test.cpp LIBS forcegrid::fem)
-forcegrid_test(pipeline_tests SOURCES pipeline/analyze_test.cpp LIBS forcegrid::pipeline)
+forcegrid_test(pipeline_tests SOURCES pipeline/analyze_test.cpp pipeline/calculix_test.cpp LIBS forcegrid::pipeline)

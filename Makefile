@@ -20,8 +20,11 @@ demo: build
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
 
-bench: build
+bench: deps
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DFORCEGRID_BENCH=ON
+	cmake --build $(BUILD) -j$(JOBS)
 	bench/compare_gmsh --forcegrid $(BIN)
+	$(BUILD)/bench/bench_shell_solve
 
 clean:
 	rm -rf $(BUILD)

@@ -34,3 +34,4 @@ target_compile_options(property_tests PRIVATE -Wno-array-bounds)
 
 forcegrid_test(fem_tests SOURCES fem/shell_element_test.cpp fem/benchmarks_test.cpp LIBS forcegrid::fem)
 forcegrid_test(pipeline_tests SOURCES pipeline/analyze_test.cpp pipeline/calculix_test.cpp LIBS forcegrid::pipeline)
+target_compile_definitions(pipeline_tests PRIVATE FORCEGRID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

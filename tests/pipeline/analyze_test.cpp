@@ -8,6 +8,7 @@
 
 #include "forcegrid/core/errors.h"
 #include "forcegrid/geometry/builtin_surfaces.h"
+#include "forcegrid/io/project_file.h"
 
 namespace forcegrid {
 namespace {
@@ -88,6 +89,46 @@ TEST(Analyze, MissingSupportsNameTheFreeMotion) {
   } catch (const InvalidInput& e) {
     EXPECT_NE(std::string(e.what()).find("rotation about z"), std::string::npos) << e.what();
   }
+}
+
+}  // namespace
+}  // namespace forcegrid
+
+namespace forcegrid {
+namespace {
+
+// Seed 1, Fig. 8: on the Sun Valley under self-weight and wind, the dominant principal force flows
+// vertically (along the meridians) low down and horizontally (along the hoops) near the rim.
+TEST(Analyze, SunValleyFlowsVerticallyLowAndHorizontallyHigh) {
+  Project p = read_project(std::string(FORCEGRID_SOURCE_DIR) + "/examples/sun_valley.toml");
+  Face face = builtin_surface("sun-valley");
+  Progress quiet;
+  Analysis a = analyze(p, face, quiet);
+  int low = 0, low_vertical = 0, high = 0, high_horizontal = 0;
+  for (int i = 0; i < a.model.node_count(); ++i) {
+    const NodalStress& s = a.nodal[i];
+    if (s.isotropic) continue;
+    Vec3 d = std::abs(s.N1) >= std::abs(s.N2) ? s.d1 : s.d2;  // the dominant family
+    double above_horizontal = std::asin(std::min(1.0, std::abs(d.z()))) * 180 / M_PI;
+    // The wall's own slope: the meridian direction's angle above the horizontal.
+    Vec3 n = s.normal.normalized();
+    Vec3 hoop = Vec3::UnitZ().cross(n).normalized();
+    Vec3 meridian = n.cross(hoop);
+    double meridian_angle = std::asin(std::min(1.0, std::abs(meridian.z()))) * 180 / M_PI;
+    double z = a.model.xyz[i].z();
+    if (z < 10) {
+      ++low;
+      // Closer to the meridian than to the hoop (the wind's shear turns it off the meridian a little).
+      low_vertical += above_horizontal > meridian_angle - 45;
+    } else if (z > 38) {
+      ++high;
+      high_horizontal += above_horizontal < 10;  // the rim is 22 deg steep: hoops, not meridians
+    }
+  }
+  std::printf("[ value    ] Sun Valley: %d of %d nodes below 10 m flow along the meridian, %d of %d above 38 m "
+              "flow horizontally\n", low_vertical, low, high_horizontal, high);
+  EXPECT_GT(low_vertical, 0.9 * low);
+  EXPECT_GT(high_horizontal, 0.9 * high);
 }
 
 }  // namespace

@@ -21,6 +21,10 @@ forcegrid_module(fem
   PRIVATE_DEPS ${CHOLMOD_LIBRARY})
 target_include_directories(forcegrid_fem SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
 
+forcegrid_module(trajectories
+  SOURCES trajectories/tensor_field.cpp trajectories/trace.cpp
+  DEPS forcegrid::core)
+
 forcegrid_module(io
   SOURCES io/cad_files.cpp io/grid_writers.cpp io/grid_readers.cpp io/output_dir.cpp
           io/report_json.cpp io/project_file.cpp io/stress_writers.cpp

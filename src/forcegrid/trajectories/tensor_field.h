@@ -1,0 +1,34 @@
+#pragma once
+// A symmetric tensor field on a triangle mesh (the membrane forces of the shell analysis): one 3D
+// tensor per node, interpolated linearly inside each triangle. Principal directions are taken of
+// the interpolated tensor, never interpolated themselves.
+#include <array>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "forcegrid/core/types.h"
+
+namespace forcegrid {
+
+enum class Family { n1, n2, dominant };
+
+struct TensorField {
+  std::vector<Vec3> xyz;                      //!< #nodes [m]
+  std::vector<Vec2> uv;                       //!< #nodes surface parameters (may be empty)
+  std::vector<std::array<int, 3>> triangles;  //!< #triangles
+  std::vector<Eigen::Matrix3d> N;             //!< #nodes tensors [kN/m]
+
+  //! Neighbour across edge k (between corners k and k+1) of each triangle, -1 on the boundary.
+  std::vector<std::array<int, 3>> neighbours;
+  void build_neighbours();
+};
+
+//! The principal values of the field in triangle t at barycentric point b, in the triangle's
+//! plane, and the unit direction of the chosen family there (sign arbitrary). Returns false where
+//! the field is isotropic: N1 - N2 <= isotropic_tolerance * max(|N1|, |N2|).
+bool principal_direction(const TensorField& f, int t, const Vec3& b, Family family,
+                         double isotropic_tolerance, Vec3& direction, double* n1 = nullptr,
+                         double* n2 = nullptr);
+
+}  // namespace forcegrid

@@ -16,6 +16,7 @@ void add_mesh(CLI::App& app, Common& common);
 void add_quality(CLI::App& app, Common& common);
 void add_demo(CLI::App& app, Common& common);
 void add_analyze(CLI::App& app, Common& common);
+void add_trace(CLI::App& app, Common& common);
 
 //! Adds --size/--min/--max to a command; defaults h = 2.0 in [1.5, 3.0] (seed 1, section 4.3.1).
 struct SizeFlags {

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   cli::add_demo(app, common);
   cli::add_mesh(app, common);
   cli::add_analyze(app, common);
+  cli::add_trace(app, common);
   cli::add_quality(app, common);
   cli::add_surfaces(app, common);
   cli::add_export_surface(app, common);

@@ -22,18 +22,19 @@ forcegrid_module(fem
 target_include_directories(forcegrid_fem SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
 
 forcegrid_module(trajectories
-  SOURCES trajectories/tensor_field.cpp trajectories/trace.cpp
-  DEPS forcegrid::core)
+  SOURCES trajectories/tensor_field.cpp trajectories/trace.cpp trajectories/on_surface.cpp
+  DEPS forcegrid::core forcegrid::geometry)
 
 forcegrid_module(io
   SOURCES io/cad_files.cpp io/grid_writers.cpp io/grid_readers.cpp io/output_dir.cpp
-          io/report_json.cpp io/project_file.cpp io/stress_writers.cpp
-  DEPS forcegrid::core forcegrid::geometry forcegrid::meshing forcegrid::fem nlohmann_json::nlohmann_json
+          io/report_json.cpp io/project_file.cpp io/stress_writers.cpp io/trajectory_writers.cpp
+  DEPS forcegrid::core forcegrid::geometry forcegrid::meshing forcegrid::fem forcegrid::trajectories
+       nlohmann_json::nlohmann_json
        tomlplusplus::tomlplusplus
   PRIVATE_DEPS ${FORCEGRID_OCCT_LIBS})
 target_include_directories(forcegrid_io SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_compile_options(forcegrid_io PRIVATE -Wno-array-bounds)
 
 forcegrid_module(pipeline
-  SOURCES pipeline/mesh_job.cpp pipeline/analyze_job.cpp
+  SOURCES pipeline/mesh_job.cpp pipeline/analyze_job.cpp pipeline/trace_job.cpp
   DEPS forcegrid::core forcegrid::geometry forcegrid::meshing forcegrid::io)

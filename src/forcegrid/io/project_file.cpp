@@ -210,6 +210,24 @@ Project read_project(const std::string& path) {
     r.only(*t, "[trajectories]", {"family", "spacing", "seeds"});
     p.trajectory_family = r.text(*t, "family", p.trajectory_family, "trajectories");
     p.trajectory_spacing = r.number(*t, "spacing", 0.0, "trajectories");
+    if (p.trajectory_spacing < 0) r.fail(t->get("spacing"), "trajectories.spacing must be positive");
+    static const std::set<std::string> families{"n1", "n2", "dominant", "both"};
+    if (!families.count(p.trajectory_family)) r.fail(t->get("family"), "trajectories.family must be n1, n2, dominant or both");
+    if (const toml::node* s = t->get("seeds")) {
+      const toml::array* a = s->as_array();
+      if (!a) r.fail(s, "trajectories.seeds must be a list of [x, y, z] points");
+      for (const auto& e : *a) {
+        const toml::array* q = e.as_array();
+        if (!q || q->size() != 3) r.fail(s, "trajectories.seeds must be a list of [x, y, z] points");
+        Vec3 v;
+        for (int i = 0; i < 3; ++i) {
+          auto d = (*q)[i].value<double>();
+          if (!d || !std::isfinite(*d)) r.fail(s, "trajectories.seeds must be a list of [x, y, z] points");
+          v(i) = *d;
+        }
+        p.trajectory_seeds.push_back(v);
+      }
+    }
   }
   if (const toml::table* f = table(root, "frame", r)) {
     r.only(*f, "[frame]", {"design_strength", "catalogue"});

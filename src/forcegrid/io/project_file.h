@@ -49,6 +49,7 @@ struct Project {
   std::map<std::string, double> combination;  //!< factor per load name (missing: 1)
   std::string trajectory_family = "dominant";
   double trajectory_spacing = 0;    //!< [m]; 0: 8 h
+  std::vector<Vec3> trajectory_seeds;  //!< manual seeds [m]; empty: automatic
   double design_strength = 310e3;   //!< [kN/m^2]
   std::string catalogue = "rhs";
   std::string output_dir = "out";

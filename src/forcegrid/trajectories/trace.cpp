@@ -133,6 +133,7 @@ struct Walker {
     std::set<int> visited{t};
     Vec3 p = point_of(f, t, b);
     Vec3 entry_dir = dir;
+    const Vec3 start_dir = dir;
     std::array<int, 2> last{-1, -1};
     double length = 0;
     const double cos_turn = std::cos(o.max_turn_deg * M_PI / 180);
@@ -191,6 +192,15 @@ struct Walker {
         // triangles is not a revisit.
         bool recent = nb == last[0] || nb == last[1];
         if (!recent && visited.count(nb)) {
+          // Back among the elements it started in, heading the way it set out: a loop that the
+          // discrete field does not close exactly; close it (the gap is spread out).
+          double size = (f.xyz[f.triangles[nb][1]] - f.xyz[f.triangles[nb][0]]).norm();
+          if (may_close && length > 6 * size && (x - start_xyz).norm() < 3 * size && dn.dot(start_dir) > 0.985) {
+            out.xyz.push_back(start_xyz);
+            out.tri.push_back(start_tri);
+            out.bary.push_back(barycentric(f, start_tri, start_xyz));
+            return close(out, start_tri, start_xyz);
+          }
           return StopReason::revisit;
         }
         visited.insert(nb);
@@ -310,7 +320,7 @@ std::vector<Trajectory> trace_family(const TensorField& f, const TraceOptions& o
   PointGrid grid(0.5 * o.spacing);
   auto accept = [&](const MeshPoint& m) {
     if (static_cast<int>(curves.size()) >= o.max_curves) return;
-    if (grid.nearest(m.xyz, o.spacing) < 0.99 * o.spacing) return;  // too close to a drawn curve
+    if (grid.nearest(m.xyz, o.spacing) < 0.9 * o.spacing) return;  // too close to a drawn curve
     Trajectory c = trace_with(f, m, o, curves.empty() ? nullptr : &grid);
     if (c.xyz.size() < 2 || c.length() < 0.5 * o.spacing) return;
     for (const auto& p : c.xyz) grid.add(p);
@@ -332,7 +342,19 @@ std::vector<Trajectory> trace_family(const TensorField& f, const TraceOptions& o
   std::deque<MeshPoint> queue;
   queue.push_back({best, Vec3::Constant(1.0 / 3), point_of(f, best, Vec3::Constant(1.0 / 3))});
   size_t processed = 0;
-  while (!queue.empty() && static_cast<int>(curves.size()) < o.max_curves) {
+  size_t scan = 0;  // fallback: element centroids in order, once the queue runs dry
+  while (static_cast<int>(curves.size()) < o.max_curves) {
+    if (queue.empty()) {
+      // Seeds beside the curves ran out (they stop at sharp turns and isotropic points): take the
+      // next element whose centroid is at least L from every curve, so no region stays empty.
+      for (; scan < f.triangles.size(); ++scan) {
+        Vec3 c = point_of(f, static_cast<int>(scan), Vec3::Constant(1.0 / 3));
+        if (grid.nearest(c, o.spacing) >= o.spacing) break;
+      }
+      if (scan >= f.triangles.size()) break;
+      queue.push_back({static_cast<int>(scan), Vec3::Constant(1.0 / 3), point_of(f, static_cast<int>(scan), Vec3::Constant(1.0 / 3))});
+      ++scan;
+    }
     MeshPoint m = queue.front();
     queue.pop_front();
     accept(m);
@@ -345,9 +367,16 @@ std::vector<Trajectory> trace_family(const TensorField& f, const TraceOptions& o
         if (since < 0.5 * o.spacing) continue;
         since = 0;
         Vec3 tangent = (c.xyz[i] - c.xyz[i - 1]).normalized();
-        Vec3 side = normal_of(f, c.tri[i]).cross(tangent);
         for (double s : {1.0, -1.0}) {
-          MeshPoint q = project_to_mesh(f, c.xyz[i] + s * o.spacing * side);
+          // March L across the surface, square to the curve, in four steps re-projected on the mesh
+          // (a chord of L through the air would land too close on a curved surface).
+          MeshPoint q{c.tri[i], c.bary[i], c.xyz[i]};
+          Vec3 side = s * normal_of(f, c.tri[i]).cross(tangent);
+          for (int k = 0; k < 4; ++k) {
+            q = project_to_mesh(f, q.xyz + 0.25 * o.spacing * side);
+            Vec3 n = normal_of(f, q.tri);
+            side = (side - side.dot(n) * n).normalized();
+          }
           if ((q.xyz - c.xyz[i]).norm() > 0.5 * o.spacing) queue.push_back(q);
         }
       }

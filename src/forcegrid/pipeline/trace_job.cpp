@@ -1,0 +1,93 @@
+#include "forcegrid/pipeline/trace_job.h"
+
+#include <chrono>
+
+#include "forcegrid/core/errors.h"
+#include "forcegrid/io/cad_files.h"
+#include "forcegrid/io/grid_writers.h"
+#include "forcegrid/io/output_dir.h"
+#include "forcegrid/io/report_json.h"
+#include "forcegrid/io/stress_writers.h"
+#include "forcegrid/io/trajectory_writers.h"
+
+namespace forcegrid {
+
+TraceRun trace_project(const Project& p, const Face& face, Progress& progress) {
+  TraceRun r;
+  r.analysis = analyze(p, face, progress);
+  auto t0 = std::chrono::steady_clock::now();
+  TensorField field;
+  field.xyz = r.analysis.model.xyz;
+  field.uv = r.analysis.fe.grid.uv;
+  field.triangles = r.analysis.model.triangles;
+  for (const auto& s : r.analysis.nodal) field.N.push_back(s.N);
+  field.build_neighbours();
+
+  std::vector<Family> families;
+  if (p.trajectory_family == "n1") families = {Family::n1};
+  else if (p.trajectory_family == "n2") families = {Family::n2};
+  else if (p.trajectory_family == "both") families = {Family::n1, Family::n2};
+  else if (p.trajectory_family == "dominant") families = {Family::dominant};
+  else throw InvalidInput(p.path + ": trajectories.family must be n1, n2, dominant or both");
+
+  const double h_fe = p.fe_size > 0 ? p.fe_size : 0.5 * p.grid.h;
+  TraceOptions o;
+  o.spacing = p.trajectory_spacing > 0 ? p.trajectory_spacing : 8.0 * p.grid.h;
+  o.step = 0.25 * h_fe;
+  o.seeds = p.trajectory_seeds;
+  SurfaceCurveOptions so;
+  so.resample_step = 0.25 * p.grid.h;
+  double deviation = 0, total = 0;
+  int closed = 0;
+  nlohmann::json spacing = nlohmann::json::object(), stops = nlohmann::json::object();
+  for (Family fam : families) {
+    o.family = fam;
+    std::vector<Trajectory> traced = trace_family(field, o);
+    for (const auto& t : traced)
+      for (StopReason s : {t.stop_start, t.stop_end}) stops[to_string(s)] = stops.value(to_string(s), 0) + 1;
+    std::vector<SurfaceCurve> curves = to_surface(face, field, traced, fam, so);
+    SpacingStats st = curve_spacing(curves);
+    spacing[family_name(fam)] = {{"min", st.min}, {"mean", st.mean}};
+    for (const auto& c : curves) {
+      deviation = std::max(deviation, c.max_field_deviation_deg);
+      total += c.length();
+      closed += c.closed;
+    }
+    r.curves.insert(r.curves.end(), curves.begin(), curves.end());
+  }
+  const auto& first = spacing.begin().value();
+  r.report = {{"family", p.trajectory_family},
+              {"count", r.curves.size()},
+              {"total_length_m", total},
+              {"target_spacing_m", o.spacing},
+              {"spacing_m", first},
+              {"spacing_by_family_m", spacing},
+              {"closed", closed},
+              {"max_field_deviation_deg", deviation},
+              {"stops", stops},
+              {"trace_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
+  return r;
+}
+
+TraceRun run_trace_job(const Project& p, const std::filesystem::path& out_dir, Progress& progress) {
+  Face face = load_surface(p.surface);
+  check_size(face, p.grid);
+  StagedOutput out(out_dir);
+  TraceRun r = trace_project(p, face, progress);
+  write_stress_vtu(r.analysis.fe.grid, r.analysis.nodal, r.analysis.solution.u, out.path("stress.vtu"));
+  write_stress_csv(r.analysis.fe.grid, r.analysis.nodal, out.path("stress.csv"));
+  write_trajectories_csv(face, r.curves, out.path("trajectories.csv"));
+  write_trajectories_obj(r.curves, out.path("trajectories.obj"));
+  write_trajectories_vtu(r.curves, out.path("trajectories.vtu"));
+  nlohmann::json report;
+  report["surface"] = surface_section(face);
+  report["fem"] = r.analysis.report;
+  report["trajectories"] = r.report;
+  report["timings"] = {{"mesh_s", r.analysis.report["mesh_s"]}, {"assemble_s", r.analysis.report["assemble_s"]},
+                       {"solve_s", r.analysis.report["solve_s"]}, {"trace_s", r.report["trace_s"]}};
+  write_json(report, out.path("report.json"));
+  out.commit();
+  return r;
+}
+
+}  // namespace forcegrid

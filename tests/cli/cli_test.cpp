@@ -173,8 +173,22 @@ TEST(Cli, AnalyzeNamesTheFileLineAndKeyOfABadProject) {
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
+TEST(Cli, TraceWritesTrajectoriesAndTheReport) {
+  fs::path out = fresh("trace");
+  Result r = run("trace " + std::string(FORCEGRID_SOURCE_DIR) + "/examples/dome.toml --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"trajectories.csv", "trajectories.obj", "trajectories.vtu", "stress.vtu", "report.json"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  auto j = nlohmann::json::parse(slurp(out / "report.json"));
+  for (const char* k : {"count", "total_length_m", "spacing_m", "closed", "max_field_deviation_deg"})
+    EXPECT_TRUE(j["trajectories"].contains(k)) << k;
+  EXPECT_GT(j["trajectories"]["count"].get<int>(), 0);
+  std::string csv = slurp(out / "trajectories.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "curve,family,closed,x,y,z,u,v");
+}
+
 TEST(Cli, HelpOnEveryCommand) {
-  for (const char* cmd : {"", "mesh ", "quality ", "surfaces ", "export-surface ", "demo ", "analyze "}) {
+  for (const char* cmd : {"", "mesh ", "quality ", "surfaces ", "export-surface ", "demo ", "analyze ", "trace "}) {
     Result r = run(std::string(cmd) + "--help");
     EXPECT_EQ(r.code, 0) << cmd;
     EXPECT_NE(r.out.find("--"), std::string::npos) << cmd;

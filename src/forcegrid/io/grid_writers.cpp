@@ -4,28 +4,18 @@
 #include <fstream>
 #include <memory>
 
-#include "forcegrid/core/errors.h"
+#include "forcegrid/io/text_file.h"
 
 namespace forcegrid {
 namespace {
 
-//! A FILE* that closes itself; full precision output with printf formats (fast, locale-free).
-struct File {
-  std::FILE* f;
-  explicit File(const std::filesystem::path& p) : f(std::fopen(p.c_str(), "w")) {
-    if (!f) throw InvalidInput("cannot write '" + p.string() + "'");
-  }
-  ~File() {
-    if (f) std::fclose(f);
-  }
-};
 
 double rod_length(const Grid& g, size_t i) { return (g.xyz[g.rods[i][1]] - g.xyz[g.rods[i][0]]).norm(); }
 
 }  // namespace
 
 void write_obj(const Grid& grid, const std::filesystem::path& path) {
-  File out(path);
+  TextFile out(path);
   std::fprintf(out.f, "# forcegrid grid: %d nodes, %zu triangles, %zu rods\n", grid.node_count(),
                grid.triangles.size(), grid.rods.size());
   for (const auto& p : grid.xyz) std::fprintf(out.f, "v %.17g %.17g %.17g\n", p.x(), p.y(), p.z());
@@ -34,7 +24,7 @@ void write_obj(const Grid& grid, const std::filesystem::path& path) {
 }
 
 void write_vtu(const Grid& grid, const std::filesystem::path& path) {
-  File out(path);
+  TextFile out(path);
   std::FILE* f = out.f;
   const size_t cells = grid.triangles.size() + grid.rods.size();
   std::fprintf(f, "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n");
@@ -67,7 +57,7 @@ void write_vtu(const Grid& grid, const std::filesystem::path& path) {
 }
 
 void write_nodes_csv(const Grid& grid, const std::filesystem::path& path) {
-  File out(path);
+  TextFile out(path);
   std::vector<int> valence = node_valence(grid);
   std::vector<std::uint8_t> boundary = boundary_nodes(grid);
   std::fprintf(out.f, "id,x,y,z,u,v,boundary,valence\n");
@@ -80,7 +70,7 @@ void write_nodes_csv(const Grid& grid, const std::filesystem::path& path) {
 }
 
 void write_members_csv(const Grid& grid, const std::filesystem::path& path) {
-  File out(path);
+  TextFile out(path);
   std::fprintf(out.f, "id,node_a,node_b,length_m,tag\n");
   for (size_t i = 0; i < grid.rods.size(); ++i)
     std::fprintf(out.f, "%zu,%d,%d,%.9g,%s\n", i, grid.rods[i][0], grid.rods[i][1], rod_length(grid, i),
@@ -88,7 +78,7 @@ void write_members_csv(const Grid& grid, const std::filesystem::path& path) {
 }
 
 void write_dxf(const Grid& grid, const std::filesystem::path& path) {
-  File out(path);
+  TextFile out(path);
   std::FILE* f = out.f;
   std::fprintf(f, "0\nSECTION\n2\nENTITIES\n");
   for (size_t i = 0; i < grid.rods.size(); ++i) {
@@ -108,7 +98,7 @@ void write_dxf(const Grid& grid, const std::filesystem::path& path) {
 }
 
 void write_msh(const Grid& grid, const std::filesystem::path& path) {
-  File out(path);
+  TextFile out(path);
   std::FILE* f = out.f;
   std::fprintf(f, "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n%d\n", grid.node_count());
   for (int i = 0; i < grid.node_count(); ++i)

@@ -2,24 +2,12 @@
 
 #include <cstdio>
 
-#include "forcegrid/core/errors.h"
+#include "forcegrid/io/text_file.h"
 
 namespace forcegrid {
-namespace {
-
-struct File {
-  std::FILE* f;
-  explicit File(const std::filesystem::path& p) : f(std::fopen(p.c_str(), "w")) {
-    if (!f) throw InvalidInput("cannot write '" + p.string() + "'");
-  }
-  ~File() { std::fclose(f); }
-};
-
-}  // namespace
-
 void write_stress_vtu(const Grid& g, const std::vector<NodalStress>& s, const Eigen::VectorXd& u,
                       const std::filesystem::path& path) {
-  File out(path);
+  TextFile out(path);
   std::FILE* f = out.f;
   std::fprintf(f, "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n");
   std::fprintf(f, "<UnstructuredGrid>\n<Piece NumberOfPoints=\"%d\" NumberOfCells=\"%zu\">\n", g.node_count(), g.triangles.size());
@@ -55,7 +43,7 @@ void write_stress_vtu(const Grid& g, const std::vector<NodalStress>& s, const Ei
 }
 
 void write_stress_csv(const Grid& g, const std::vector<NodalStress>& s, const std::filesystem::path& path) {
-  File out(path);
+  TextFile out(path);
   std::fprintf(out.f, "x,y,z,u,v,N1,N2,d1x,d1y,d1z,d2x,d2y,d2z,isotropic\n");
   for (int i = 0; i < g.node_count(); ++i) {
     const Vec3& p = g.xyz[i];

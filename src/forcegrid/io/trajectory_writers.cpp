@@ -2,27 +2,15 @@
 
 #include <cstdio>
 
-#include "forcegrid/core/errors.h"
+#include "forcegrid/io/text_file.h"
 
 namespace forcegrid {
-namespace {
-
-struct File {
-  std::FILE* f;
-  explicit File(const std::filesystem::path& p) : f(std::fopen(p.c_str(), "w")) {
-    if (!f) throw InvalidInput("cannot write '" + p.string() + "'");
-  }
-  ~File() { std::fclose(f); }
-};
-
-}  // namespace
-
 const char* family_name(Family f) {
   return f == Family::n1 ? "n1" : f == Family::n2 ? "n2" : "dominant";
 }
 
 void write_trajectories_csv(const Face& face, const std::vector<SurfaceCurve>& curves, const std::filesystem::path& path) {
-  File out(path);
+  TextFile out(path);
   std::fprintf(out.f, "curve,family,closed,x,y,z,u,v\n");
   for (size_t c = 0; c < curves.size(); ++c)
     for (size_t i = 0; i < curves[c].xyz.size(); ++i) {
@@ -34,7 +22,7 @@ void write_trajectories_csv(const Face& face, const std::vector<SurfaceCurve>& c
 }
 
 void write_trajectories_obj(const std::vector<SurfaceCurve>& curves, const std::filesystem::path& path) {
-  File out(path);
+  TextFile out(path);
   std::fprintf(out.f, "# forcegrid stress trajectories: %zu curves\n", curves.size());
   for (const auto& c : curves)
     for (const auto& p : c.xyz) std::fprintf(out.f, "v %.12g %.12g %.12g\n", p.x(), p.y(), p.z());
@@ -48,7 +36,7 @@ void write_trajectories_obj(const std::vector<SurfaceCurve>& curves, const std::
 }
 
 void write_trajectories_vtu(const std::vector<SurfaceCurve>& curves, const std::filesystem::path& path) {
-  File out(path);
+  TextFile out(path);
   std::FILE* f = out.f;
   size_t points = 0;
   for (const auto& c : curves) points += c.xyz.size();

@@ -275,33 +275,26 @@ Trajectory trace_with(const TensorField& f, const MeshPoint& start, const TraceO
   Walker w{f, o, others};
   fwd.stop_end = w.walk(start.tri, start.bary, d, start.tri, start.xyz, fwd, true);
   Trajectory out;
+  auto append = [&out](const Trajectory& from, size_t i) {
+    out.xyz.push_back(from.xyz[i]);
+    out.tri.push_back(from.tri[i]);
+    out.bary.push_back(from.bary[i]);
+  };
+  Trajectory seed;
+  seed.xyz = {start.xyz};
+  seed.tri = {start.tri};
+  seed.bary = {start.bary};
   if (fwd.stop_end == StopReason::closed) {
-    out.xyz.push_back(start.xyz);
-    out.tri.push_back(start.tri);
-    out.bary.push_back(start.bary);
-    for (size_t i = 0; i < fwd.xyz.size(); ++i) {
-      out.xyz.push_back(fwd.xyz[i]);
-      out.tri.push_back(fwd.tri[i]);
-      out.bary.push_back(fwd.bary[i]);
-    }
+    append(seed, 0);
+    for (size_t i = 0; i < fwd.xyz.size(); ++i) append(fwd, i);
     out.closed = true;
     out.stop_start = out.stop_end = StopReason::closed;
     return out;
   }
   StopReason back = w.walk(start.tri, start.bary, -d, start.tri, start.xyz, bwd, false);
-  for (size_t i = bwd.xyz.size(); i-- > 0;) {
-    out.xyz.push_back(bwd.xyz[i]);
-    out.tri.push_back(bwd.tri[i]);
-    out.bary.push_back(bwd.bary[i]);
-  }
-  out.xyz.push_back(start.xyz);
-  out.tri.push_back(start.tri);
-  out.bary.push_back(start.bary);
-  for (size_t i = 0; i < fwd.xyz.size(); ++i) {
-    out.xyz.push_back(fwd.xyz[i]);
-    out.tri.push_back(fwd.tri[i]);
-    out.bary.push_back(fwd.bary[i]);
-  }
+  for (size_t i = bwd.xyz.size(); i-- > 0;) append(bwd, i);
+  append(seed, 0);
+  for (size_t i = 0; i < fwd.xyz.size(); ++i) append(fwd, i);
   out.stop_start = back;
   out.stop_end = fwd.stop_end;
   return out;

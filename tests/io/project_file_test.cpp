@@ -78,6 +78,21 @@ TEST(ProjectFile, ErrorsNameFileLineAndKey) {
   EXPECT_THROW(read_project("/nonexistent/project.toml"), InvalidInput);
 }
 
+TEST(ProjectFile, ReadsManualSeedsIn3DAndInUV) {
+  Project p = read_project(write("seeds", "[surface]\nsource = \"builtin:dome\"\n[trajectories]\n"
+                                           "family = \"both\"\nseeds = [[1.0, 2.0, 3.0]]\nseeds_uv = [[0.5, 0.7], [1, 1]]\n"));
+  EXPECT_EQ(p.trajectory_family, "both");
+  ASSERT_EQ(p.trajectory_seeds.size(), 1u);
+  EXPECT_EQ(p.trajectory_seeds[0], Vec3(1, 2, 3));
+  ASSERT_EQ(p.trajectory_seeds_uv.size(), 2u);
+  EXPECT_EQ(p.trajectory_seeds_uv[1], Vec2(1, 1));
+  EXPECT_NE(error_of("[surface]\nsource = \"builtin:dome\"\n[trajectories]\nseeds_uv = [[1, 2, 3]]\n").find(
+                "seeds_uv must be a list of [u, v] points"),
+            std::string::npos);
+  EXPECT_NE(error_of("[surface]\nsource = \"builtin:dome\"\n[trajectories]\nfamily = \"n3\"\n").find("family"),
+            std::string::npos);
+}
+
 TEST(ProjectFile, RelativeSurfacePathsFollowTheProject) {
   Project p = read_project(write("rel", "[surface]\nsource = \"roof.step#2\"\n"));
   EXPECT_EQ(p.surface, (std::filesystem::path(::testing::TempDir()) / "roof.step#2").string());

@@ -207,27 +207,33 @@ Project read_project(const std::string& path) {
       p.combination[std::string(k.str())] = *d;
     }
   if (const toml::table* t = table(root, "trajectories", r)) {
-    r.only(*t, "[trajectories]", {"family", "spacing", "seeds"});
+    r.only(*t, "[trajectories]", {"family", "spacing", "seeds", "seeds_uv"});
     p.trajectory_family = r.text(*t, "family", p.trajectory_family, "trajectories");
     p.trajectory_spacing = r.number(*t, "spacing", 0.0, "trajectories");
     if (p.trajectory_spacing < 0) r.fail(t->get("spacing"), "trajectories.spacing must be positive");
     static const std::set<std::string> families{"n1", "n2", "dominant", "both"};
     if (!families.count(p.trajectory_family)) r.fail(t->get("family"), "trajectories.family must be n1, n2, dominant or both");
-    if (const toml::node* s = t->get("seeds")) {
+    // seeds = [[x, y, z], ...] and seeds_uv = [[u, v], ...]
+    auto points = [&](const char* key, size_t dim, const char* form, auto add) {
+      const toml::node* s = t->get(key);
+      if (!s) return;
+      const std::string what = std::string("trajectories.") + key + " must be a list of " + form + " points";
       const toml::array* a = s->as_array();
-      if (!a) r.fail(s, "trajectories.seeds must be a list of [x, y, z] points");
+      if (!a) r.fail(s, what);
       for (const auto& e : *a) {
         const toml::array* q = e.as_array();
-        if (!q || q->size() != 3) r.fail(s, "trajectories.seeds must be a list of [x, y, z] points");
-        Vec3 v;
-        for (int i = 0; i < 3; ++i) {
+        if (!q || q->size() != dim) r.fail(s, what);
+        Eigen::Vector3d v = Eigen::Vector3d::Zero();
+        for (size_t i = 0; i < dim; ++i) {
           auto d = (*q)[i].value<double>();
-          if (!d || !std::isfinite(*d)) r.fail(s, "trajectories.seeds must be a list of [x, y, z] points");
+          if (!d || !std::isfinite(*d)) r.fail(s, what);
           v(i) = *d;
         }
-        p.trajectory_seeds.push_back(v);
+        add(v);
       }
-    }
+    };
+    points("seeds", 3, "[x, y, z]", [&](const Vec3& v) { p.trajectory_seeds.push_back(v); });
+    points("seeds_uv", 2, "[u, v]", [&](const Vec3& v) { p.trajectory_seeds_uv.emplace_back(v.x(), v.y()); });
   }
   if (const toml::table* f = table(root, "frame", r)) {
     r.only(*f, "[frame]", {"design_strength", "catalogue"});

@@ -49,7 +49,8 @@ struct Project {
   std::map<std::string, double> combination;  //!< factor per load name (missing: 1)
   std::string trajectory_family = "dominant";
   double trajectory_spacing = 0;    //!< [m]; 0: 8 h
-  std::vector<Vec3> trajectory_seeds;  //!< manual seeds [m]; empty: automatic
+  std::vector<Vec3> trajectory_seeds;     //!< manual seeds [m] (`seeds`); none: automatic
+  std::vector<Vec2> trajectory_seeds_uv;  //!< manual seeds in (u,v) (`seeds_uv`)
   double design_strength = 310e3;   //!< [kN/m^2]
   std::string catalogue = "rhs";
   std::string output_dir = "out";

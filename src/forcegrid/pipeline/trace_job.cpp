@@ -35,6 +35,7 @@ TraceRun trace_project(const Project& p, const Face& face, Progress& progress) {
   o.spacing = p.trajectory_spacing > 0 ? p.trajectory_spacing : 8.0 * p.grid.h;
   o.step = 0.25 * h_fe;
   o.seeds = p.trajectory_seeds;
+  for (const Vec2& uv : p.trajectory_seeds_uv) o.seeds.push_back(face.point(face.wrap(uv)));
   SurfaceCurveOptions so;
   so.resample_step = 0.25 * p.grid.h;
   double deviation = 0, total = 0;

@@ -203,13 +203,18 @@ void Face::derivatives(const Vec2& uv, Vec3& p, Vec3& ru, Vec3& rv) const {
 }
 
 Vec3 Face::normal(const Vec2& uv) const {
-  Vec3 p, ru, rv;
+  Vec3 p, n;
+  point_and_normal(uv, p, n);
+  return n;
+}
+
+void Face::point_and_normal(const Vec2& uv, Vec3& p, Vec3& n) const {
+  Vec3 ru, rv;
   derivatives(uv, p, ru, rv);
-  Vec3 n = ru.cross(rv);
+  n = ru.cross(rv);
   double len = n.norm();
   // Singular (a pole, a collapsed edge): r_u or r_v vanishes to rounding.
-  if (!(len > 1e-9 * (ru.squaredNorm() + rv.squaredNorm()))) return Vec3::Zero();
-  return n / len;
+  n = len > 1e-9 * (ru.squaredNorm() + rv.squaredNorm()) ? Vec3(n / len) : Vec3::Zero();
 }
 
 Vec2 Face::project(const Vec3& x, const Vec2& guess) const {

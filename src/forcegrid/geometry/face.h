@@ -39,6 +39,8 @@ class Face {
   //! Unit normal r_u x r_v / |r_u x r_v|; the zero vector at a singular point (a pole), where
   //! |r_u x r_v| < 1e-9 (|r_u|^2 + |r_v|^2).
   Vec3 normal(const Vec2& uv) const;
+  //! point(uv) and normal(uv) from one evaluation.
+  void point_and_normal(const Vec2& uv, Vec3& p, Vec3& n) const;
   //! The (u,v) of the surface point closest to x, found by Newton steps from guess.
   Vec2 project(const Vec3& x, const Vec2& guess) const;
 

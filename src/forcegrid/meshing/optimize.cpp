@@ -155,12 +155,18 @@ class Optimizer {
     return M.inverse() * J;
   }
 
-  void evaluate(const Vec2& uv, Vec3& xyz, Vec3& normal) const {
-    xyz = face_.point(uv);
-    normal = face_.normal(uv);
-  }
+  void evaluate(const Vec2& uv, Vec3& xyz, Vec3& normal) const { face_.point_and_normal(uv, xyz, normal); }
 
-  double angle_of(const std::array<int, 3>& t) const { return min_angle(m_.xyz[t[0]], m_.xyz[t[1]], m_.xyz[t[2]]); }
+  //! Smallest angle of a triangle [rad]: opposite its shortest side, by the law of cosines (one
+  //! acos instead of three atan2; this runs for every candidate move).
+  double angle_of(const std::array<int, 3>& t) const {
+    const Vec3 &a = m_.xyz[t[0]], &b = m_.xyz[t[1]], &c = m_.xyz[t[2]];
+    double la = (b - c).squaredNorm(), lb = (c - a).squaredNorm(), lc = (a - b).squaredNorm();
+    double s = std::min({la, lb, lc}), p = la + lb + lc - s, q = std::max({la, lb, lc});
+    double r = p - q;  // the middle one
+    double cosine = (q + r - s) / (2.0 * std::sqrt(q * r));
+    return std::acos(std::clamp(cosine, -1.0, 1.0));
+  }
 
   double local_min_angle(int i) const {
     double a = M_PI;

@@ -58,6 +58,7 @@ class Optimizer {
       if (changed == 0) break;
     }
     for (int s = 0; s < opt_.smoothing_sweeps; ++s) r.moves += smooth_sweep();
+    for (int s = 0; s < opt_.smoothing_sweeps; ++s) r.moves += angle_sweep();
     r.et_total_after = total_quality();
     return r;
   }
@@ -263,6 +264,61 @@ class Optimizer {
           m_.xyz[i] = face_.edge_point(slide.loop, slide.edge, best_t);
         }
         ++moved;
+      }
+    }
+    return moved;
+  }
+
+  //! Polish around the worst angles: a node next to an angle below kPoorAngle moves toward its
+  //! neighbours' centroid (full, half, quarter step) only if its own worst angle opens and the
+  //! local E(T) grows by at most kEtMargin.
+  int angle_sweep() {
+    int moved = 0;
+    for (int i = 0; i < static_cast<int>(m_.xyz.size()); ++i) {
+      if (fixed_[i] || node_tris_[i].empty()) continue;
+      double angle0 = local_min_angle(i);
+      if (angle0 >= kPoorAngle) continue;
+      double before;
+      if (!local(i, before)) continue;
+      Vec3 centroid = Vec3::Zero();
+      int count = 0;
+      for (int t : node_tris_[i])
+        for (int n : m_.triangles[t])
+          if (n != i) centroid += m_.xyz[n], ++count;
+      centroid /= count;
+      const Vec2 old_uv = m_.uv[i];
+      const Vec3 old_xyz = m_.xyz[i], old_normal = normal_[i];
+      const Eigen::Matrix<double, 2, 3> T = tangent_map(i);
+      const SlidingNode slide = sliding_[i];
+      const Vec3 tangent = slide.loop >= 0 ? edge_tangent(slide) : Vec3::Zero();
+      bool accepted = false;
+      double t = slide.t;
+      for (double step : {1.0, 0.5, 0.25}) {
+        const Vec3 delta = step * (centroid - old_xyz);
+        if (slide.loop >= 0) {  // along its boundary edge only
+          if (!(tangent.squaredNorm() > 0)) break;
+          t = edge_clamp(slide, slide.t + tangent.dot(delta) / tangent.squaredNorm());
+          m_.uv[i] = face_.edge_uv(slide.loop, slide.edge, t);
+          evaluate(m_.uv[i], m_.xyz[i], normal_[i]);
+          m_.xyz[i] = face_.edge_point(slide.loop, slide.edge, t);
+        } else {
+          m_.uv[i] = face_.wrap(old_uv + T * delta);
+          evaluate(m_.uv[i], m_.xyz[i], normal_[i]);
+        }
+        double after;
+        if (normal_[i].squaredNorm() > 0 && local(i, after) && after < (1 + kEtMargin) * before &&
+            local_min_angle(i) > angle0 + 1e-9) {
+          accepted = true;
+          break;
+        }
+      }
+      if (accepted) {
+        if (slide.loop >= 0) sliding_[i].t = t;
+        ++moved;
+      } else {
+        m_.uv[i] = old_uv;
+        m_.xyz[i] = old_xyz;
+        normal_[i] = old_normal;
       }
     }
     return moved;

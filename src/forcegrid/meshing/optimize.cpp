@@ -131,6 +131,28 @@ class Optimizer {
   }
 
   //! The (u,v) step whose image in node i's tangent plane is closest to the 3D step delta.
+  //! Puts node i at its old place moved by delta: along its boundary edge (one Newton step of the
+  //! projection onto the curve) when it slides, else by one Newton step of the projection from
+  //! its tangent plane T (the node lands exactly on the surface; only its distance from the
+  //! heuristic goal is approximate). Returns false if the edge has no tangent; t: the new edge
+  //! parameter of a sliding node.
+  bool place(int i, const Vec2& old_uv, const Vec3& delta, const Eigen::Matrix<double, 2, 3>& T,
+             const Vec3& edge_tangent_at_i, double& t) {
+    const SlidingNode& slide = sliding_[i];
+    if (slide.loop >= 0) {
+      double tt = edge_tangent_at_i.squaredNorm();
+      if (!(tt > 0)) return false;
+      t = edge_clamp(slide, slide.t + edge_tangent_at_i.dot(delta) / tt);
+      m_.uv[i] = face_.edge_uv(slide.loop, slide.edge, t);
+      evaluate(m_.uv[i], m_.xyz[i], normal_[i]);
+      m_.xyz[i] = face_.edge_point(slide.loop, slide.edge, t);
+    } else {
+      m_.uv[i] = face_.wrap(old_uv + T * delta);
+      evaluate(m_.uv[i], m_.xyz[i], normal_[i]);
+    }
+    return true;
+  }
+
   //! d/dt of the boundary edge's 3D point at the sliding node.
   Vec3 edge_tangent(const SlidingNode& n) const {
     const auto& e = face_.loops()[n.loop].edges[n.edge];
@@ -222,21 +244,8 @@ class Optimizer {
       if (slide.loop >= 0) curve_tangent = edge_tangent(slide);
       for (const Vec3& goal : {centroid, spring})
         for (double step : {1.0, 0.5}) {
-          const Vec3 delta = step * (goal - old_xyz);
           double t = slide.t;
-          if (slide.loop >= 0) {
-            // Along the boundary edge only: one Newton step of the projection onto the curve.
-            double tt = curve_tangent.squaredNorm();
-            if (!(tt > 0)) continue;
-            t = edge_clamp(slide, slide.t + curve_tangent.dot(delta) / tt);
-            m_.uv[i] = face_.edge_uv(slide.loop, slide.edge, t);
-          } else {
-            // One Newton step of the projection from the node's tangent plane: the node lands
-            // exactly on the surface; only its distance from the (heuristic) goal is approximate.
-            m_.uv[i] = face_.wrap(old_uv + T * delta);
-          }
-          evaluate(m_.uv[i], m_.xyz[i], normal_[i]);
-          if (slide.loop >= 0) m_.xyz[i] = face_.edge_point(slide.loop, slide.edge, t);
+          if (!place(i, old_uv, step * (goal - old_xyz), T, curve_tangent, t)) continue;
           double after;
           if (normal_[i].squaredNorm() > 0 && local(i, after)) {
             double angle = local_min_angle(i);
@@ -294,17 +303,7 @@ class Optimizer {
       bool accepted = false;
       double t = slide.t;
       for (double step : {1.0, 0.5, 0.25}) {
-        const Vec3 delta = step * (centroid - old_xyz);
-        if (slide.loop >= 0) {  // along its boundary edge only
-          if (!(tangent.squaredNorm() > 0)) break;
-          t = edge_clamp(slide, slide.t + tangent.dot(delta) / tangent.squaredNorm());
-          m_.uv[i] = face_.edge_uv(slide.loop, slide.edge, t);
-          evaluate(m_.uv[i], m_.xyz[i], normal_[i]);
-          m_.xyz[i] = face_.edge_point(slide.loop, slide.edge, t);
-        } else {
-          m_.uv[i] = face_.wrap(old_uv + T * delta);
-          evaluate(m_.uv[i], m_.xyz[i], normal_[i]);
-        }
+        if (!place(i, old_uv, step * (centroid - old_xyz), T, tangent, t)) break;
         double after;
         if (normal_[i].squaredNorm() > 0 && local(i, after) && after < (1 + kEtMargin) * before &&
             local_min_angle(i) > angle0 + 1e-9) {

@@ -30,6 +30,10 @@ void add_surfaces(CLI::App& app, Common&) {
       if (f.has_pole) notes += "pole ";
       std::printf("#%-4d %-10s %12.3f  %-44s %5d %5d  %s\n", f.index, f.surface.c_str(), f.area_m2, box,
                   f.loops, f.edges, notes.c_str());
+      for (const auto& e : f.edge_list)
+        std::printf("      edge %-3d loop %-2d %10.3f m  (%.2f, %.2f, %.2f) -> (%.2f, %.2f, %.2f)%s\n", e.index, e.loop,
+                    e.length_m, e.start.x(), e.start.y(), e.start.z(), e.end.x(), e.end.y(), e.end.z(),
+                    e.seam ? "  seam" : e.degenerate ? "  pole" : "");
     }
   });
 }

@@ -104,6 +104,7 @@ TEST(Cli, ExportListAndMeshAStepFile) {
   ASSERT_EQ(list.code, 0) << list.err;
   EXPECT_NE(list.out.find("#1"), std::string::npos);
   EXPECT_NE(list.out.find("pole"), std::string::npos);
+  EXPECT_NE(list.out.find("edge 0"), std::string::npos) << "edges are listed for selection by index";
   EXPECT_EQ(run("mesh " + step.string() + "#1 --out " + (dir / "out").string()).code, 0);
 }
 

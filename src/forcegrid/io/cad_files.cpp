@@ -122,12 +122,20 @@ std::vector<FaceInfo> list_faces(const std::string& path) {
     info.box = f.bounding_box();
     info.loops = static_cast<int>(f.loops().size());
     info.holes = info.loops - 1;
-    for (const auto& loop : f.loops())
-      for (const auto& e : loop.edges) {
+    for (int l = 0; l < static_cast<int>(f.loops().size()); ++l)
+      for (int k = 0; k < static_cast<int>(f.loops()[l].edges.size()); ++k) {
+        const auto& e = f.loops()[l].edges[k];
         ++info.edges;
         info.has_seam |= e.seam;
         info.has_pole |= e.degenerate;
+        bool listed = false;
+        for (const auto& x : info.edge_list) listed |= x.index == e.edge_index;
+        if (!listed)
+          info.edge_list.push_back({e.edge_index, l, e.length, f.edge_point(l, k, e.t_start),
+                                    f.edge_point(l, k, e.t_end), e.seam, e.degenerate});
       }
+    std::sort(info.edge_list.begin(), info.edge_list.end(),
+              [](const EdgeInfo& a, const EdgeInfo& b) { return a.index < b.index; });
     out.push_back(info);
   }
   return out;

@@ -8,6 +8,15 @@
 
 namespace forcegrid {
 
+//! One boundary edge as a project file selects it (`edges = [i]`, `loops = [l]`).
+struct EdgeInfo {
+  int index = 0;   //!< BoundaryEdge::edge_index
+  int loop = 0;    //!< 0 the outer loop
+  double length_m = 0;
+  Vec3 start = Vec3::Zero(), end = Vec3::Zero();
+  bool seam = false, degenerate = false;
+};
+
 struct FaceInfo {
   int index = 0;          //!< 1-based, as in "file.step#2"
   std::string surface;    //!< surface type: plane, bspline, revolution, ...
@@ -15,6 +24,7 @@ struct FaceInfo {
   Box3 box;
   int loops = 0, holes = 0, edges = 0;
   bool has_seam = false, has_pole = false;
+  std::vector<EdgeInfo> edge_list;  //!< each edge once (a seam's two sides once), by index
 };
 
 //! Every face of a CAD file, in file order. Throws InvalidInput / GeometryError on a bad file.

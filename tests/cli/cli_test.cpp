@@ -188,6 +188,15 @@ TEST(Cli, TraceWritesTrajectoriesAndTheReport) {
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "curve,family,closed,x,y,z,u,v");
 }
 
+TEST(Cli, TraceIsByteIdenticalRunToRun) {
+  fs::path a = fresh("trace_a"), b = fresh("trace_b");
+  const std::string project = std::string(FORCEGRID_SOURCE_DIR) + "/examples/dome.toml";
+  ASSERT_EQ(run("trace " + project + " --out " + a.string()).code, 0);
+  ASSERT_EQ(run("trace " + project + " --out " + b.string()).code, 0);
+  for (const char* f : {"stress.csv", "stress.vtu", "trajectories.csv", "trajectories.obj", "trajectories.vtu"})
+    EXPECT_EQ(slurp(a / f), slurp(b / f)) << f;
+}
+
 TEST(Cli, HelpOnEveryCommand) {
   for (const char* cmd : {"", "mesh ", "quality ", "surfaces ", "export-surface ", "demo ", "analyze ", "trace "}) {
     Result r = run(std::string(cmd) + "--help");

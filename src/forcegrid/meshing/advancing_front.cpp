@@ -305,6 +305,9 @@ class Front {
     const Vec2 &ua = mesh_.uv[a], &ub = mesh_.uv[b];
     double area2 = orient(ua, ub, uv_c);
     if (!(area2 > uv_eps_)) return false;
+    // A triangular hole in the front (b->c and c->a are front segments too) closes whatever its
+    // shape in 3D: nothing else can fill it; swaps and smoothing mend a sliver afterwards.
+    if (!new_point && index_.count(pair_key(b, c)) && index_.count(pair_key(c, a))) return true;
     if (!degenerate_base) {
       Vec3 nc = new_point ? face_.normal(uv_c) : normal_[c];
       if (!upright(a, b, xyz_c, nc, min_cos)) return false;

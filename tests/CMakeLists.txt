@@ -15,6 +15,7 @@ forcegrid_test(core_tests SOURCES core/grid_test.cpp LIBS forcegrid::core)
 forcegrid_test(geometry_tests SOURCES geometry/face_test.cpp LIBS forcegrid::geometry)
 forcegrid_test(meshing_tests
   SOURCES meshing/quality_test.cpp meshing/boundary_division_test.cpp meshing/surface_mesher_test.cpp
+          meshing/guided_mesher_test.cpp
   LIBS forcegrid::meshing forcegrid::io)
 forcegrid_test(io_tests
   SOURCES io/cad_files_test.cpp io/grid_files_test.cpp io/output_dir_test.cpp io/project_file_test.cpp

@@ -104,9 +104,11 @@ class Front {
     uv_eps_ = 1e-12 * span.x() * span.y();
   }
 
-  void add(int a, int b, double kind, int layer) {
+  //! Adds a -> b; an opposite segment b -> a already in the front cancels with it, unless
+  //! both_sides (a constraint curve is front on both of its sides from the start).
+  void add(int a, int b, double kind, int layer, bool both_sides = false) {
     auto key = pair_key(b, a);
-    if (auto it = index_.find(key); it != index_.end()) {  // opposite segment: the two cancel
+    if (auto it = index_.find(key); !both_sides && it != index_.end()) {  // the two cancel
       kill(it->second);
       return;
     }
@@ -424,7 +426,7 @@ FrontMesh advance_front(const Face& face, std::vector<Vec2> uv, std::vector<Vec3
                         const std::vector<FrontSegment>& front, const AdvancingFrontOptions& options,
                         Progress& progress) {
   Front f(face, std::move(uv), std::move(xyz), options);
-  for (const auto& s : front) f.add(s.a, s.b, s.kind, s.layer);
+  for (const auto& s : front) f.add(s.a, s.b, s.kind, s.layer, s.both_sides);
   return f.run(progress);
 }
 

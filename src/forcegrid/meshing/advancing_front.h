@@ -21,6 +21,9 @@ struct FrontSegment {
   int a = 0, b = 0;   //!< node indices; the unmeshed region is to the left of a -> b in (u,v)
   double kind = 10.0; //!< v in rho = v + l + n R
   int layer = 0;      //!< n in rho
+  //! A constraint (trajectory) segment: give it in both directions with both_sides set, so that
+  //! the pair does not cancel and both sides are meshed.
+  bool both_sides = false;
 };
 
 struct AdvancingFrontOptions {

@@ -86,6 +86,11 @@ std::vector<int> merge_coincident_nodes(FrontMesh& mesh, const std::vector<int>&
 }
 
 SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, Progress& progress) {
+  return mesh_surface(face, options, FrontConstraints{}, progress);
+}
+
+SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, const FrontConstraints& guide,
+                         Progress& progress) {
   check_size(face, options.size);
   SurfaceMesh result;
   auto t0 = std::chrono::steady_clock::now();
@@ -102,6 +107,16 @@ SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, Progress&
       front.push_back({loop[i], loop[(i + 1) % loop.size()], 10.0, 0});
   const int boundary_count = static_cast<int>(division.nodes.size());
   result.boundary_nodes = boundary_count;
+  // Constraint nodes follow the boundary's; each constraint segment is front on both sides.
+  for (size_t i = 0; i < guide.uv.size(); ++i) {
+    uv.push_back(guide.uv[i]);
+    xyz.push_back(guide.xyz[i]);
+  }
+  for (const auto& s : guide.segments) {
+    int a = boundary_count + s[0], b = boundary_count + s[1];
+    front.push_back({a, b, guide.kind, 0, true});
+    front.push_back({b, a, guide.kind, 0, true});
+  }
   result.timings.divide_s = seconds_since(t0);
 
   t0 = std::chrono::steady_clock::now();
@@ -148,6 +163,9 @@ SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, Progress&
       if (node.at_vertex || edge.seam || edge.degenerate) continue;
       constraints.sliding[merged[i]] = {node.loop, node.edge, node.t};
     }
+    for (size_t i = 0; i < guide.uv.size(); ++i) constraints.fixed[merged[boundary_count + i]] = 1;
+    for (const auto& s : guide.segments)
+      constraints.locked_edges.push_back({merged[boundary_count + s[0]], merged[boundary_count + s[1]]});
     OptimizeOptions oo;
     oo.size = options.size;
     oo.rounds = options.optimize_rounds;
@@ -160,7 +178,14 @@ SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, Progress&
   result.grid.xyz = std::move(mesh.xyz);
   result.grid.uv = std::move(mesh.uv);
   result.grid.triangles = std::move(mesh.triangles);
+  // Constraint segments are rods tagged trajectory.
+  for (const auto& s : guide.segments) {
+    int a = merged[boundary_count + s[0]], b = merged[boundary_count + s[1]];
+    result.grid.rods.push_back({std::min(a, b), std::max(a, b)});
+    result.grid.rod_tags.push_back(RodTag::trajectory);
+  }
   rebuild_rods(result.grid);
+  for (size_t i = 0; i < guide.uv.size(); ++i) result.constraint_nodes.push_back(merged[boundary_count + i]);
   return result;
 }
 

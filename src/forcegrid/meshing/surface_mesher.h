@@ -29,6 +29,7 @@ struct SurfaceMesh {
   //! (BoundaryEdge::edge_index) of the one or two edges it lies on (-1 for none).
   std::vector<int> node_loop;
   std::vector<std::array<int, 2>> node_edges;
+  std::vector<int> constraint_nodes;  //!< grid node of each FrontConstraints node
   OptimizeResult optimization;
   MeshTimings timings;
   int boundary_nodes = 0;
@@ -37,6 +38,20 @@ struct SurfaceMesh {
 //! Triangular grid on face with rods of about options.size.h. Throws InvalidInput for a size that
 //! does not fit the face, MeshingError if meshing fails.
 SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, Progress& progress);
+
+//! Interior constraint curves for the front: nodes and the segments between them (indices into
+//! these nodes). Each segment becomes front on both of its sides with priority kind (v), stays a
+//! rod (tagged trajectory) and its nodes are held fixed by the optimisation.
+struct FrontConstraints {
+  std::vector<Vec2> uv;   //!< #constraint nodes
+  std::vector<Vec3> xyz;  //!< #constraint nodes [m]
+  std::vector<std::array<int, 2>> segments;
+  double kind = 0.0;
+};
+
+//! The same with constraint curves (the guided grid builds on this).
+SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, const FrontConstraints& guide,
+                         Progress& progress);
 
 //! Checks a size field against a face: finite, positive, ordered, not below 1e-6 of the face's
 //! extent and not larger than the face. Throws InvalidInput naming the offending value.

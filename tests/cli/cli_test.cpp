@@ -156,6 +156,8 @@ TEST(Cli, AnalyzeWritesTheStressFieldAndReport) {
   EXPECT_LT(j["n2_min"].get<double>(), 0.0) << "a dome under gravity is compressed";
   std::string csv = slurp(out / "stress.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "x,y,z,u,v,N1,N2,d1x,d1y,d1z,d2x,d2y,d2z,isotropic");
+  std::string vtu = slurp(out / "stress.vtu");
+  EXPECT_NE(vtu.find("Name=\"M_local\""), std::string::npos) << "element moments are written";
 }
 
 TEST(Cli, AnalyzeNamesTheFileLineAndKeyOfABadProject) {

@@ -6,7 +6,7 @@
 
 namespace forcegrid {
 void write_stress_vtu(const Grid& g, const std::vector<NodalStress>& s, const Eigen::VectorXd& u,
-                      const std::filesystem::path& path) {
+                      const std::filesystem::path& path, const std::vector<ShellResultants>* elements) {
   TextFile out(path);
   std::FILE* f = out.f;
   std::fprintf(f, "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n");
@@ -39,7 +39,20 @@ void write_stress_vtu(const Grid& g, const std::vector<NodalStress>& s, const Ei
   vector("d1", [&](size_t i) { return s[i].d1; });
   vector("d2", [&](size_t i) { return s[i].d2; });
   vector("displacement", [&](size_t i) { return Vec3(u.segment<3>(6 * i)); });
-  std::fprintf(f, "</PointData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n");
+  std::fprintf(f, "</PointData>\n");
+  if (elements && elements->size() == g.triangles.size()) {
+    std::fprintf(f, "<CellData>\n");
+    for (const char* name : {"N_local", "M_local"}) {
+      std::fprintf(f, "<DataArray type=\"Float64\" Name=\"%s\" NumberOfComponents=\"3\" format=\"ascii\">\n", name);
+      for (const auto& e : *elements) {
+        const Eigen::Vector3d& v = name[0] == 'N' ? e.N : e.M;
+        std::fprintf(f, "%.9g %.9g %.9g\n", v.x(), v.y(), v.z());
+      }
+      std::fprintf(f, "</DataArray>\n");
+    }
+    std::fprintf(f, "</CellData>\n");
+  }
+  std::fprintf(f, "</Piece>\n</UnstructuredGrid>\n</VTKFile>\n");
 }
 
 void write_stress_csv(const Grid& g, const std::vector<NodalStress>& s, const std::filesystem::path& path) {

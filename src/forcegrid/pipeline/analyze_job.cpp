@@ -132,7 +132,7 @@ Analysis run_analyze_job(const Project& p, const std::filesystem::path& out_dir,
   check_size(face, p.grid);
   StagedOutput out(out_dir);
   Analysis a = analyze(p, face, progress);
-  write_stress_vtu(a.fe.grid, a.nodal, a.solution.u, out.path("stress.vtu"));
+  write_stress_vtu(a.fe.grid, a.nodal, a.solution.u, out.path("stress.vtu"), &a.solution.elements);
   write_stress_csv(a.fe.grid, a.nodal, out.path("stress.csv"));
   write_obj(a.fe.grid, out.path("fe_mesh.obj"));
   nlohmann::json report;

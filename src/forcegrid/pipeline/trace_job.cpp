@@ -75,7 +75,8 @@ TraceRun run_trace_job(const Project& p, const std::filesystem::path& out_dir, P
   check_size(face, p.grid);
   StagedOutput out(out_dir);
   TraceRun r = trace_project(p, face, progress);
-  write_stress_vtu(r.analysis.fe.grid, r.analysis.nodal, r.analysis.solution.u, out.path("stress.vtu"));
+  write_stress_vtu(r.analysis.fe.grid, r.analysis.nodal, r.analysis.solution.u, out.path("stress.vtu"),
+                   &r.analysis.solution.elements);
   write_stress_csv(r.analysis.fe.grid, r.analysis.nodal, out.path("stress.csv"));
   write_trajectories_csv(face, r.curves, out.path("trajectories.csv"));
   write_trajectories_obj(r.curves, out.path("trajectories.obj"));

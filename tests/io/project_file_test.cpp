@@ -17,8 +17,12 @@ std::string write(const std::string& name, const std::string& text) {
 }
 
 std::string error_of(const std::string& text) {
+  // A file of its own per call: ctest runs the test cases of this file in parallel.
+  static int calls = 0;
+  const std::string name = std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
+                           std::to_string(++calls);
   try {
-    read_project(write("bad", text));
+    read_project(write(name, text));
   } catch (const InvalidInput& e) {
     return e.what();
   }

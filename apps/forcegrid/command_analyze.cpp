@@ -9,16 +9,11 @@ namespace forcegrid::cli {
 
 void add_analyze(CLI::App& app, Common& common) {
   auto* cmd = app.add_subcommand("analyze", "shell analysis of a project: principal membrane forces");
-  struct Args {
-    std::string project;
-    std::string out;
-  };
-  auto a = std::make_shared<Args>();
-  cmd->add_option("PROJECT", a->project, "project file (.toml)")->required();
-  cmd->add_option("--out", a->out, "output folder (default: [output] dir of the project)");
+  auto a = std::make_shared<ProjectArgs>();
+  a->add(*cmd);
   cmd->callback([a, &common] {
     Project p = read_project(a->project);
-    std::string out = a->out.empty() ? p.output_dir : a->out;
+    std::string out = a->out_dir(p.output_dir);
     Progress progress(common.progress_enabled());
     Analysis r = run_analyze_job(p, out, progress);
     if (!common.quiet)

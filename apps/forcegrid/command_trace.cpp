@@ -9,20 +9,16 @@ namespace forcegrid::cli {
 
 void add_trace(CLI::App& app, Common& common) {
   auto* cmd = app.add_subcommand("trace", "shell analysis and evenly spaced principal stress trajectories");
-  struct Args {
-    std::string project, out;
-  };
-  auto a = std::make_shared<Args>();
-  cmd->add_option("PROJECT", a->project, "project file (.toml)")->required();
-  cmd->add_option("--out", a->out, "output folder (default: [output] dir of the project)");
+  auto a = std::make_shared<ProjectArgs>();
+  a->add(*cmd);
   cmd->callback([a, &common] {
     Project p = read_project(a->project);
-    std::string out = a->out.empty() ? p.output_dir : a->out;
+    std::string out = a->out_dir(p.output_dir);
     Progress progress(common.progress_enabled());
     TraceRun r = run_trace_job(p, out, progress);
     if (!common.quiet)
       std::printf("trajectories: %zu curves (%d closed), %.0f m in all, spacing %.1f m mean (target %.1f)\n"
-                  "outputs in %s/ (trajectories.csv/.obj/.vtu, stress.vtu, stress.csv, report.json)\n",
+                  "outputs in %s/ (trajectories.csv/.obj/.vtu, stress.vtu, stress.csv, fe_mesh.obj, report.json)\n",
                   r.curves.size(), r.report["closed"].get<int>(), r.report["total_length_m"].get<double>(),
                   r.report["spacing_m"]["mean"].get<double>(), r.report["target_spacing_m"].get<double>(), out.c_str());
   });

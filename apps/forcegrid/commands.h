@@ -18,6 +18,14 @@ void add_demo(CLI::App& app, Common& common);
 void add_analyze(CLI::App& app, Common& common);
 void add_trace(CLI::App& app, Common& common);
 
+//! PROJECT and --out of the commands that run a project file.
+struct ProjectArgs {
+  std::string project, out;
+  void add(CLI::App& cmd);
+  //! --out, or the project's [output] dir.
+  std::string out_dir(const std::string& project_default) const { return out.empty() ? project_default : out; }
+};
+
 //! Adds --size/--min/--max to a command; defaults h = 2.0 in [1.5, 3.0] (seed 1, section 4.3.1).
 struct SizeFlags {
   double h = 2.0, h_min = -1, h_max = -1;

@@ -17,6 +17,11 @@ void SizeFlags::add(CLI::App& cmd) {
   cmd.add_option("--max", h_max, "longest admissible rod [m] (default 1.5 h)");
 }
 
+void ProjectArgs::add(CLI::App& cmd) {
+  cmd.add_option("PROJECT", project, "project file (.toml)")->required();
+  cmd.add_option("--out", out, "output folder (default: [output] dir of the project)");
+}
+
 void SizeFlags::resolve() {
   if (h_min < 0) h_min = 0.75 * h;
   if (h_max < 0) h_max = 1.5 * h;

@@ -13,6 +13,18 @@
 
 namespace forcegrid {
 
+double fe_mesh_size(const Project& p) { return p.fe_size > 0 ? p.fe_size : 0.5 * p.grid.h; }
+
+void write_analysis_files(const Analysis& a, const StagedOutput& out, nlohmann::json& report) {
+  write_stress_vtu(a.fe.grid, a.nodal, a.solution.u, out.path("stress.vtu"), &a.solution.elements);
+  write_stress_csv(a.fe.grid, a.nodal, out.path("stress.csv"));
+  write_obj(a.fe.grid, out.path("fe_mesh.obj"));
+  report["fem"] = a.report;
+  report["timings"]["mesh_s"] = a.report["mesh_s"];
+  report["timings"]["assemble_s"] = a.report["assemble_s"];
+  report["timings"]["solve_s"] = a.report["solve_s"];
+}
+
 std::vector<int> select_boundary_nodes(const SurfaceMesh& fe, const BoundarySelection& sel) {
   std::vector<std::uint8_t> on_boundary = boundary_nodes(fe.grid);
   std::vector<int> out;
@@ -34,7 +46,7 @@ Analysis analyze(const Project& p, const Face& face, Progress& progress) {
   Analysis a;
   auto t0 = clock::now();
   MeshOptions mo;
-  const double h = p.fe_size > 0 ? p.fe_size : 0.5 * p.grid.h;
+  const double h = fe_mesh_size(p);
   mo.size = {h, 0.75 * h, 1.5 * h, {}};
   a.fe = mesh_surface(face, mo, progress);
   const double mesh_s = seconds(t0);
@@ -132,14 +144,9 @@ Analysis run_analyze_job(const Project& p, const std::filesystem::path& out_dir,
   check_size(face, p.grid);
   StagedOutput out(out_dir);
   Analysis a = analyze(p, face, progress);
-  write_stress_vtu(a.fe.grid, a.nodal, a.solution.u, out.path("stress.vtu"), &a.solution.elements);
-  write_stress_csv(a.fe.grid, a.nodal, out.path("stress.csv"));
-  write_obj(a.fe.grid, out.path("fe_mesh.obj"));
   nlohmann::json report;
   report["surface"] = surface_section(face);
-  report["fem"] = a.report;
-  report["timings"] = {{"mesh_s", a.report["mesh_s"]}, {"assemble_s", a.report["assemble_s"]},
-                       {"solve_s", a.report["solve_s"]}};
+  write_analysis_files(a, out, report);
   write_json(report, out.path("report.json"));
   out.commit();
   return a;

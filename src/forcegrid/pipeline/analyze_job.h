@@ -13,6 +13,8 @@
 
 namespace forcegrid {
 
+class StagedOutput;
+
 struct Analysis {
   SurfaceMesh fe;                     //!< the FE mesh
   ShellModel model;                   //!< supports and combined loads applied
@@ -20,6 +22,12 @@ struct Analysis {
   std::vector<NodalStress> nodal;     //!< #FE nodes
   nlohmann::json report;              //!< the "fem" section
 };
+
+//! h_fe: the project's [fem] size, or half the grid size (seed 1).
+double fe_mesh_size(const Project& p);
+
+//! Writes stress.vtu, stress.csv and fe_mesh.obj, and fills report's "fem" and "timings".
+void write_analysis_files(const Analysis& a, const StagedOutput& out, nlohmann::json& report);
 
 //! Nodes of the FE mesh's boundary chosen by sel; InvalidInput naming sel if none is.
 std::vector<int> select_boundary_nodes(const SurfaceMesh& fe, const BoundarySelection& sel);

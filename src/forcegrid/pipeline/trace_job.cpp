@@ -4,10 +4,8 @@
 
 #include "forcegrid/core/errors.h"
 #include "forcegrid/io/cad_files.h"
-#include "forcegrid/io/grid_writers.h"
 #include "forcegrid/io/output_dir.h"
 #include "forcegrid/io/report_json.h"
-#include "forcegrid/io/stress_writers.h"
 #include "forcegrid/io/trajectory_writers.h"
 
 namespace forcegrid {
@@ -30,7 +28,7 @@ TraceRun trace_project(const Project& p, const Face& face, Progress& progress) {
   else if (p.trajectory_family == "dominant") families = {Family::dominant};
   else throw InvalidInput(p.path + ": trajectories.family must be n1, n2, dominant or both");
 
-  const double h_fe = p.fe_size > 0 ? p.fe_size : 0.5 * p.grid.h;
+  const double h_fe = fe_mesh_size(p);
   TraceOptions o;
   o.spacing = p.trajectory_spacing > 0 ? p.trajectory_spacing : 8.0 * p.grid.h;
   o.step = 0.25 * h_fe;
@@ -75,18 +73,14 @@ TraceRun run_trace_job(const Project& p, const std::filesystem::path& out_dir, P
   check_size(face, p.grid);
   StagedOutput out(out_dir);
   TraceRun r = trace_project(p, face, progress);
-  write_stress_vtu(r.analysis.fe.grid, r.analysis.nodal, r.analysis.solution.u, out.path("stress.vtu"),
-                   &r.analysis.solution.elements);
-  write_stress_csv(r.analysis.fe.grid, r.analysis.nodal, out.path("stress.csv"));
+  nlohmann::json report;
+  report["surface"] = surface_section(face);
+  write_analysis_files(r.analysis, out, report);
   write_trajectories_csv(face, r.curves, out.path("trajectories.csv"));
   write_trajectories_obj(r.curves, out.path("trajectories.obj"));
   write_trajectories_vtu(r.curves, out.path("trajectories.vtu"));
-  nlohmann::json report;
-  report["surface"] = surface_section(face);
-  report["fem"] = r.analysis.report;
   report["trajectories"] = r.report;
-  report["timings"] = {{"mesh_s", r.analysis.report["mesh_s"]}, {"assemble_s", r.analysis.report["assemble_s"]},
-                       {"solve_s", r.analysis.report["solve_s"]}, {"trace_s", r.report["trace_s"]}};
+  report["timings"]["trace_s"] = r.report["trace_s"];
   write_json(report, out.path("report.json"));
   out.commit();
   return r;

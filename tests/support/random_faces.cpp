@@ -27,20 +27,6 @@
 namespace forcegrid::testing {
 namespace {
 
-TopoDS_Face largest_face(const TopoDS_Shape& shape) {
-  TopoDS_Face best;
-  double area = -1;
-  for (TopExp_Explorer ex(shape, TopAbs_FACE); ex.More(); ex.Next()) {
-    GProp_GProps p;
-    BRepGProp::SurfaceProperties(ex.Current(), p);
-    if (p.Mass() > area) {
-      area = p.Mass();
-      best = TopoDS::Face(ex.Current());
-    }
-  }
-  return best;
-}
-
 struct Gen {
   std::mt19937_64 rng;
   double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); }

@@ -26,21 +26,6 @@ namespace {
 
 constexpr double kTol = 1e-6;
 
-//! The face of largest area in a shape (the result of a loft or a cut).
-TopoDS_Face largest_face(const TopoDS_Shape& shape) {
-  TopoDS_Face best;
-  double best_area = -1.0;
-  for (TopExp_Explorer ex(shape, TopAbs_FACE); ex.More(); ex.Next()) {
-    GProp_GProps props;
-    BRepGProp::SurfaceProperties(ex.Current(), props);
-    if (props.Mass() > best_area) {
-      best_area = props.Mass();
-      best = TopoDS::Face(ex.Current());
-    }
-  }
-  if (best.IsNull()) throw MeshingError("built-in surface: construction produced no face");
-  return best;
-}
 
 // Sun Valley of the Expo 2010 Axis (seed 1, section 5): a trumpet 41 m high whose horizontal
 // sections are ellipses, 21 x 15 m at the bottom and 90 x 70 m at the top. Profile: the semi-axes
@@ -125,6 +110,21 @@ const std::vector<Builtin>& registry() {
 }
 
 }  // namespace
+
+TopoDS_Face largest_face(const TopoDS_Shape& shape) {
+  TopoDS_Face best;
+  double best_area = -1.0;
+  for (TopExp_Explorer ex(shape, TopAbs_FACE); ex.More(); ex.Next()) {
+    GProp_GProps props;
+    BRepGProp::SurfaceProperties(ex.Current(), props);
+    if (props.Mass() > best_area) {
+      best_area = props.Mass();
+      best = TopoDS::Face(ex.Current());
+    }
+  }
+  if (best.IsNull()) throw MeshingError("built-in surface: construction produced no face");
+  return best;
+}
 
 std::vector<BuiltinInfo> builtin_surfaces() {
   std::vector<BuiltinInfo> out;

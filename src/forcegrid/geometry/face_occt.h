@@ -31,6 +31,9 @@ struct Face::Impl {
 //! has no usable surface or boundary.
 Face make_face(const TopoDS_Face& face, const std::string& name);
 
+//! The face of largest area in a shape (the result of a loft, a revolution or a cut).
+TopoDS_Face largest_face(const TopoDS_Shape& shape);
+
 //! The OpenCASCADE face behind a Face, for export.
 const TopoDS_Face& occt_face(const Face& face);
 

@@ -17,15 +17,27 @@ struct BoundaryNode {
   double t = 0.0;          //!< parameter on that edge
   bool at_vertex = false;  //!< the first node of its edge: a vertex of the face, never moved
   bool on_degenerate = false;
+  bool pinned = false;     //!< a required point (where a trajectory meets the boundary): never moved
+};
+
+//! A point the division must contain: edge k of loop l at curve parameter t. Both sides of a seam
+//! need the pin (with the same t) to stay identical.
+struct BoundaryPin {
+  int loop = 0, edge = 0;
+  double t = 0.0;
 };
 
 struct BoundaryDivision {
   std::vector<BoundaryNode> nodes;       //!< #nodes
   std::vector<std::vector<int>> loops;   //!< per loop, node indices in loop order (closed implicitly)
+  std::vector<int> pin_nodes;            //!< #pins: the node each pin became
 };
 
-//! Divides every loop of face so that each segment is about size.at(x) long in 3D.
-BoundaryDivision divide_boundary(const Face& face, const SizeField& size);
+//! Divides every loop of face so that each segment is about size.at(x) long in 3D. Each pin splits
+//! its edge there (seed 1, section 4.3.2); a pin closer than half a size to a vertex or to another
+//! pin becomes that node.
+BoundaryDivision divide_boundary(const Face& face, const SizeField& size,
+                                 const std::vector<BoundaryPin>& pins = {});
 
 //! Divides one curve, given by samples of its parameter t, 3D point and size, into n segments of
 //! equal size-weighted arc length. Returns the n+1 parameters, first and last included.

@@ -92,9 +92,19 @@ SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, Progress&
 SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, const FrontConstraints& guide,
                          Progress& progress) {
   check_size(face, options.size);
-  SurfaceMesh result;
   auto t0 = std::chrono::steady_clock::now();
   BoundaryDivision division = divide_boundary(face, options.size);
+  const double divide_s = seconds_since(t0);
+  SurfaceMesh result = mesh_surface(face, options, division, guide, progress);
+  result.timings.divide_s += divide_s;
+  return result;
+}
+
+SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, const BoundaryDivision& division,
+                         const FrontConstraints& guide, Progress& progress) {
+  check_size(face, options.size);
+  SurfaceMesh result;
+  auto t0 = std::chrono::steady_clock::now();
   std::vector<Vec2> uv;
   std::vector<Vec3> xyz;
   std::vector<FrontSegment> front;
@@ -104,16 +114,22 @@ SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, const Fro
   }
   for (const auto& loop : division.loops)
     for (size_t i = 0; i < loop.size(); ++i)
-      front.push_back({loop[i], loop[(i + 1) % loop.size()], 10.0, 0});
+      front.push_back({loop[i], loop[(i + 1) % loop.size()], options.boundary_kind, 0});
   const int boundary_count = static_cast<int>(division.nodes.size());
   result.boundary_nodes = boundary_count;
-  // Constraint nodes follow the boundary's; each constraint segment is front on both sides.
+  // Constraint nodes inside follow the boundary's; each constraint segment is front on both sides.
+  std::vector<int> node_of(guide.uv.size());
   for (size_t i = 0; i < guide.uv.size(); ++i) {
+    if (i < guide.boundary_node.size() && guide.boundary_node[i] >= 0) {
+      node_of[i] = guide.boundary_node[i];
+      continue;
+    }
+    node_of[i] = static_cast<int>(uv.size());
     uv.push_back(guide.uv[i]);
     xyz.push_back(guide.xyz[i]);
   }
   for (const auto& s : guide.segments) {
-    int a = boundary_count + s[0], b = boundary_count + s[1];
+    int a = node_of[s[0]], b = node_of[s[1]];
     front.push_back({a, b, guide.kind, 0, true});
     front.push_back({b, a, guide.kind, 0, true});
   }
@@ -160,12 +176,11 @@ SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, const Fro
       const BoundaryEdge& edge = face.loops()[node.loop].edges[node.edge];
       if (merged[i] < 0) continue;
       if (edge.degenerate) constraints.fixed[merged[i]] = 1;  // a pole: its (u,v) is not unique
-      if (node.at_vertex || edge.seam || edge.degenerate) continue;
+      if (node.at_vertex || node.pinned || edge.seam || edge.degenerate) continue;
       constraints.sliding[merged[i]] = {node.loop, node.edge, node.t};
     }
-    for (size_t i = 0; i < guide.uv.size(); ++i) constraints.fixed[merged[boundary_count + i]] = 1;
-    for (const auto& s : guide.segments)
-      constraints.locked_edges.push_back({merged[boundary_count + s[0]], merged[boundary_count + s[1]]});
+    for (int i : node_of) constraints.fixed[merged[i]] = 1;
+    for (const auto& s : guide.segments) constraints.locked_edges.push_back({merged[node_of[s[0]]], merged[node_of[s[1]]]});
     OptimizeOptions oo;
     oo.size = options.size;
     oo.rounds = options.optimize_rounds;
@@ -180,12 +195,12 @@ SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, const Fro
   result.grid.triangles = std::move(mesh.triangles);
   // Constraint segments are rods tagged trajectory.
   for (const auto& s : guide.segments) {
-    int a = merged[boundary_count + s[0]], b = merged[boundary_count + s[1]];
+    int a = merged[node_of[s[0]]], b = merged[node_of[s[1]]];
     result.grid.rods.push_back({std::min(a, b), std::max(a, b)});
     result.grid.rod_tags.push_back(RodTag::trajectory);
   }
   rebuild_rods(result.grid);
-  for (size_t i = 0; i < guide.uv.size(); ++i) result.constraint_nodes.push_back(merged[boundary_count + i]);
+  for (int i : node_of) result.constraint_nodes.push_back(merged[i]);
   return result;
 }
 

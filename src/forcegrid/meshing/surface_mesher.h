@@ -5,6 +5,7 @@
 #include "forcegrid/core/progress.h"
 #include "forcegrid/geometry/face.h"
 #include "forcegrid/meshing/advancing_front.h"
+#include "forcegrid/meshing/boundary_division.h"
 #include "forcegrid/meshing/optimize.h"
 
 namespace forcegrid {
@@ -15,6 +16,7 @@ struct MeshOptions {
   //! meshes the row along the boundary first, then always the shortest segment (plain grid).
   double layer_factor_per_h = 1.0;
   int layer_cap = 1;
+  double boundary_kind = 10.0;  //!< v of the boundary's segments
   bool optimize = true;
   int optimize_rounds = 4;
 };
@@ -47,11 +49,17 @@ struct FrontConstraints {
   std::vector<Vec3> xyz;  //!< #constraint nodes [m]
   std::vector<std::array<int, 2>> segments;
   double kind = 0.0;
+  //! #constraint nodes (or empty): the boundary node (index into the division) a constraint node
+  //! is, where a curve ends on the boundary; -1 for a node inside.
+  std::vector<int> boundary_node;
 };
 
 //! The same with constraint curves (the guided grid builds on this).
 SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, const FrontConstraints& guide,
                          Progress& progress);
+//! The same on a given boundary division (one with pins where the curves end on the boundary).
+SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, const BoundaryDivision& division,
+                         const FrontConstraints& guide, Progress& progress);
 
 //! Checks a size field against a face: finite, positive, ordered, not below 1e-6 of the face's
 //! extent and not larger than the face. Throws InvalidInput naming the offending value.

@@ -1,0 +1,431 @@
+#include "forcegrid/meshing/guide_layout.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "forcegrid/meshing/boundary_locator.h"
+
+namespace forcegrid {
+namespace {
+
+constexpr double kBoundaryClearance = 0.6;  //!< samples closer than this many sizes to the boundary are cut
+constexpr double kMinPiece = 0.75;          //!< shorter pieces (in sizes) guide nothing
+constexpr double kMergeDistance = 0.5;      //!< fixed points closer than this many sizes become one
+
+//! A stretch of a guide curve inside the domain, with its dense samples.
+struct Piece {
+  std::vector<Vec2> uv;
+  std::vector<Vec3> xyz;
+  bool closed = false;   //!< the samples go round (the last sample is not repeated)
+  int start_pin = -1, end_pin = -1;
+};
+
+double orient(const Vec2& a, const Vec2& b, const Vec2& c) {
+  return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+}
+
+//! Parameters (s on pq, r on ab) of a proper crossing of segments pq and ab, if there is one.
+bool crossing(const Vec2& p, const Vec2& q, const Vec2& a, const Vec2& b, double& s, double& r) {
+  double o1 = orient(p, q, a), o2 = orient(p, q, b), o3 = orient(a, b, p), o4 = orient(a, b, q);
+  if (!((o1 > 0) != (o2 > 0) && o1 != 0 && o2 != 0 && (o3 > 0) != (o4 > 0) && o3 != 0 && o4 != 0)) return false;
+  s = o3 / (o3 - o4);
+  r = o1 / (o1 - o2);
+  return true;
+}
+
+//! Splits a curve where it crosses a seam; the crossing is a pin on both sides of the seam.
+std::vector<Piece> split_at_seams(const Face& face, const BoundaryLocator& locator, const GuideCurve& curve,
+                                  std::vector<BoundaryPin>& pins) {
+  std::vector<Vec2> uv = curve.uv;
+  const double tol = 1e-9 * (face.uv_max() - face.uv_min()).norm();
+  if (curve.closed && uv.size() > 2 && (face.wrap(uv.front()) - face.wrap(uv.back())).norm() < tol) uv.pop_back();
+  const Vec2 period = face.periods(), lo = face.uv_min();
+  for (size_t i = 1; i < uv.size(); ++i)  // continuous across the seam
+    for (int d = 0; d < 2; ++d)
+      if (period[d] > 0) {
+        while (uv[i][d] - uv[i - 1][d] > 0.5 * period[d]) uv[i][d] -= period[d];
+        while (uv[i][d] - uv[i - 1][d] < -0.5 * period[d]) uv[i][d] += period[d];
+      }
+  auto cell = [&](const Vec2& p) {
+    std::array<double, 2> c{0, 0};
+    for (int d = 0; d < 2; ++d)
+      if (period[d] > 0) c[d] = std::floor((p[d] - lo[d]) / period[d]);
+    return c;
+  };
+  auto shifted = [&](const Vec2& p, const std::array<double, 2>& c) {
+    return Vec2(p.x() - c[0] * period.x(), p.y() - c[1] * period.y());
+  };
+  std::vector<Piece> pieces(1);
+  auto add = [&](const Vec2& p) {
+    pieces.back().uv.push_back(p);
+    pieces.back().xyz.push_back(face.point(p));
+  };
+  const size_t n = uv.size() + (curve.closed ? 1 : 0);
+  std::array<double, 2> c = cell(uv[0]);
+  add(shifted(uv[0], c));
+  int crossings = 0;
+  Vec2 offset = Vec2::Zero();  // a closed curve winding round the seam ends one period away
+  for (size_t j = 1; j < n; ++j) {
+    const Vec2 a = (j - 1 < uv.size() ? uv[j - 1] : uv.back());
+    Vec2 b = j < uv.size() ? uv[j] : uv[0] + offset;
+    if (j == uv.size()) {  // closing chord: continue across the seam like any other
+      for (int d = 0; d < 2; ++d)
+        if (period[d] > 0) {
+          while (b[d] - a[d] > 0.5 * period[d]) b[d] -= period[d];
+          while (b[d] - a[d] < -0.5 * period[d]) b[d] += period[d];
+        }
+    }
+    std::array<double, 2> cb = cell(b);
+    for (int d = 0; d < 2; ++d) {
+      if (cb[d] == c[d] || locator.nearest_on_seam(shifted(a, c)).loop < 0) continue;
+      double boundary = lo[d] + std::max(c[d], cb[d]) * period[d];
+      double w = (boundary - a[d]) / (b[d] - a[d]);
+      Vec2 x = a + w * (b - a);
+      x[d] = boundary;
+      BoundaryHit hit = locator.nearest_on_seam(shifted(x, c));
+      int twin = locator.seam_twin(hit.loop, hit.edge);
+      if (twin < 0) continue;
+      pieces.back().end_pin = static_cast<int>(pins.size());
+      pins.push_back({hit.loop, hit.edge, hit.t});
+      pieces.back().uv.push_back(hit.uv);
+      pieces.back().xyz.push_back(hit.xyz);
+      pieces.emplace_back();
+      pieces.back().start_pin = static_cast<int>(pins.size());
+      pins.push_back({hit.loop, twin, hit.t});
+      pieces.back().uv.push_back(face.edge_uv(hit.loop, twin, hit.t));
+      pieces.back().xyz.push_back(hit.xyz);
+      c[d] = cb[d];
+      ++crossings;
+    }
+    if (j < uv.size()) add(shifted(b, c));
+  }
+  if (curve.closed) {
+    if (crossings == 0) {
+      pieces[0].closed = true;
+    } else {  // the last piece runs on into the first
+      Piece& last = pieces.back();
+      last.uv.insert(last.uv.end(), pieces[0].uv.begin(), pieces[0].uv.end());
+      last.xyz.insert(last.xyz.end(), pieces[0].xyz.begin(), pieces[0].xyz.end());
+      last.end_pin = pieces[0].end_pin;
+      pieces.erase(pieces.begin());
+    }
+  }
+  return pieces;
+}
+
+//! Size-weighted arc length at each sample (in sizes).
+std::vector<double> weighted_length(const Piece& p, const SizeField& size) {
+  std::vector<double> s(p.xyz.size(), 0.0);
+  for (size_t i = 1; i < s.size(); ++i)
+    s[i] = s[i - 1] + (p.xyz[i] - p.xyz[i - 1]).norm() * 2.0 / (size.at(p.xyz[i]) + size.at(p.xyz[i - 1]));
+  return s;
+}
+
+//! Cuts a piece where it comes closer than kBoundaryClearance sizes to the boundary. An end that runs
+//! into the boundary (heading within 60 degrees of the nearest boundary point) is carried onto it
+//! and pinned there.
+std::vector<Piece> trim_at_boundary(const Piece& piece, const BoundaryLocator& locator, const SizeField& size,
+                                    std::vector<BoundaryPin>& pins) {
+  const size_t n = piece.xyz.size();
+  std::vector<char> keep(n);
+  for (size_t i = 0; i < n; ++i) {
+    bool pinned_end = (i == 0 && piece.start_pin >= 0) || (i + 1 == n && piece.end_pin >= 0);
+    keep[i] = pinned_end || locator.nearest(piece.xyz[i]).distance >= kBoundaryClearance * size.at(piece.xyz[i]);
+  }
+  if (std::all_of(keep.begin(), keep.end(), [](char k) { return k; })) return {piece};
+  Piece p = piece;
+  if (p.closed) {  // start at a cut sample and go round once
+    size_t first_cut = std::find(keep.begin(), keep.end(), 0) - keep.begin();
+    std::rotate(p.uv.begin(), p.uv.begin() + first_cut, p.uv.end());
+    std::rotate(p.xyz.begin(), p.xyz.begin() + first_cut, p.xyz.end());
+    std::rotate(keep.begin(), keep.begin() + first_cut, keep.end());
+    p.uv.push_back(p.uv.front());
+    p.xyz.push_back(p.xyz.front());
+    keep.push_back(0);
+    p.closed = false;
+  }
+  auto pin_end = [&](Piece& out, size_t at, size_t inward, bool front) {
+    BoundaryHit hit = locator.nearest(p.xyz[at]);
+    Vec3 heading = p.xyz[at] - p.xyz[inward], to_boundary = hit.xyz - p.xyz[at];
+    if (hit.loop < 0 || heading.norm() == 0 || to_boundary.dot(heading) < 0.5 * heading.norm() * to_boundary.norm())
+      return;
+    int pin = static_cast<int>(pins.size());
+    pins.push_back({hit.loop, hit.edge, hit.t});
+    if (front) {
+      out.uv.insert(out.uv.begin(), hit.uv);
+      out.xyz.insert(out.xyz.begin(), hit.xyz);
+      out.start_pin = pin;
+    } else {
+      out.uv.push_back(hit.uv);
+      out.xyz.push_back(hit.xyz);
+      out.end_pin = pin;
+    }
+  };
+  std::vector<Piece> out;
+  for (size_t a = 0; a < keep.size();) {
+    if (!keep[a]) {
+      ++a;
+      continue;
+    }
+    size_t b = a;
+    while (b + 1 < keep.size() && keep[b + 1]) ++b;
+    Piece s;
+    s.uv.assign(p.uv.begin() + a, p.uv.begin() + b + 1);
+    s.xyz.assign(p.xyz.begin() + a, p.xyz.begin() + b + 1);
+    if (a == 0) s.start_pin = p.start_pin;
+    else if (b > a) pin_end(s, a, a + 1, true);
+    if (b + 1 == keep.size()) s.end_pin = p.end_pin;
+    else if (b > a) pin_end(s, b, b - 1, false);
+    out.push_back(std::move(s));
+    a = b + 1;
+  }
+  return out;
+}
+
+//! A point of a piece at which it must have a node: an end, or a crossing with another piece.
+struct FixedPoint {
+  double at;  //!< sample parameter (index + fraction)
+  int node;
+  bool free_end;
+};
+
+class Layout {
+ public:
+  Layout(const Face& face, const SizeField& size) : face_(face), size_(size) {}
+
+  int new_node(const Vec2& uv, const Vec3& xyz, int pin = -1) {
+    out.nodes.push_back({uv, xyz, pin});
+    parent_.push_back(static_cast<int>(parent_.size()));
+    return static_cast<int>(parent_.size()) - 1;
+  }
+  int find(int i) {
+    while (parent_[i] != i) i = parent_[i] = parent_[parent_[i]];
+    return i;
+  }
+  //! Joins two nodes; a boundary node stays the representative.
+  void join(int a, int b) {
+    a = find(a), b = find(b);
+    if (a == b) return;
+    if (out.nodes[b].pin >= 0 && out.nodes[a].pin < 0) std::swap(a, b);
+    parent_[b] = a;
+  }
+  int pin_node(int pin, const Piece& p, size_t sample) {
+    auto it = pin_nodes_.find(pin);
+    if (it != pin_nodes_.end()) return it->second;
+    return pin_nodes_[pin] = new_node(p.uv[sample], p.xyz[sample], pin);
+  }
+
+  //! The (u,v) at sample parameter at (round a closed piece, past its last sample).
+  static Vec2 uv_at(const Piece& p, double at) {
+    const size_t n = p.uv.size();
+    if (p.closed) {
+      at = std::fmod(at, double(n));
+      size_t i = std::min(static_cast<size_t>(at), n - 1);
+      double w = at - double(i);
+      return (1 - w) * p.uv[i] + w * p.uv[(i + 1) % n];
+    }
+    size_t i = std::min(static_cast<size_t>(at), n - 2);
+    double w = at - double(i);
+    return (1 - w) * p.uv[i] + w * p.uv[i + 1];
+  }
+
+  //! Nodes along a piece between fixed points a and b (exclusive), by 3D arc length.
+  void divide_span(const Piece& p, const FixedPoint& a, const FixedPoint& b, std::vector<int>& chain) {
+    const size_t n = p.uv.size();
+    auto sample = [&](size_t k) { return k % n; };
+    std::vector<double> t{a.at}, h;
+    std::vector<Vec3> x{face_.point(face_.wrap(uv_at(p, a.at)))};
+    for (double k = std::floor(a.at) + 1; k < b.at; k += 1) {
+      t.push_back(k);
+      x.push_back(p.xyz[sample(static_cast<size_t>(k))]);
+    }
+    t.push_back(b.at);
+    x.push_back(face_.point(face_.wrap(uv_at(p, b.at))));
+    double weighted = 0;
+    for (size_t i = 0; i < x.size(); ++i) h.push_back(size_.at(x[i]));
+    for (size_t i = 1; i < x.size(); ++i) weighted += (x[i] - x[i - 1]).norm() * 2.0 / (h[i] + h[i - 1]);
+    int segments = std::max(1, static_cast<int>(std::lround(weighted)));
+    std::vector<double> params = divide_by_arc_length(t, x, h, segments);
+    for (size_t k = 1; k + 1 < params.size(); ++k) {
+      Vec2 uv = uv_at(p, params[k]);
+      chain.push_back(new_node(uv, face_.point(face_.wrap(uv))));
+    }
+  }
+
+  GuideLayout out;
+
+ private:
+  const Face& face_;
+  const SizeField& size_;
+  std::vector<int> parent_;
+  std::map<int, int> pin_nodes_;
+};
+
+}  // namespace
+
+GuideLayout lay_out_guides(const Face& face, const SizeField& size, const std::vector<GuideCurve>& curves) {
+  const double spacing = std::max(1e-9, size.h_min / 8.0);
+  BoundaryLocator locator(face, spacing);
+  Layout layout(face, size);
+  GuideLayout& out = layout.out;
+
+  std::vector<Piece> pieces;
+  for (const GuideCurve& c : curves) {
+    if (c.uv.size() < 2) continue;
+    for (const Piece& p : split_at_seams(face, locator, c, out.pins))
+      for (Piece& q : trim_at_boundary(p, locator, size, out.pins)) {
+        std::vector<double> s = weighted_length(q, size);
+        double length = s.back() + (q.closed ? (q.xyz.back() - q.xyz.front()).norm() / size.at(q.xyz[0]) : 0.0);
+        if (q.uv.size() < 2 || length < kMinPiece) {
+          ++out.dropped_pieces;
+          continue;
+        }
+        pieces.push_back(std::move(q));
+      }
+  }
+
+  // Crossings of two pieces: one node of both.
+  std::vector<std::vector<FixedPoint>> fixed(pieces.size());
+  auto segment_count = [&](const Piece& p) { return p.closed ? p.uv.size() : p.uv.size() - 1; };
+  std::vector<Eigen::AlignedBox2d> boxes;
+  for (const Piece& p : pieces) {
+    Eigen::AlignedBox2d b;
+    for (const Vec2& q : p.uv) b.extend(q);
+    boxes.push_back(b);
+  }
+  for (size_t i = 0; i < pieces.size(); ++i)
+    for (size_t j = i + 1; j < pieces.size(); ++j) {
+      if (!boxes[i].intersects(boxes[j])) continue;
+      const Piece &P = pieces[i], &Q = pieces[j];
+      for (size_t a = 0; a < segment_count(P); ++a) {
+        const Vec2 &p0 = P.uv[a], &p1 = P.uv[(a + 1) % P.uv.size()];
+        Eigen::AlignedBox2d sa;
+        sa.extend(p0);
+        sa.extend(p1);
+        if (!sa.intersects(boxes[j])) continue;
+        for (size_t b = 0; b < segment_count(Q); ++b) {
+          const Vec2 &q0 = Q.uv[b], &q1 = Q.uv[(b + 1) % Q.uv.size()];
+          double s, r;
+          if (!crossing(p0, p1, q0, q1, s, r)) continue;
+          Vec2 uv = p0 + s * (p1 - p0);
+          int node = layout.new_node(uv, face.point(face.wrap(uv)));
+          fixed[i].push_back({double(a) + s, node, false});
+          fixed[j].push_back({double(b) + r, node, false});
+          ++out.crossings;
+        }
+      }
+    }
+
+  // Each piece: its fixed points in order, close ones joined, the spans between divided.
+  std::vector<std::vector<int>> chains;
+  for (size_t i = 0; i < pieces.size(); ++i) {
+    const Piece& p = pieces[i];
+    const size_t n = p.uv.size();
+    std::vector<FixedPoint> f = fixed[i];
+    std::sort(f.begin(), f.end(), [](const FixedPoint& a, const FixedPoint& b) { return a.at < b.at; });
+    std::vector<double> s = weighted_length(p, size);
+    const double closing = p.closed ? (p.xyz.back() - p.xyz.front()).norm() * 2.0 / (size.at(p.xyz.back()) + size.at(p.xyz.front())) : 0.0;
+    auto s_at = [&](double at) {
+      size_t k = std::min(static_cast<size_t>(at), n - 1);
+      double w = at - double(k);
+      double next = k + 1 < n ? s[k + 1] : s.back() + closing;
+      return (1 - w) * s[k] + w * next;
+    };
+    std::vector<int> chain;
+    if (p.closed) {
+      const double total = s.back() + closing;
+      if (f.empty()) {  // a closed curve with no crossing: at least three rods round
+        int segments = std::max(3, static_cast<int>(std::lround(total)));
+        for (int k = 0; k < segments; ++k) {
+          double target = total * k / segments;
+          size_t j = std::upper_bound(s.begin(), s.end(), target) - s.begin();
+          double at = j >= n ? double(n - 1) + (target - s.back()) / std::max(closing, 1e-300)
+                             : double(j - 1) + (target - s[j - 1]) / std::max(s[j] - s[j - 1], 1e-300);
+          Vec2 uv = layout.uv_at(p, at);
+          chain.push_back(layout.new_node(uv, face.point(face.wrap(uv))));
+        }
+        chain.push_back(chain.front());
+        chains.push_back(chain);
+        continue;
+      }
+      // Round from the first crossing back to it.
+      FixedPoint back = f.front();
+      back.at += double(n);
+      f.push_back(back);
+      auto s_round = [&](double at) { return at >= double(n) ? s_at(at - double(n)) + total : s_at(at); };
+      std::vector<FixedPoint> kept{f.front()};
+      for (size_t k = 1; k < f.size(); ++k) {
+        if (s_round(f[k].at) - s_round(kept.back().at) < kMergeDistance) layout.join(kept.back().node, f[k].node);
+        else kept.push_back(f[k]);
+      }
+      if (kept.size() == 1) kept.push_back(back);
+      else kept.back().node = back.node;
+      chain.push_back(kept.front().node);
+      for (size_t k = 0; k + 1 < kept.size(); ++k) {
+        layout.divide_span(p, kept[k], kept[k + 1], chain);
+        chain.push_back(kept[k + 1].node);
+      }
+      chains.push_back(chain);
+      continue;
+    }
+    FixedPoint start{0.0, p.start_pin >= 0 ? layout.pin_node(p.start_pin, p, 0) : layout.new_node(p.uv[0], p.xyz[0]),
+                     p.start_pin < 0};
+    FixedPoint end{double(n - 1), p.end_pin >= 0 ? layout.pin_node(p.end_pin, p, n - 1) : layout.new_node(p.uv[n - 1], p.xyz[n - 1]),
+                   p.end_pin < 0};
+    f.insert(f.begin(), start);
+    f.push_back(end);
+    std::vector<FixedPoint> kept{f.front()};
+    for (size_t k = 1; k < f.size(); ++k) {
+      if (s_at(f[k].at) - s_at(kept.back().at) >= kMergeDistance) {
+        kept.push_back(f[k]);
+      } else if (kept.back().free_end) {  // a free end next to a crossing: the piece starts there
+        kept.back() = f[k];
+      } else if (f[k].free_end) {  // the piece ends at the previous fixed point
+      } else {
+        layout.join(kept.back().node, f[k].node);
+      }
+    }
+    if (kept.size() < 2) {
+      ++out.dropped_pieces;
+      continue;
+    }
+    chain.push_back(kept.front().node);
+    for (size_t k = 0; k + 1 < kept.size(); ++k) {
+      layout.divide_span(p, kept[k], kept[k + 1], chain);
+      chain.push_back(kept[k + 1].node);
+    }
+    chains.push_back(chain);
+  }
+
+  // Joined nodes resolved; a chain crossing an earlier one without a shared node is left out.
+  std::vector<std::array<int, 2>> accepted;
+  for (auto chain : chains) {
+    for (int& v : chain) v = layout.find(v);
+    chain.erase(std::unique(chain.begin(), chain.end()), chain.end());
+    if (chain.size() < 2 || (chain.size() == 2 && chain.front() == chain.back())) {
+      ++out.dropped_pieces;
+      continue;
+    }
+    bool crosses = false;
+    for (size_t k = 0; k + 1 < chain.size() && !crosses; ++k) {
+      int a = chain[k], b = chain[k + 1];
+      const Vec2 &pa = out.nodes[a].uv, &pb = out.nodes[b].uv;
+      for (size_t m = 0; m < accepted.size() && !crosses; ++m) {
+        auto [c, d] = accepted[m];
+        if (c == a || c == b || d == a || d == b) continue;
+        double s, r;
+        crosses = crossing(pa, pb, out.nodes[c].uv, out.nodes[d].uv, s, r);
+      }
+    }
+    if (crosses) {
+      ++out.dropped_pieces;
+      continue;
+    }
+    for (size_t k = 0; k + 1 < chain.size(); ++k) accepted.push_back({chain[k], chain[k + 1]});
+    out.chains.push_back(chain);
+  }
+  return out;
+}
+
+}  // namespace forcegrid

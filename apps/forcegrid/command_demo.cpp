@@ -1,25 +1,25 @@
-// forcegrid demo [--out DIR]: the main job on the built-in Sun Valley with the seed's settings.
+// forcegrid demo [--out DIR]: `run` on the built-in Sun Valley with the seed's settings, from the
+// project file examples/sun_valley.toml compiled into the binary.
 #include <cstdio>
 
 #include "commands.h"
-#include "forcegrid/pipeline/mesh_job.h"
+#include "demo_project.h"
+#include "forcegrid/io/project_file.h"
+#include "forcegrid/pipeline/grid_job.h"
 
 namespace forcegrid::cli {
 
-void print_grid_summary(const MeshJobResult& r, const std::string& dir);
+void print_guided_summary(const GridRun& r, const std::string& dir);
 
 void add_demo(CLI::App& app, Common& common) {
-  auto* cmd = app.add_subcommand("demo", "grid the built-in Sun Valley (h = 2.0 m in [1.5, 3.0])");
+  auto* cmd = app.add_subcommand("demo", "the whole chain on the built-in Sun Valley (examples/sun_valley.toml)");
   auto out = std::make_shared<std::filesystem::path>("out/demo");
   cmd->add_option("--out", *out, "output folder")->capture_default_str();
   cmd->callback([out, &common] {
-    MeshJob job;
-    job.surface = "builtin:sun-valley";
-    job.mesh.size = {2.0, 1.5, 3.0, {}};
-    job.out = *out;
+    Project p = parse_project(kDemoProject, "examples/sun_valley.toml (built in)");
     Progress progress(common.progress_enabled());
-    MeshJobResult r = run_mesh_job(job, progress);
-    print_grid_summary(r, out->string());
+    GridRun r = run_grid_job(p, *out, progress);
+    if (!common.quiet) print_guided_summary(r, out->string());
   });
 }
 

@@ -1,4 +1,4 @@
-// forcegrid quality GRID --size H [--min --max]: the grid figures of report.json for any grid file.
+// forcegrid quality GRID --size H [--min --max] [--field stress.csv]: the grid figures of report.json for any grid file.
 #include <cstdio>
 
 #include "commands.h"
@@ -9,16 +9,17 @@ namespace forcegrid::cli {
 void add_quality(CLI::App& app, Common&) {
   auto* cmd = app.add_subcommand("quality", "judge any grid (OBJ or Gmsh .msh) with forcegrid's measures");
   struct Args {
-    std::string grid;
+    std::string grid, field;
     SizeFlags size;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("GRID", a->grid, "grid file: .obj or .msh")->required();
   a->size.add(*cmd);
+  cmd->add_option("--field", a->field, "principal directions (stress.csv of an analysis): adds the alignment figures");
   cmd->callback([a] {
     a->size.resolve();
     QualityOptions o{a->size.h, a->size.h_min, a->size.h_max};
-    std::printf("%s\n", quality_report(a->grid, o).dump(2).c_str());
+    std::printf("%s\n", quality_report(a->grid, o, a->field).dump(2).c_str());
   });
 }
 

@@ -17,6 +17,8 @@ void add_quality(CLI::App& app, Common& common);
 void add_demo(CLI::App& app, Common& common);
 void add_analyze(CLI::App& app, Common& common);
 void add_trace(CLI::App& app, Common& common);
+void add_grid(CLI::App& app, Common& common);
+void add_run(CLI::App& app, Common& common);
 
 //! PROJECT and --out of the commands that run a project file.
 struct ProjectArgs {

@@ -12,7 +12,7 @@ target_compile_options(forcegrid_geometry PRIVATE -Wno-array-bounds)
 
 forcegrid_module(meshing
   SOURCES meshing/boundary_division.cpp meshing/advancing_front.cpp meshing/optimize.cpp
-          meshing/quality.cpp meshing/surface_mesher.cpp meshing/guided_mesher.cpp meshing/guide_layout.cpp meshing/boundary_locator.cpp
+          meshing/quality.cpp meshing/surface_mesher.cpp meshing/guided_mesher.cpp meshing/guide_layout.cpp meshing/alignment.cpp meshing/boundary_locator.cpp
   DEPS forcegrid::core forcegrid::geometry)
 
 forcegrid_module(fem
@@ -26,7 +26,7 @@ forcegrid_module(trajectories
   DEPS forcegrid::core forcegrid::geometry)
 
 forcegrid_module(io
-  SOURCES io/cad_files.cpp io/grid_writers.cpp io/grid_readers.cpp io/output_dir.cpp
+  SOURCES io/cad_files.cpp io/grid_writers.cpp io/grid_readers.cpp io/field_readers.cpp io/output_dir.cpp
           io/report_json.cpp io/project_file.cpp io/stress_writers.cpp io/trajectory_writers.cpp
   DEPS forcegrid::core forcegrid::geometry forcegrid::meshing forcegrid::fem forcegrid::trajectories
        nlohmann_json::nlohmann_json
@@ -36,5 +36,5 @@ target_include_directories(forcegrid_io SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR
 target_compile_options(forcegrid_io PRIVATE -Wno-array-bounds)
 
 forcegrid_module(pipeline
-  SOURCES pipeline/mesh_job.cpp pipeline/analyze_job.cpp pipeline/trace_job.cpp
+  SOURCES pipeline/mesh_job.cpp pipeline/analyze_job.cpp pipeline/trace_job.cpp pipeline/grid_job.cpp
   DEPS forcegrid::core forcegrid::geometry forcegrid::meshing forcegrid::io)

@@ -98,8 +98,27 @@ TEST(ProjectFile, ReadsManualSeedsIn3DAndInUV) {
 }
 
 TEST(ProjectFile, RelativeSurfacePathsFollowTheProject) {
+  std::ofstream(std::filesystem::path(::testing::TempDir()) / "roof.step") << "not read here\n";
   Project p = read_project(write("rel", "[surface]\nsource = \"roof.step#2\"\n"));
   EXPECT_EQ(p.surface, (std::filesystem::path(::testing::TempDir()) / "roof.step#2").string());
+}
+
+TEST(ProjectFile, AMissingSurfaceFileIsNamedWithItsLine) {
+  std::string e = error_of("# a roof\n[surface]\nsource = \"no_such_roof.step#1\"\n");
+  EXPECT_NE(e.find(":3:"), std::string::npos) << e;
+  EXPECT_NE(e.find("surface.source: no such file"), std::string::npos) << e;
+  EXPECT_NE(e.find("no_such_roof.step'"), std::string::npos) << e;
+}
+
+TEST(ProjectFile, ReadsTheGuidedFrontPriorities) {
+  Project p = read_project(write("prio", "[surface]\nsource = \"builtin:dome\"\n[grid]\nsize = 2.0\n"
+                                         "trajectory_priority = 1.0\nboundary_priority = 5.0\nlayer_factor = 4.0\n"));
+  EXPECT_DOUBLE_EQ(p.trajectory_priority, 1.0);
+  EXPECT_DOUBLE_EQ(p.boundary_priority, 5.0);
+  EXPECT_DOUBLE_EQ(p.layer_factor, 4.0);
+  std::string e = error_of("[surface]\nsource = \"builtin:dome\"\n[grid]\nlayer_factor = -1.0\n");
+  EXPECT_NE(e.find(":4:"), std::string::npos) << e;
+  EXPECT_NE(e.find("layer_factor must not be negative"), std::string::npos) << e;
 }
 
 }  // namespace

@@ -99,17 +99,36 @@ const toml::table* table(const toml::table& root, const char* key, const Reader&
 
 }  // namespace
 
-Project read_project(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InvalidInput("cannot read '" + path + "': no such file");
-  toml::table root;
+namespace {
+
+Project read_table(const toml::table& root, const std::string& path);
+
+toml::table parse_or_throw(const std::string& path, const std::string* text) {
   try {
-    root = toml::parse_file(path);
+    return text ? toml::parse(*text, path) : toml::parse_file(path);
   } catch (const toml::parse_error& e) {
     std::ostringstream s;
     s << path << ":" << e.source().begin.line << ": " << e.description();
     throw InvalidInput(s.str());
   }
+}
+
+}  // namespace
+
+Project read_project(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InvalidInput("cannot read '" + path + "': no such file");
+  if (std::filesystem::is_directory(path, ec)) throw InvalidInput("cannot read '" + path + "': it is a folder");
+  return read_table(parse_or_throw(path, nullptr), path);
+}
+
+Project parse_project(const std::string& text, const std::string& name) {
+  return read_table(parse_or_throw(name, &text), name);
+}
+
+namespace {
+
+Project read_table(const toml::table& root, const std::string& path) {
   Reader r(path);
   Project p;
   p.path = path;
@@ -121,14 +140,27 @@ Project read_project(const std::string& path) {
   r.only(*surface, "[surface]", {"source"});
   p.surface = r.text(*surface, "source", "", "surface");
   if (p.surface.empty()) r.fail(surface, "[surface] needs source = \"file.step#1\" or \"builtin:NAME\"");
-  if (p.surface.rfind("builtin:", 0) != 0 && std::filesystem::path(p.surface).is_relative())
-    p.surface = (std::filesystem::path(path).parent_path() / p.surface).string();
+  if (p.surface.rfind("builtin:", 0) != 0) {
+    if (std::filesystem::path(p.surface).is_relative())
+      p.surface = (std::filesystem::path(path).parent_path() / p.surface).string();
+    std::string file = p.surface;  // without a #face suffix
+    if (size_t hash = file.rfind('#'); hash != std::string::npos && hash + 1 < file.size() &&
+                                       file.find_first_not_of("0123456789", hash + 1) == std::string::npos)
+      file.resize(hash);
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec))
+      r.fail(surface->get("source"), "surface.source: no such file '" + file + "'");
+  }
 
   if (const toml::table* g = table(root, "grid", r)) {
-    r.only(*g, "[grid]", {"size", "min", "max"});
+    r.only(*g, "[grid]", {"size", "min", "max", "trajectory_priority", "boundary_priority", "layer_factor"});
     p.grid.h = r.number(*g, "size", 2.0, "grid");
     p.grid.h_min = r.number(*g, "min", 0.75 * p.grid.h, "grid");
     p.grid.h_max = r.number(*g, "max", 1.5 * p.grid.h, "grid");
+    p.trajectory_priority = r.number(*g, "trajectory_priority", 0.0, "grid");
+    p.boundary_priority = r.number(*g, "boundary_priority", 10.0, "grid");
+    p.layer_factor = r.number(*g, "layer_factor", 10.0, "grid");
+    if (p.layer_factor < 0) r.fail(g->get("layer_factor"), "grid.layer_factor must not be negative");
   }
   if (const toml::table* f = table(root, "fem", r)) {
     r.only(*f, "[fem]", {"size"});
@@ -246,5 +278,7 @@ Project read_project(const std::string& path) {
   }
   return p;
 }
+
+}  // namespace
 
 }  // namespace forcegrid

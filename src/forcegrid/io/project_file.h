@@ -42,6 +42,9 @@ struct Project {
   std::string path;                 //!< the file itself
   std::string surface;              //!< surface spec, relative paths resolved against the file
   SizeField grid{2.0, 1.5, 3.0, {}};
+  //! Front priority rho = v + l + n R of the guided grid (seed 1, eq. 5): v of segments advanced
+  //! from a trajectory and from the boundary, and R [m].
+  double trajectory_priority = 0.0, boundary_priority = 10.0, layer_factor = 10.0;
   double fe_size = 0;               //!< h_fe [m]; 0: h / 2
   ShellSection material;
   std::vector<SupportSpec> supports;
@@ -57,5 +60,8 @@ struct Project {
 };
 
 Project read_project(const std::string& path);
+//! The same from the text of a project file; name stands for the file in messages, and relative
+//! surface paths are taken against its folder.
+Project parse_project(const std::string& text, const std::string& name);
 
 }  // namespace forcegrid

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <unordered_map>
 
 #include "forcegrid/meshing/boundary_locator.h"
 
@@ -122,17 +123,10 @@ std::vector<double> weighted_length(const Piece& p, const SizeField& size) {
   return s;
 }
 
-//! Cuts a piece where it comes closer than kBoundaryClearance sizes to the boundary. An end that runs
-//! into the boundary (heading within 60 degrees of the nearest boundary point) is carried onto it
-//! and pinned there.
-std::vector<Piece> trim_at_boundary(const Piece& piece, const BoundaryLocator& locator, const SizeField& size,
-                                    std::vector<BoundaryPin>& pins) {
-  const size_t n = piece.xyz.size();
-  std::vector<char> keep(n);
-  for (size_t i = 0; i < n; ++i) {
-    bool pinned_end = (i == 0 && piece.start_pin >= 0) || (i + 1 == n && piece.end_pin >= 0);
-    keep[i] = pinned_end || locator.nearest(piece.xyz[i]).distance >= kBoundaryClearance * size.at(piece.xyz[i]);
-  }
+//! The stretches of a piece where keep holds. on_cut_end(stretch, at, inward, front) may carry an
+//! end left by a cut onto something (the boundary); ends that were ends of the piece keep their pins.
+template <class OnCutEnd>
+std::vector<Piece> cut_piece(const Piece& piece, std::vector<char> keep, OnCutEnd&& on_cut_end) {
   if (std::all_of(keep.begin(), keep.end(), [](char k) { return k; })) return {piece};
   Piece p = piece;
   if (p.closed) {  // start at a cut sample and go round once
@@ -145,7 +139,39 @@ std::vector<Piece> trim_at_boundary(const Piece& piece, const BoundaryLocator& l
     keep.push_back(0);
     p.closed = false;
   }
-  auto pin_end = [&](Piece& out, size_t at, size_t inward, bool front) {
+  std::vector<Piece> out;
+  for (size_t a = 0; a < keep.size();) {
+    if (!keep[a]) {
+      ++a;
+      continue;
+    }
+    size_t b = a;
+    while (b + 1 < keep.size() && keep[b + 1]) ++b;
+    Piece s;
+    s.uv.assign(p.uv.begin() + a, p.uv.begin() + b + 1);
+    s.xyz.assign(p.xyz.begin() + a, p.xyz.begin() + b + 1);
+    if (a == 0) s.start_pin = p.start_pin;
+    else if (b > a) on_cut_end(s, p, a, a + 1, true);
+    if (b + 1 == keep.size()) s.end_pin = p.end_pin;
+    else if (b > a) on_cut_end(s, p, b, b - 1, false);
+    out.push_back(std::move(s));
+    a = b + 1;
+  }
+  return out;
+}
+
+//! Cuts a piece where it comes closer than kBoundaryClearance sizes to the boundary. An end that runs
+//! into the boundary (heading within 60 degrees of the nearest boundary point) is carried onto it
+//! and pinned there.
+std::vector<Piece> trim_at_boundary(const Piece& piece, const BoundaryLocator& locator, const SizeField& size,
+                                    std::vector<BoundaryPin>& pins) {
+  const size_t n = piece.xyz.size();
+  std::vector<char> keep(n);
+  for (size_t i = 0; i < n; ++i) {
+    bool pinned_end = (i == 0 && piece.start_pin >= 0) || (i + 1 == n && piece.end_pin >= 0);
+    keep[i] = pinned_end || locator.nearest(piece.xyz[i]).distance >= kBoundaryClearance * size.at(piece.xyz[i]);
+  }
+  return cut_piece(piece, keep, [&](Piece& out, const Piece& p, size_t at, size_t inward, bool front) {
     BoundaryHit hit = locator.nearest(p.xyz[at]);
     Vec3 heading = p.xyz[at] - p.xyz[inward], to_boundary = hit.xyz - p.xyz[at];
     if (hit.loop < 0 || heading.norm() == 0 || to_boundary.dot(heading) < 0.5 * heading.norm() * to_boundary.norm())
@@ -161,26 +187,71 @@ std::vector<Piece> trim_at_boundary(const Piece& piece, const BoundaryLocator& l
       out.xyz.push_back(hit.xyz);
       out.end_pin = pin;
     }
-  };
-  std::vector<Piece> out;
-  for (size_t a = 0; a < keep.size();) {
-    if (!keep[a]) {
-      ++a;
-      continue;
+  });
+}
+
+//! Segments of the pieces kept so far, bucketed in 3D, for the clearance between pieces.
+class SegmentBuckets {
+ public:
+  explicit SegmentBuckets(double cell) : cell_(cell) {}
+  void add(const Piece& p) {
+    const size_t m = p.closed ? p.xyz.size() : p.xyz.size() - 1;
+    for (size_t k = 0; k < m; ++k) {
+      const Vec3 &a = p.xyz[k], &b = p.xyz[(k + 1) % p.xyz.size()];
+      segments_.push_back({a, b});
+      auto lo = index(a.cwiseMin(b)), hi = index(a.cwiseMax(b));
+      for (long i = lo[0]; i <= hi[0]; ++i)
+        for (long j = lo[1]; j <= hi[1]; ++j)
+          for (long l = lo[2]; l <= hi[2]; ++l) cells_[key({i, j, l})].push_back(static_cast<int>(segments_.size()) - 1);
     }
-    size_t b = a;
-    while (b + 1 < keep.size() && keep[b + 1]) ++b;
-    Piece s;
-    s.uv.assign(p.uv.begin() + a, p.uv.begin() + b + 1);
-    s.xyz.assign(p.xyz.begin() + a, p.xyz.begin() + b + 1);
-    if (a == 0) s.start_pin = p.start_pin;
-    else if (b > a) pin_end(s, a, a + 1, true);
-    if (b + 1 == keep.size()) s.end_pin = p.end_pin;
-    else if (b > a) pin_end(s, b, b - 1, false);
-    out.push_back(std::move(s));
-    a = b + 1;
   }
-  return out;
+  //! Whether x (with tangent t) runs within distance d of a kept segment at less than 30 degrees to it.
+  bool runs_along(const Vec3& x, const Vec3& t, double d) const {
+    auto c = index(x);
+    const long r = static_cast<long>(std::ceil(d / cell_));
+    for (long i = -r; i <= r; ++i)
+      for (long j = -r; j <= r; ++j)
+        for (long l = -r; l <= r; ++l) {
+          auto it = cells_.find(key({c[0] + i, c[1] + j, c[2] + l}));
+          if (it == cells_.end()) continue;
+          for (int s : it->second) {
+            const auto& [a, b] = segments_[s];
+            Vec3 ab = b - a;
+            double len2 = ab.squaredNorm();
+            double w = len2 > 0 ? std::clamp((x - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+            if ((x - (a + w * ab)).norm() >= d || len2 == 0) continue;
+            if (std::abs(t.dot(ab)) >= std::cos(M_PI / 6) * t.norm() * std::sqrt(len2)) return true;
+          }
+        }
+    return false;
+  }
+
+ private:
+  std::array<long, 3> index(const Vec3& p) const {
+    return {static_cast<long>(std::floor(p.x() / cell_)), static_cast<long>(std::floor(p.y() / cell_)),
+            static_cast<long>(std::floor(p.z() / cell_))};
+  }
+  static long long key(const std::array<long, 3>& c) {
+    return (static_cast<long long>(c[0] & 0x1FFFFF) << 42) | (static_cast<long long>(c[1] & 0x1FFFFF) << 21) |
+           static_cast<long long>(c[2] & 0x1FFFFF);
+  }
+  double cell_;
+  std::vector<std::pair<Vec3, Vec3>> segments_;
+  std::unordered_map<long long, std::vector<int>> cells_;
+};
+
+//! Cuts a piece where it runs alongside an earlier piece closer than kBoundaryClearance sizes (two
+//! families nearly parallel, or curves the user drew close): the rods between would be slivers.
+std::vector<Piece> keep_clear_of(const Piece& piece, const SegmentBuckets& kept, const SizeField& size) {
+  const size_t n = piece.xyz.size();
+  std::vector<char> keep(n, 1);
+  for (size_t i = 0; i < n; ++i) {
+    size_t prev = i > 0 ? i - 1 : (piece.closed ? n - 1 : i), next = i + 1 < n ? i + 1 : (piece.closed ? 0 : i);
+    Vec3 t = piece.xyz[next] - piece.xyz[prev];
+    if (t.norm() == 0) continue;
+    keep[i] = !kept.runs_along(piece.xyz[i], t, kBoundaryClearance * size.at(piece.xyz[i]));
+  }
+  return cut_piece(piece, keep, [](Piece&, const Piece&, size_t, size_t, bool) {});
 }
 
 //! A point of a piece at which it must have a node: an end, or a crossing with another piece.
@@ -271,18 +342,25 @@ GuideLayout lay_out_guides(const Face& face, const SizeField& size, const std::v
   GuideLayout& out = layout.out;
 
   std::vector<Piece> pieces;
+  SegmentBuckets kept(size.h);
   for (const GuideCurve& c : curves) {
     if (c.uv.size() < 2) continue;
+    std::vector<Piece> of_curve;
     for (const Piece& p : split_at_seams(face, locator, c, out.pins))
-      for (Piece& q : trim_at_boundary(p, locator, size, out.pins)) {
-        std::vector<double> s = weighted_length(q, size);
-        double length = s.back() + (q.closed ? (q.xyz.back() - q.xyz.front()).norm() / size.at(q.xyz[0]) : 0.0);
-        if (q.uv.size() < 2 || length < kMinPiece) {
-          ++out.dropped_pieces;
-          continue;
+      for (const Piece& q : trim_at_boundary(p, locator, size, out.pins))
+        for (Piece& r : keep_clear_of(q, kept, size)) {
+          std::vector<double> s = weighted_length(r, size);
+          double length = s.back() + (r.closed ? (r.xyz.back() - r.xyz.front()).norm() / size.at(r.xyz[0]) : 0.0);
+          if (r.uv.size() < 2 || length < kMinPiece) {
+            ++out.dropped_pieces;
+            continue;
+          }
+          of_curve.push_back(std::move(r));
         }
-        pieces.push_back(std::move(q));
-      }
+    for (Piece& p : of_curve) {  // a curve keeps clear of the curves before it, not of itself
+      kept.add(p);
+      pieces.push_back(std::move(p));
+    }
   }
 
   // Crossings of two pieces: one node of both.

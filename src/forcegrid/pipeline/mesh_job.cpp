@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "forcegrid/io/cad_files.h"
+#include "forcegrid/io/field_readers.h"
 #include "forcegrid/io/grid_readers.h"
 #include "forcegrid/io/grid_writers.h"
 #include "forcegrid/io/output_dir.h"
@@ -58,11 +59,18 @@ MeshJobResult run_mesh_job(const MeshJob& job, Progress& progress) {
   return r;
 }
 
-nlohmann::json quality_report(const std::string& grid_path, const QualityOptions& options) {
+nlohmann::json quality_report(const std::string& grid_path, const QualityOptions& options,
+                              const std::string& field_path) {
   Grid grid = read_grid(grid_path);
   nlohmann::json j;
   j["grid"] = grid_section(measure_quality(grid, options), options);
   j["grid"]["source"] = grid_path;
+  if (!field_path.empty()) {
+    AlignmentStats a = measure_alignment(grid, read_principal_directions(field_path));
+    j["grid"]["aligned_share_10deg"] = a.aligned_share_10deg;
+    j["grid"]["mean_alignment_deg"] = a.mean_alignment_deg;
+    j["grid"]["field"] = field_path;
+  }
   return j;
 }
 

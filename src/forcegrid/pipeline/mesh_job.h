@@ -29,7 +29,9 @@ MeshJobResult run_mesh_job(const MeshJob& job, Progress& progress);
 //! Writes grid.obj, grid.vtu, nodes.csv, members.csv, grid.dxf and grid.msh into a staging folder.
 void write_grid_files(const Grid& grid, const class StagedOutput& out);
 
-//! Quality of any grid file (OBJ or MSH), judged with the same ruler as forcegrid's own grids.
-nlohmann::json quality_report(const std::string& grid_path, const QualityOptions& options);
+//! Quality of any grid file (OBJ or MSH), judged with the same ruler as forcegrid's own grids; with
+//! a principal-direction field (stress.csv), its alignment too.
+nlohmann::json quality_report(const std::string& grid_path, const QualityOptions& options,
+                              const std::string& field_path = "");
 
 }  // namespace forcegrid

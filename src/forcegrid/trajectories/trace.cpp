@@ -128,8 +128,9 @@ struct Walker {
   }
 
   //! Walks from (t, b) along +-dir until a stop; appends points (not the start) to out.
+  //! avoid: triangles of the other half of the curve, where this walk stops as a revisit.
   StopReason walk(int t, Vec3 b, Vec3 dir, int start_tri, const Vec3& start_xyz, Trajectory& out,
-                  bool may_close) const {
+                  bool may_close, const std::set<int>* avoid = nullptr) const {
     std::set<int> visited{t};
     Vec3 p = point_of(f, t, b);
     Vec3 entry_dir = dir;
@@ -191,6 +192,7 @@ struct Walker {
         // A curve running along an edge crosses it back and forth: re-entering one of the last two
         // triangles is not a revisit.
         bool recent = nb == last[0] || nb == last[1];
+        if (avoid && avoid->count(nb)) return StopReason::revisit;
         if (!recent && visited.count(nb)) {
           // Back among the elements it started in, heading the way it set out: a loop that the
           // discrete field does not close exactly; close it (the gap is spread out).
@@ -291,7 +293,16 @@ Trajectory trace_with(const TensorField& f, const MeshPoint& start, const TraceO
     out.stop_start = out.stop_end = StopReason::closed;
     return out;
   }
-  StopReason back = w.walk(start.tri, start.bary, -d, start.tri, start.xyz, bwd, false);
+  // The backward half stops where it meets the forward half (a curve winding round a funnel would
+  // otherwise go round twice, once each way), away from the start it shares with it.
+  std::set<int> forward_tris;
+  double arc = 0;
+  for (size_t i = 0; i < fwd.xyz.size(); ++i) {
+    arc += (fwd.xyz[i] - (i ? fwd.xyz[i - 1] : start.xyz)).norm();
+    if (arc > 12 * o.step) forward_tris.insert(fwd.tri[i]);
+  }
+  forward_tris.erase(start.tri);
+  StopReason back = w.walk(start.tri, start.bary, -d, start.tri, start.xyz, bwd, false, &forward_tris);
   for (size_t i = bwd.xyz.size(); i-- > 0;) append(bwd, i);
   append(seed, 0);
   for (size_t i = 0; i < fwd.xyz.size(); ++i) append(fwd, i);

@@ -1,0 +1,53 @@
+// forcegrid grid PROJECT.toml and forcegrid run PROJECT.toml: the trajectory-guided grid from one
+// project file (shell analysis, trajectories, guided front, optimisation), every output and one
+// report.json. `run` is the whole chain; until frame analysis exists it ends with the grid too.
+#include <cstdio>
+
+#include "commands.h"
+#include "forcegrid/io/project_file.h"
+#include "forcegrid/pipeline/grid_job.h"
+
+namespace forcegrid::cli {
+
+void print_guided_summary(const GridRun& r, const std::string& dir) {
+  const auto& q = r.quality;
+  const auto& g = r.report["grid"];
+  std::printf("trajectories: %zu curves, %d chains in the grid (%d rods, %d ends on the boundary, %d crossings)\n",
+              r.trace.curves.size(), g["trajectory"]["chains"].get<int>(), g["trajectory"]["rods"].get<int>(),
+              g["trajectory"]["boundary_ends"].get<int>(), g["trajectory"]["crossings"].get<int>());
+  std::printf("grid: %d nodes, %d rods, %d triangles; rods %.3f m +- %.1f%%, %.1f%% in range, mean E(T) %.3f, "
+              "min angle %.1f deg, irregular valence %.1f%%\n",
+              q.nodes, q.rods, q.triangles, q.rod_length.mean, 100 * q.rod_length.cv, 100 * q.rods_in_range,
+              q.et_mean, q.min_angle_deg, 100 * q.irregular_valence_share);
+  std::printf("alignment: %.1f%% of rod length within 10 deg of a principal direction, mean %.1f deg\n",
+              100 * r.alignment.aligned_share_10deg, r.alignment.mean_alignment_deg);
+  std::printf("outputs in %s/ (grid.*, nodes.csv, members.csv, trajectories.*, stress.*, report.json) in %.2f s\n",
+              dir.c_str(), r.report["timings"]["total_s"].get<double>());
+}
+
+namespace {
+
+void add_grid_command(CLI::App& app, Common& common, const char* name, const char* help) {
+  auto* cmd = app.add_subcommand(name, help);
+  auto a = std::make_shared<ProjectArgs>();
+  a->add(*cmd);
+  cmd->callback([a, &common] {
+    Project p = read_project(a->project);
+    std::string out = a->out_dir(p.output_dir);
+    Progress progress(common.progress_enabled());
+    GridRun r = run_grid_job(p, out, progress);
+    if (!common.quiet) print_guided_summary(r, out);
+  });
+}
+
+}  // namespace
+
+void add_grid(CLI::App& app, Common& common) {
+  add_grid_command(app, common, "grid", "shell analysis, trajectories and the trajectory-guided grid; stops after the grid");
+}
+
+void add_run(CLI::App& app, Common& common) {
+  add_grid_command(app, common, "run", "the whole chain from one project file (frame analysis not yet part of it)");
+}
+
+}  // namespace forcegrid::cli

@@ -1,0 +1,112 @@
+#include "forcegrid/pipeline/grid_job.h"
+
+#include <chrono>
+
+#include "forcegrid/io/cad_files.h"
+#include "forcegrid/io/output_dir.h"
+#include "forcegrid/io/report_json.h"
+#include "forcegrid/io/trajectory_writers.h"
+#include "forcegrid/pipeline/mesh_job.h"
+
+namespace forcegrid {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+}  // namespace
+
+PrincipalDirections principal_directions(const Analysis& a) {
+  PrincipalDirections f;
+  f.xyz = a.model.xyz;
+  for (const NodalStress& s : a.nodal) {
+    f.d1.push_back(s.d1);
+    f.d2.push_back(s.d2);
+    f.isotropic.push_back(s.isotropic);
+  }
+  return f;
+}
+
+std::vector<GuideCurve> guide_curves(const std::vector<SurfaceCurve>& curves) {
+  std::vector<GuideCurve> out;
+  for (const SurfaceCurve& c : curves) out.push_back({c.uv, c.closed});
+  return out;
+}
+
+GridRun grid_project(const Project& p, const Face& face, Progress& progress) {
+  GridRun r;
+  r.trace = trace_project(p, face, progress);
+  auto t0 = Clock::now();
+  GuidedMeshOptions o;
+  o.mesh.size = p.grid;
+  o.trajectory_kind = p.trajectory_priority;
+  o.boundary_kind = p.boundary_priority;
+  o.layer_factor = p.layer_factor;
+  r.guided = mesh_surface_guided(face, o, guide_curves(r.trace.curves), progress);
+  const double grid_s = seconds_since(t0);
+  const Grid& g = r.guided.mesh.grid;
+  QualityOptions qo{p.grid.h, p.grid.h_min, p.grid.h_max};
+  r.quality = measure_quality(g, qo);
+  r.alignment = measure_alignment(g, principal_directions(r.trace.analysis));
+
+  int trajectory_rods = 0;
+  for (RodTag t : g.rod_tags) trajectory_rods += t == RodTag::trajectory;
+  int chain_segments = 0;
+  for (const auto& c : r.guided.curve_nodes) chain_segments += static_cast<int>(c.size()) - 1;
+  const auto& opt = r.guided.mesh.optimization;
+  const double triangles = std::max<size_t>(1, g.triangles.size());
+  nlohmann::json& grid = r.report["grid"];
+  grid = grid_section(r.quality, qo);
+  grid["face_area_m2"] = face.area();
+  grid["method"] = "trajectory_guided_advancing_front";
+  grid["priority"] = {{"trajectory_v", p.trajectory_priority}, {"boundary_v", p.boundary_priority},
+                      {"layer_factor_r_m", p.layer_factor}};
+  grid["optimization"] = {{"et_total_before", opt.et_total_before}, {"et_total_after", opt.et_total_after},
+                          {"et_mean_before", opt.et_total_before / triangles},
+                          {"et_mean_after", opt.et_total_after / triangles},
+                          {"moves", opt.moves}, {"swaps", opt.swaps}};
+  grid["aligned_share_10deg"] = r.alignment.aligned_share_10deg;
+  grid["mean_alignment_deg"] = r.alignment.mean_alignment_deg;
+  grid["trajectory"] = {{"chains", r.guided.curve_nodes.size()}, {"segments", chain_segments},
+                        {"rods", trajectory_rods}, {"boundary_ends", r.guided.boundary_pins},
+                        {"crossings", r.guided.crossings}, {"dropped_pieces", r.guided.dropped_pieces}};
+  const auto& t = r.guided.mesh.timings;
+  r.report["timings"] = nlohmann::json::object();
+  r.report["timings"]["grid_s"] = grid_s;
+  r.report["timings"]["grid_stages_s"] = {{"divide", t.divide_s}, {"front", t.front_s}, {"merge", t.merge_s},
+                                          {"optimize", t.optimize_s}};
+  return r;
+}
+
+GridRun run_grid_job(const Project& p, const std::filesystem::path& out_dir, Progress& progress) {
+  const auto t_start = Clock::now();
+  auto t0 = Clock::now();
+  Face face = load_surface(p.surface);
+  check_size(face, p.grid);
+  const double load_s = seconds_since(t0);
+  StagedOutput out(out_dir);
+  GridRun r = grid_project(p, face, progress);
+
+  t0 = Clock::now();
+  nlohmann::json report;
+  report["surface"] = surface_section(face);
+  write_analysis_files(r.trace.analysis, out, report);
+  write_trajectories_csv(face, r.trace.curves, out.path("trajectories.csv"));
+  write_trajectories_obj(r.trace.curves, out.path("trajectories.obj"));
+  write_trajectories_vtu(r.trace.curves, out.path("trajectories.vtu"));
+  write_grid_files(r.guided.mesh.grid, out);
+  report["trajectories"] = r.trace.report;
+  report["grid"] = r.report["grid"];
+  nlohmann::json& timings = report["timings"];
+  timings["load_s"] = load_s;
+  timings["trace_s"] = r.trace.report["trace_s"];
+  timings.update(r.report["timings"]);
+  timings["write_s"] = seconds_since(t0);
+  timings["total_s"] = seconds_since(t_start);
+  write_json(report, out.path("report.json"));
+  out.commit();
+  r.report = std::move(report);
+  return r;
+}
+
+}  // namespace forcegrid

@@ -1,0 +1,35 @@
+#pragma once
+// The St-Surmesh grid from one project (seed 1, sections 4-5): shell pre-analysis, principal stress
+// trajectories, then the trajectory-guided advancing front and its optimisation; the grid measured
+// for quality and for alignment with the principal directions. Behind `forcegrid grid`, `run` and
+// `demo`.
+#include <filesystem>
+
+#include "forcegrid/meshing/alignment.h"
+#include "forcegrid/meshing/guided_mesher.h"
+#include "forcegrid/meshing/quality.h"
+#include "forcegrid/pipeline/trace_job.h"
+
+namespace forcegrid {
+
+struct GridRun {
+  TraceRun trace;
+  GuidedMesh guided;
+  GridQuality quality;
+  AlignmentStats alignment;
+  nlohmann::json report;  //!< the whole report.json
+};
+
+//! The principal directions at the FE nodes of an analysis.
+PrincipalDirections principal_directions(const Analysis& a);
+
+//! The trajectories as guide curves for the front.
+std::vector<GuideCurve> guide_curves(const std::vector<SurfaceCurve>& curves);
+
+//! Analysis, trajectories and guided grid; fills everything but the timings of loading and writing.
+GridRun grid_project(const Project& p, const Face& face, Progress& progress);
+
+//! Writes the analysis, trajectory and grid outputs and report.json into out, all or nothing.
+GridRun run_grid_job(const Project& p, const std::filesystem::path& out, Progress& progress);
+
+}  // namespace forcegrid

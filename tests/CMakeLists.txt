@@ -15,10 +15,10 @@ forcegrid_test(core_tests SOURCES core/grid_test.cpp LIBS forcegrid::core)
 forcegrid_test(geometry_tests SOURCES geometry/face_test.cpp LIBS forcegrid::geometry)
 forcegrid_test(meshing_tests
   SOURCES meshing/quality_test.cpp meshing/boundary_division_test.cpp meshing/surface_mesher_test.cpp
-          meshing/guided_mesher_test.cpp
+          meshing/guided_mesher_test.cpp meshing/alignment_test.cpp
   LIBS forcegrid::meshing forcegrid::io)
 forcegrid_test(io_tests
-  SOURCES io/cad_files_test.cpp io/grid_files_test.cpp io/output_dir_test.cpp io/project_file_test.cpp
+  SOURCES io/cad_files_test.cpp io/grid_files_test.cpp io/output_dir_test.cpp io/project_file_test.cpp io/field_readers_test.cpp
   LIBS forcegrid::io forcegrid::meshing ${FORCEGRID_OCCT_LIBS})
 target_include_directories(io_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_compile_options(io_tests PRIVATE -Wno-array-bounds)
@@ -34,7 +34,7 @@ target_include_directories(property_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_D
 target_compile_options(property_tests PRIVATE -Wno-array-bounds)
 
 forcegrid_test(fem_tests SOURCES fem/shell_element_test.cpp fem/benchmarks_test.cpp LIBS forcegrid::fem)
-forcegrid_test(pipeline_tests SOURCES pipeline/analyze_test.cpp pipeline/calculix_test.cpp pipeline/trace_job_test.cpp
+forcegrid_test(pipeline_tests SOURCES pipeline/analyze_test.cpp pipeline/calculix_test.cpp pipeline/trace_job_test.cpp pipeline/grid_job_test.cpp
   LIBS forcegrid::pipeline)
 target_compile_definitions(pipeline_tests PRIVATE FORCEGRID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 forcegrid_test(trajectories_tests SOURCES trajectories/trace_test.cpp LIBS forcegrid::trajectories forcegrid::fem)

@@ -172,7 +172,7 @@ TEST(Cli, AnalyzeNamesTheFileLineAndKeyOfABadProject) {
   std::ofstream(dir / "q.toml") << "[surface]\nsource = \"builtin:dome\"\n[[support]]\nwhere = \"z > 100\"\n";
   r = run("analyze " + (dir / "q.toml").string() + " --out " + (dir / "out").string());
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("q.toml:3 [[support]]: selects no boundary node"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("q.toml:3 [[support]] where = \"z > 100\": selects no boundary node"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
@@ -199,8 +199,85 @@ TEST(Cli, TraceIsByteIdenticalRunToRun) {
     EXPECT_EQ(slurp(a / f), slurp(b / f)) << f;
 }
 
+int count_tag(const std::string& members_csv, const std::string& tag) {
+  int n = 0;
+  std::istringstream in(members_csv);
+  for (std::string line; std::getline(in, line);) n += line.size() > tag.size() && line.substr(line.size() - tag.size()) == tag;
+  return n;
+}
+
+TEST(Cli, GridWritesEveryStageAndOneReport) {
+  fs::path out = fresh("grid");
+  Result r = run("grid " + std::string(FORCEGRID_SOURCE_DIR) + "/examples/dome.toml --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"grid.obj", "grid.vtu", "nodes.csv", "members.csv", "grid.dxf", "grid.msh", "stress.vtu",
+                        "stress.csv", "fe_mesh.obj", "trajectories.csv", "trajectories.obj", "trajectories.vtu", "report.json"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  auto j = nlohmann::json::parse(slurp(out / "report.json"));
+  for (const char* s : {"surface", "fem", "trajectories", "grid", "timings"}) EXPECT_TRUE(j.contains(s)) << s;
+  const auto& g = j["grid"];
+  for (const char* k : {"aligned_share_10deg", "mean_alignment_deg", "rods_in_range", "et_mean", "min_angle_deg"})
+    EXPECT_TRUE(g.contains(k)) << k;
+  for (const char* k : {"et_total_before", "et_total_after", "et_mean_before", "et_mean_after"})
+    EXPECT_TRUE(g["optimization"].contains(k)) << k;
+  EXPECT_EQ(g["trajectory"]["rods"], g["trajectory"]["segments"]) << "every trajectory segment is a rod";
+  EXPECT_GT(g["trajectory"]["rods"].get<int>(), 0);
+  EXPECT_EQ(count_tag(slurp(out / "members.csv"), ",trajectory"), g["trajectory"]["rods"].get<int>());
+  for (const char* k : {"load_s", "mesh_s", "solve_s", "trace_s", "grid_s", "write_s", "total_s"})
+    EXPECT_TRUE(j["timings"].contains(k)) << k;
+  // The same ruler for any grid: quality --field gives the report's alignment.
+  Result q = run("quality " + (out / "grid.obj").string() + " --size 2 --field " + (out / "stress.csv").string());
+  ASSERT_EQ(q.code, 0) << q.err;
+  auto qj = nlohmann::json::parse(q.out)["grid"];
+  EXPECT_NEAR(qj["aligned_share_10deg"].get<double>(), g["aligned_share_10deg"].get<double>(), 2e-3);
+  EXPECT_NEAR(qj["mean_alignment_deg"].get<double>(), g["mean_alignment_deg"].get<double>(), 1e-3);
+}
+
+TEST(Cli, RunAndGridAreByteIdenticalRunToRun) {
+  fs::path a = fresh("run_a"), b = fresh("run_b");
+  const std::string project = std::string(FORCEGRID_SOURCE_DIR) + "/examples/dome.toml";
+  ASSERT_EQ(run("run " + project + " --out " + a.string()).code, 0);
+  ASSERT_EQ(run("grid " + project + " --out " + b.string()).code, 0);
+  for (const char* f : {"grid.obj", "members.csv", "nodes.csv", "grid.msh", "trajectories.csv", "stress.csv"})
+    EXPECT_EQ(slurp(a / f), slurp(b / f)) << f;
+}
+
+TEST(Cli, DemoRunsTheWholeChainOnTheSunValley) {
+  fs::path out = fresh("demo");
+  Result r = run("demo --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("alignment:"), std::string::npos) << r.out;
+  auto j = nlohmann::json::parse(slurp(out / "report.json"));
+  EXPECT_EQ(j["surface"]["source"], "builtin:sun-valley");
+  EXPECT_EQ(j["trajectories"]["family"], "dominant");
+  EXPECT_EQ(j["trajectories"]["target_spacing_m"], 16.0);
+  EXPECT_EQ(j["grid"]["trajectory"]["rods"], j["grid"]["trajectory"]["segments"]);
+}
+
+TEST(Cli, GridNamesTheFileLineAndKeyOfEveryBadProject) {
+  fs::path dir = fresh("bad_grid");
+  fs::create_directories(dir);
+  const std::string head = "[surface]\nsource = \"builtin:dome\"\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {head + "[grid]\nsize = 2.0\nspacing = 3\n", "p.toml:5: unknown key 'spacing' in [grid]"},
+      {"[surface]\nsource = \"roof.step\"\n", "p.toml:2: surface.source: no such file"},
+      {head + "[[support]]\nwhere = \"z > 100\"\n", "p.toml:3 [[support]] where = \"z > 100\": selects no boundary node"},
+      {head + "[grid]\nsize = \"two\"\n", "p.toml:4: grid.size must be a number"},
+      {head + "[trajectories]\nspacing = [1]\n", "p.toml:4: trajectories.spacing must be a number"},
+  };
+  for (const auto& [text, expected] : cases) {
+    std::ofstream(dir / "p.toml") << text;
+    Result r = run("grid " + (dir / "p.toml").string() + " --out " + (dir / "out").string());
+    EXPECT_EQ(r.code, 2) << text;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "out")) << text;
+  }
+}
+
 TEST(Cli, HelpOnEveryCommand) {
-  for (const char* cmd : {"", "mesh ", "quality ", "surfaces ", "export-surface ", "demo ", "analyze ", "trace "}) {
+  for (const char* cmd : {"", "mesh ", "quality ", "surfaces ", "export-surface ", "demo ", "analyze ", "trace ",
+                          "grid ", "run "}) {
     Result r = run(std::string(cmd) + "--help");
     EXPECT_EQ(r.code, 0) << cmd;
     EXPECT_NE(r.out.find("--"), std::string::npos) << cmd;

@@ -83,6 +83,16 @@ class Reader {
     }
     s.loops = ints(t, "loops", where);
     s.edges = ints(t, "edges", where);
+    // Name the keys that select, for "selects no boundary node" messages.
+    std::string keys;
+    if (const toml::node* w = t.get("where")) keys += "where = \"" + *w->value<std::string>() + "\"";
+    for (auto [key, list] : {std::pair{"loops", &s.loops}, {"edges", &s.edges}}) {
+      if (list->empty()) continue;
+      keys += std::string(keys.empty() ? "" : ", ") + key + " = [";
+      for (size_t i = 0; i < list->size(); ++i) keys += (i ? ", " : "") + std::to_string((*list)[i]);
+      keys += "]";
+    }
+    if (!keys.empty()) s.describe += " " + keys;
     return s;
   }
 

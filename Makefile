@@ -24,6 +24,7 @@ bench: deps
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DFORCEGRID_BENCH=ON
 	cmake --build $(BUILD) -j$(JOBS)
 	bench/compare_gmsh --forcegrid $(BIN)
+	bench/guided_grid --forcegrid $(BIN)
 	$(BUILD)/bench/bench_shell_solve
 
 clean:

@@ -38,3 +38,4 @@ forcegrid_test(pipeline_tests SOURCES pipeline/analyze_test.cpp pipeline/calculi
   LIBS forcegrid::pipeline)
 target_compile_definitions(pipeline_tests PRIVATE FORCEGRID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 forcegrid_test(trajectories_tests SOURCES trajectories/trace_test.cpp LIBS forcegrid::trajectories forcegrid::fem)
+forcegrid_test(frame_tests SOURCES frame/frame_test.cpp frame/buckling_test.cpp frame/sizing_test.cpp LIBS forcegrid::frame)

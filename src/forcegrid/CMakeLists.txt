@@ -1,5 +1,5 @@
 forcegrid_module(core
-  SOURCES core/grid.cpp core/progress.cpp core/predicate.cpp
+  SOURCES core/grid.cpp core/progress.cpp core/predicate.cpp core/area_loads.cpp core/rigid_motions.cpp
   DEPS Eigen3::Eigen)
 
 forcegrid_module(geometry
@@ -20,6 +20,10 @@ forcegrid_module(fem
   DEPS forcegrid::core
   PRIVATE_DEPS ${CHOLMOD_LIBRARY})
 target_include_directories(forcegrid_fem SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
+
+forcegrid_module(frame
+  SOURCES frame/section.cpp frame/beam_element.cpp frame/frame_model.cpp frame/buckling.cpp frame/sizing.cpp
+  DEPS forcegrid::core)
 
 forcegrid_module(trajectories
   SOURCES trajectories/tensor_field.cpp trajectories/trace.cpp trajectories/on_surface.cpp

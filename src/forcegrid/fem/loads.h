@@ -1,6 +1,6 @@
 #pragma once
-// Loads on a shell of flat triangles, lumped to the corners by thirds (consistent for a uniform
-// pressure on linear triangles). Units: kN/m^2 for area loads, kN/m for line loads, kN for points.
+// Loads on a shell of flat triangles, lumped to the corners by thirds (core/area_loads.h).
+// Units: kN/m^2 for area loads, kN/m for line loads, kN for points.
 #include <array>
 #include <vector>
 

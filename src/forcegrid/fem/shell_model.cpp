@@ -6,6 +6,7 @@
 #include <Eigen/CholmodSupport>
 
 #include "forcegrid/core/errors.h"
+#include "forcegrid/core/rigid_motions.h"
 
 namespace forcegrid {
 namespace {
@@ -27,55 +28,9 @@ void ShellModel::resize(int nodes) {
 }
 
 std::vector<std::string> free_rigid_motions(const ShellModel& m) {
-  const int n = m.node_count();
-  Vec3 c = Vec3::Zero();
-  for (const auto& p : m.xyz) c += p;
-  c /= std::max(n, 1);
-  double scale = 0;
-  for (const auto& p : m.xyz) scale = std::max(scale, (p - c).norm());
-  scale = std::max(scale, 1e-12);
-  // Rows: each restraint applied to the six rigid motions (rotations scaled to unit size).
-  std::vector<Eigen::Matrix<double, 1, 6>> rows;
-  auto rigid = [&](int node, int dof, int mode) {
-    Vec3 r = (m.xyz[node] - c) / scale;
-    Vec3 axis = Vec3::Unit(mode % 3);
-    if (mode < 3) return dof < 3 ? axis(dof) : 0.0;
-    return dof < 3 ? axis.cross(r)(dof) : axis(dof - 3) / scale;
-  };
-  for (int i = 0; i < n; ++i)
-    for (int d = 0; d < 6; ++d)
-      if (m.fixed[6 * i + d]) {
-        Eigen::Matrix<double, 1, 6> row;
-        for (int k = 0; k < 6; ++k) row(k) = rigid(i, d, k);
-        rows.push_back(row);
-      }
-  for (const auto& s : m.skew) {
-    Eigen::Matrix<double, 1, 6> row;
-    for (int k = 0; k < 6; ++k) {
-      Vec3 t(rigid(s.node, 0, k), rigid(s.node, 1, k), rigid(s.node, 2, k));
-      row(k) = s.direction.normalized().dot(t);
-    }
-    rows.push_back(row);
-  }
-  Eigen::Matrix<double, 6, 6> G = Eigen::Matrix<double, 6, 6>::Zero();
-  for (const auto& r : rows) G += r.transpose() * r;
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(G);
-  std::vector<std::string> out;
-  const char* names[6] = {"translation along x", "translation along y", "translation along z",
-                          "rotation about x", "rotation about y", "rotation about z"};
-  // A motion restrained a million times more weakly than the best-held one counts as free.
-  const double tol = 1e-6 * std::max(1e-300, eig.eigenvalues().maxCoeff());
-  for (int k = 0; k < 6; ++k) {
-    if (eig.eigenvalues()(k) > tol) continue;
-    Eigen::Matrix<double, 6, 1> v = eig.eigenvectors().col(k);
-    int best;
-    v.cwiseAbs().maxCoeff(&best);
-    std::ostringstream s;
-    s << names[best];
-    if (v.cwiseAbs().maxCoeff() < 0.99 * v.norm()) s << " (combined with other motions)";
-    out.push_back(s.str());
-  }
-  return out;
+  std::vector<std::pair<int, Vec3>> skew;
+  for (const auto& k : m.skew) skew.push_back({k.node, k.direction});
+  return free_rigid_motions(m.xyz, m.fixed, skew);
 }
 
 ShellSolution solve_shell(const ShellModel& m) {

@@ -1,0 +1,91 @@
+#include "forcegrid/frame/buckling.h"
+
+#include <Spectra/SymEigsSolver.h>
+
+#include <cmath>
+#include <limits>
+
+#include "forcegrid/core/errors.h"
+
+namespace forcegrid {
+namespace {
+
+using SpMat = Eigen::SparseMatrix<double>;
+
+//! y = L^-1 P (-K_G) P^T L^-T x, with P K P^T = L L^T.
+class BucklingOperator {
+ public:
+  using Scalar = double;
+  BucklingOperator(const Eigen::SimplicialLLT<SpMat>& llt, const SpMat& minus_kg) : llt_(llt), kg_(minus_kg) {}
+  Eigen::Index rows() const { return kg_.rows(); }
+  Eigen::Index cols() const { return kg_.cols(); }
+  void perform_op(const double* x_in, double* y_out) const {
+    Eigen::Map<const Eigen::VectorXd> x(x_in, rows());
+    Eigen::Map<Eigen::VectorXd> y(y_out, rows());
+    Eigen::VectorXd t = llt_.matrixU().solve(x);
+    Eigen::VectorXd w = llt_.permutationPinv() * t;
+    Eigen::VectorXd v = kg_ * w;
+    Eigen::VectorXd pv = llt_.permutationP() * v;
+    y = llt_.matrixL().solve(pv);
+  }
+
+ private:
+  const Eigen::SimplicialLLT<SpMat>& llt_;
+  const SpMat& kg_;
+};
+
+}  // namespace
+
+BucklingResult buckling_factor(const FrameModel& m, const FrameSolution& s) {
+  BucklingResult out;
+  out.factor = std::numeric_limits<double>::infinity();
+  bool compression = false;
+  for (const auto& f : s.members) compression |= f.N < 0;
+  if (!compression) return out;
+
+  const int n = m.node_count();
+  std::vector<int> index(6 * n, -1);
+  std::vector<char> used(n, 0);
+  for (const auto& e : m.members) used[e.a] = used[e.b] = 1;
+  int dofs = 0;
+  for (int i = 0; i < 6 * n; ++i)
+    if (used[i / 6] && !m.fixed[i]) index[i] = dofs++;
+  auto reduce = [&](const SpMat& A) {
+    std::vector<Eigen::Triplet<double>> trip;
+    for (int k = 0; k < A.outerSize(); ++k)
+      for (SpMat::InnerIterator it(A, k); it; ++it)
+        if (index[it.row()] >= 0 && index[it.col()] >= 0) trip.emplace_back(index[it.row()], index[it.col()], it.value());
+    SpMat R(dofs, dofs);
+    R.setFromTriplets(trip.begin(), trip.end());
+    return R;
+  };
+  SpMat K = reduce(frame_stiffness(m));
+  SpMat minus_kg = -reduce(frame_geometric_stiffness(m, s));
+  Eigen::SimplicialLLT<SpMat> llt(K);
+  if (llt.info() != Eigen::Success) throw MeshingError("frame stiffness is not positive definite");
+  BucklingOperator op(llt, minus_kg);
+  const int nev = 1, ncv = std::min(dofs, 30);
+  if (dofs < 3) return out;
+  Spectra::SymEigsSolver<BucklingOperator> eig(op, nev, ncv);
+  eig.init();
+  eig.compute(Spectra::SortRule::LargestAlge, 2000, 1e-10);
+  if (eig.info() != Spectra::CompInfo::Successful) return out;
+  const double mu = eig.eigenvalues()(0);
+  out.converged = true;
+  if (!(mu > 0)) return out;  // compression too weak to buckle anything
+  out.factor = 1.0 / mu;
+  // phi = C^-T z = P^T L^-T z
+  Eigen::VectorXd z = eig.eigenvectors().col(0);
+  Eigen::VectorXd phi = llt.permutationPinv() * Eigen::VectorXd(llt.matrixU().solve(z));
+  out.mode = Eigen::VectorXd::Zero(6 * n);
+  double largest = 0;
+  for (int i = 0; i < 6 * n; ++i)
+    if (index[i] >= 0) {
+      out.mode(i) = phi(index[i]);
+      if (i % 6 < 3) largest = std::max(largest, std::abs(phi(index[i])));
+    }
+  if (largest > 0) out.mode /= largest;
+  return out;
+}
+
+}  // namespace forcegrid

@@ -1,0 +1,206 @@
+#include "forcegrid/frame/frame_model.h"
+
+#include <numeric>
+#include <sstream>
+
+#include "forcegrid/core/errors.h"
+#include "forcegrid/core/rigid_motions.h"
+
+namespace forcegrid {
+namespace {
+
+struct MemberFrame {
+  Eigen::Matrix3d axes;
+  double L;
+};
+
+MemberFrame frame_of(const FrameModel& m, const FrameMember& e) {
+  const double L = (m.xyz[e.b] - m.xyz[e.a]).norm();
+  if (!(L > 0)) {
+    std::ostringstream s;
+    s << "member between nodes " << e.a << " and " << e.b << " has zero length";
+    throw InvalidInput(s.str());
+  }
+  return {member_axes(m.xyz[e.a], m.xyz[e.b], e.y_hint), L};
+}
+
+std::array<int, 12> freedoms(const FrameMember& e) {
+  std::array<int, 12> d;
+  for (int k = 0; k < 6; ++k) d[k] = 6 * e.a + k, d[6 + k] = 6 * e.b + k;
+  return d;
+}
+
+template <class ElementMatrix>
+Eigen::SparseMatrix<double> assemble(const FrameModel& m, ElementMatrix&& local) {
+  std::vector<Eigen::Triplet<double>> trip;
+  trip.reserve(m.members.size() * 144);
+  for (size_t i = 0; i < m.members.size(); ++i) {
+    const FrameMember& e = m.members[i];
+    MemberFrame f = frame_of(m, e);
+    Mat12 T = beam_rotation(f.axes);
+    Mat12 K = T.transpose() * local(i, f.L) * T;
+    auto d = freedoms(e);
+    for (int a = 0; a < 12; ++a)
+      for (int b = 0; b < 12; ++b)
+        if (K(a, b) != 0) trip.emplace_back(d[a], d[b], K(a, b));
+  }
+  Eigen::SparseMatrix<double> K(6 * m.node_count(), 6 * m.node_count());
+  K.setFromTriplets(trip.begin(), trip.end());
+  return K;
+}
+
+//! Nodes joined by members into connected parts: #nodes part index (-1 for a node no member uses).
+std::vector<int> parts(const FrameModel& m, int& count) {
+  std::vector<int> parent(m.node_count());
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  std::vector<char> used(m.node_count(), 0);
+  for (const auto& e : m.members) {
+    parent[find(e.a)] = find(e.b);
+    used[e.a] = used[e.b] = 1;
+  }
+  std::vector<int> part(m.node_count(), -1), id(m.node_count(), -1);
+  count = 0;
+  for (int i = 0; i < m.node_count(); ++i) {
+    if (!used[i]) continue;
+    int r = find(i);
+    if (id[r] < 0) id[r] = count++;
+    part[i] = id[r];
+  }
+  return part;
+}
+
+//! Throws InvalidInput when a connected part of the frame can move as a rigid body.
+void check_supports(const FrameModel& m, const std::vector<int>& part, int count) {
+  for (int p = 0; p < count; ++p) {
+    std::vector<Vec3> xyz;
+    std::vector<std::uint8_t> fixed;
+    int first = -1, nodes = 0;
+    for (int i = 0; i < m.node_count(); ++i) {
+      if (part[i] != p) continue;
+      if (first < 0) first = i;
+      ++nodes;
+      xyz.push_back(m.xyz[i]);
+      for (int d = 0; d < 6; ++d) fixed.push_back(m.fixed.empty() ? 0 : m.fixed[6 * i + d]);
+    }
+    std::vector<std::string> free = free_rigid_motions(xyz, fixed);
+    if (free.empty()) continue;
+    std::ostringstream s;
+    s << "supports leave the frame a mechanism: " << free.front();
+    for (size_t k = 1; k < free.size(); ++k) s << ", " << free[k];
+    s << " of " << (count > 1 ? "a part of " : "") << nodes << " nodes from node " << first << " at ("
+      << m.xyz[first].x() << ", " << m.xyz[first].y() << ", " << m.xyz[first].z() << ")";
+    throw InvalidInput(s.str());
+  }
+}
+
+}  // namespace
+
+void FrameModel::resize(int nodes) {
+  xyz.resize(nodes, Vec3::Zero());
+  fixed.assign(6 * nodes, 0);
+  load = Eigen::VectorXd::Zero(6 * nodes);
+}
+
+Eigen::SparseMatrix<double> frame_stiffness(const FrameModel& m) {
+  return assemble(m, [&](size_t i, double L) {
+    return beam_stiffness_local(m.sections.at(m.members[i].section), m.material, L);
+  });
+}
+
+Eigen::SparseMatrix<double> frame_geometric_stiffness(const FrameModel& m, const FrameSolution& s) {
+  return assemble(m, [&](size_t i, double L) {
+    return beam_geometric_stiffness_local(m.sections.at(m.members[i].section), s.members[i].N, L);
+  });
+}
+
+FrameSolution solve_frame(const FrameModel& m) {
+  const int n = m.node_count();
+  int count = 0;
+  std::vector<int> part = parts(m, count);
+  check_supports(m, part, count);
+
+  // Equivalent nodal loads of the members' uniform loads.
+  Eigen::VectorXd f = m.load;
+  std::vector<Vec12> equivalent(m.members.size(), Vec12::Zero());
+  for (size_t i = 0; i < m.members.size(); ++i) {
+    const FrameMember& e = m.members[i];
+    if (e.load.squaredNorm() == 0) continue;
+    MemberFrame fr = frame_of(m, e);
+    equivalent[i] = uniform_load_local(fr.axes * e.load, fr.L);
+    Vec12 global = beam_rotation(fr.axes).transpose() * equivalent[i];
+    auto d = freedoms(e);
+    for (int a = 0; a < 12; ++a) f(d[a]) += global(a);
+  }
+
+  // Free freedoms of nodes that members use; the rest held.
+  std::vector<int> index(6 * n, -1);
+  int dofs = 0;
+  for (int i = 0; i < 6 * n; ++i)
+    if (part[i / 6] >= 0 && !(m.fixed.size() == size_t(6 * n) && m.fixed[i])) index[i] = dofs++;
+  Eigen::SparseMatrix<double> K = frame_stiffness(m);
+  std::vector<Eigen::Triplet<double>> trip;
+  for (int k = 0; k < K.outerSize(); ++k)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(K, k); it; ++it)
+      if (index[it.row()] >= 0 && index[it.col()] >= 0) trip.emplace_back(index[it.row()], index[it.col()], it.value());
+  Eigen::SparseMatrix<double> Kf(dofs, dofs);
+  Kf.setFromTriplets(trip.begin(), trip.end());
+  Eigen::VectorXd ff(dofs);
+  for (int i = 0; i < 6 * n; ++i)
+    if (index[i] >= 0) ff(index[i]) = f(i);
+  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt(Kf);
+  if (llt.info() != Eigen::Success) throw MeshingError("frame stiffness is not positive definite");
+  Eigen::VectorXd x = llt.solve(ff);
+  if (!x.allFinite()) throw MeshingError("frame solve failed");
+
+  FrameSolution s;
+  s.dofs = dofs;
+  s.u = Eigen::VectorXd::Zero(6 * n);
+  for (int i = 0; i < 6 * n; ++i)
+    if (index[i] >= 0) s.u(i) = x(index[i]);
+  s.reactions = K * s.u - f;
+  for (int i = 0; i < 6 * n; ++i)
+    if (index[i] >= 0) s.reactions(i) = 0;
+  s.external_work = f.dot(s.u);
+
+  s.members.resize(m.members.size());
+  for (size_t i = 0; i < m.members.size(); ++i) {
+    const FrameMember& e = m.members[i];
+    const Section& sec = m.sections.at(e.section);
+    MemberFrame fr = frame_of(m, e);
+    Mat12 T = beam_rotation(fr.axes);
+    auto d = freedoms(e);
+    Vec12 ug;
+    for (int a = 0; a < 12; ++a) ug(a) = s.u(d[a]);
+    Vec12 ul = T * ug;
+    Mat12 k = beam_stiffness_local(sec, m.material, fr.L);
+    MemberForces& r = s.members[i];
+    r.local = k * ul - equivalent[i];
+    r.N = -r.local(0);  // the force on end a along +x is minus the tension
+    r.T = r.local(9);
+    // Moments along the member from end a: M(s) = M_a - s x X F_a - s^2/2 x X q (local axes).
+    const Vec3 Fa = r.local.segment<3>(0), Ma = r.local.segment<3>(3), q = fr.axes * e.load;
+    for (int j = 0; j <= 8; ++j) {
+      double at = fr.L * j / 8.0;
+      Vec3 M = Ma - at * Vec3::UnitX().cross(Fa) - 0.5 * at * at * Vec3::UnitX().cross(q);
+      r.My_max = std::max(r.My_max, std::abs(M.y()));
+      r.Mz_max = std::max(r.Mz_max, std::abs(M.z()));
+    }
+    // Strain energy by part: 1/2 u^T k u split into the axial, torsion and bending blocks.
+    auto energy = [&](std::initializer_list<int> idx) {
+      double e2 = 0;
+      for (int a : idx)
+        for (int b : idx) e2 += ul(a) * k(a, b) * ul(b);
+      return 0.5 * e2;
+    };
+    s.axial_energy += energy({0, 6});
+    s.torsion_energy += energy({3, 9});
+    s.bending_energy += energy({1, 5, 7, 11}) + energy({2, 4, 8, 10});
+  }
+  return s;
+}
+
+}  // namespace forcegrid

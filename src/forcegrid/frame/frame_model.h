@@ -1,0 +1,62 @@
+#pragma once
+// Linear static analysis of a rigid-jointed 3D frame: assembly, supports, sparse Cholesky solve, end
+// forces of every member, reactions. Units: m, kN, kN m.
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Sparse>
+
+#include "forcegrid/frame/beam_element.h"
+
+namespace forcegrid {
+
+struct FrameMember {
+  int a = 0, b = 0;                //!< node indices
+  int section = 0;                 //!< index into FrameModel::sections
+  Vec3 y_hint = Vec3::UnitZ();     //!< direction of the section's width axis (local y), see member_axes
+  Vec3 load = Vec3::Zero();        //!< uniform load along the member, global axes [kN/m]
+};
+
+struct FrameModel {
+  std::vector<Vec3> xyz;                 //!< #nodes [m]
+  std::vector<FrameMember> members;      //!< #members
+  std::vector<Section> sections;
+  BeamMaterial material;
+  std::vector<std::uint8_t> fixed;       //!< 6 #nodes flags: freedom held at zero
+  Eigen::VectorXd load;                  //!< 6 #nodes nodal forces [kN] and moments [kN m]
+
+  explicit FrameModel(int nodes = 0) { resize(nodes); }
+  void resize(int nodes);
+  int node_count() const { return static_cast<int>(xyz.size()); }
+};
+
+//! End forces of a member in its local axes: N (tension +), Vy, Vz, T, My, Mz at each end, and the
+//! largest bending moments along it (ends and span, with its uniform load).
+struct MemberForces {
+  Vec12 local = Vec12::Zero();  //!< forces the nodes exert on the member, local freedoms
+  double N = 0;                 //!< axial force, tension positive [kN]
+  double My_max = 0, Mz_max = 0;  //!< largest |M| about local y and z along the member [kN m]
+  double T = 0;                 //!< torque [kN m]
+};
+
+struct FrameSolution {
+  Eigen::VectorXd u;                  //!< 6 #nodes displacements [m] and rotations [rad]
+  Eigen::VectorXd reactions;          //!< 6 #nodes support reactions [kN, kN m] (zero where free)
+  std::vector<MemberForces> members;  //!< #members
+  double external_work = 0;           //!< f . u: the compliance [kN m]
+  double bending_energy = 0, axial_energy = 0, torsion_energy = 0;  //!< strain energy parts [kN m]
+  int dofs = 0;
+};
+
+//! Global stiffness over all 6 #nodes freedoms (held ones included). #6n by 6n.
+Eigen::SparseMatrix<double> frame_stiffness(const FrameModel& model);
+//! Geometric stiffness from the members' axial forces. #6n by 6n.
+Eigen::SparseMatrix<double> frame_geometric_stiffness(const FrameModel& model, const FrameSolution& solution);
+
+//! Solves K u = f. Throws InvalidInput naming the free motion and the nodes it moves when the
+//! supports leave the frame (or a part of it) a mechanism.
+FrameSolution solve_frame(const FrameModel& model);
+
+}  // namespace forcegrid

@@ -1,0 +1,70 @@
+#include "forcegrid/frame/sizing.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace forcegrid {
+
+double column_curve(const Section& s, double E, double length, const SizingOptions& o) {
+  const double i = std::sqrt(std::min(s.Iy, s.Iz) / s.A);
+  const double lambda = (o.buckling_length_factor * length / i) / (M_PI * std::sqrt(E / o.yield_strength));
+  if (lambda <= 0.2) return 1.0;
+  const double phi = 0.5 * (1 + o.imperfection * (lambda - 0.2) + lambda * lambda);
+  return std::min(1.0, 1.0 / (phi + std::sqrt(phi * phi - lambda * lambda)));
+}
+
+double utilisation(const Section& s, const MemberForces& f, double E, double length, const SizingOptions& o) {
+  const double chi = f.N < 0 ? column_curve(s, E, length, o) : 1.0;
+  return std::abs(f.N) / (chi * s.A * o.design_strength) + f.My_max / (s.Wy * o.design_strength) +
+         f.Mz_max / (s.Wz * o.design_strength);
+}
+
+SizingResult size_members(FrameModel& m, const SizingOptions& o, const std::vector<char>& sized) {
+  SizingResult r;
+  const size_t count = m.members.size();
+  auto may_size = [&](size_t i) { return sized.empty() || sized[i]; };
+  std::vector<double> length(count);
+  for (size_t i = 0; i < count; ++i) length[i] = (m.xyz[m.members[i].b] - m.xyz[m.members[i].a]).norm();
+  // Sections in order of mass: the catalogue sorted, indices into it.
+  std::vector<int> by_mass(m.sections.size());
+  for (size_t k = 0; k < by_mass.size(); ++k) by_mass[k] = static_cast<int>(k);
+  std::stable_sort(by_mass.begin(), by_mass.end(), [&](int a, int b) { return m.sections[a].A < m.sections[b].A; });
+  for (size_t i = 0; i < count; ++i)
+    if (may_size(i)) m.members[i].section = by_mass.front();
+  r.failing.assign(count, 0);
+  for (r.iterations = 1; r.iterations <= o.max_iterations; ++r.iterations) {
+    r.solution = solve_frame(m);
+    bool changed = false;
+    for (size_t i = 0; i < count; ++i) {
+      if (!may_size(i)) continue;
+      int pick = -1;
+      for (int k : by_mass)
+        if (utilisation(m.sections[k], r.solution.members[i], m.material.E, length[i], o) <= 1.0) {
+          pick = k;
+          break;
+        }
+      r.failing[i] = pick < 0;
+      if (pick < 0) pick = by_mass.back();
+      const int current = m.members[i].section;
+      if (r.iterations > o.grow_only_after && m.sections[pick].A < m.sections[current].A) pick = current;
+      if (pick != current) {
+        m.members[i].section = pick;
+        changed = true;
+      }
+    }
+    if (!changed) {
+      r.converged = true;
+      break;
+    }
+  }
+  if (!r.converged) {
+    r.iterations = o.max_iterations;
+    r.solution = solve_frame(m);
+  }
+  r.utilisation.resize(count);
+  for (size_t i = 0; i < count; ++i)
+    r.utilisation[i] = utilisation(m.sections[m.members[i].section], r.solution.members[i], m.material.E, length[i], o);
+  return r;
+}
+
+}  // namespace forcegrid

@@ -1,0 +1,42 @@
+#pragma once
+// Member sizing by fully stressed design: each member takes the lightest catalogue section with
+//   u = |N| / (chi A f_d) + |My| / (Wy f_d) + |Mz| / (Wz f_d) <= 1
+// (chi from the column curve in compression, 1 in tension; My, Mz the largest moments along the
+// member); re-analyse and re-size until no section changes.
+#include <vector>
+
+#include "forcegrid/frame/frame_model.h"
+
+namespace forcegrid {
+
+struct SizingOptions {
+  double design_strength = 310e3;  //!< f_d [kN/m^2] (Q345, 16-35 mm: 310 MPa)
+  double yield_strength = 345e3;   //!< f_y for the slenderness [kN/m^2]
+  double imperfection = 0.49;      //!< alpha of the column curve: 0.49 curve c (cold-formed hollow sections)
+  double buckling_length_factor = 1.0;  //!< L_cr = factor x member length (pin-ended)
+  int max_iterations = 30;
+  //! From this iteration on a section may only grow: a member that alternates between two sizes
+  //! settles on the heavier, so the loop ends.
+  int grow_only_after = 8;
+};
+
+//! EN 1993-1-1 6.3.1.2: chi = 1 / (phi + sqrt(phi^2 - lambda^2)), phi = 0.5 (1 + alpha (lambda - 0.2)
+//! + lambda^2), lambda = (L_cr / i) / (pi sqrt(E / f_y)), i = sqrt(min(Iy, Iz) / A); at most 1.
+double column_curve(const Section& s, double E, double length, const SizingOptions& o);
+
+//! u of a member with these forces and this section.
+double utilisation(const Section& s, const MemberForces& f, double E, double length, const SizingOptions& o);
+
+struct SizingResult {
+  FrameSolution solution;              //!< the analysis with the final sections
+  std::vector<double> utilisation;     //!< #members
+  std::vector<char> failing;           //!< #members: no section of the catalogue satisfies u <= 1
+  int iterations = 0;
+  bool converged = false;
+};
+
+//! Sizes model's members in place (their section indices into model.sections, the catalogue).
+//! sized: #members flags (or empty: all) of the members sizing may change; the others keep theirs.
+SizingResult size_members(FrameModel& model, const SizingOptions& options, const std::vector<char>& sized = {});
+
+}  // namespace forcegrid

@@ -18,7 +18,7 @@ void add_demo(CLI::App& app, Common& common) {
   cmd->callback([out, &common] {
     Project p = parse_project(kDemoProject, "examples/sun_valley.toml (built in)");
     Progress progress(common.progress_enabled());
-    GridRun r = run_grid_job(p, *out, progress);
+    GridRun r = run_grid_job(p, *out, progress, true);
     if (!common.quiet) print_guided_summary(r, out->string());
   });
 }

@@ -1,6 +1,6 @@
 // forcegrid grid PROJECT.toml and forcegrid run PROJECT.toml: the trajectory-guided grid from one
 // project file (shell analysis, trajectories, guided front, optimisation), every output and one
-// report.json. `run` is the whole chain; until frame analysis exists it ends with the grid too.
+// report.json; `run` goes on to the frame analysis and sizing.
 #include <cstdio>
 
 #include "commands.h"
@@ -21,21 +21,30 @@ void print_guided_summary(const GridRun& r, const std::string& dir) {
               q.et_mean, q.min_angle_deg, 100 * q.irregular_valence_share);
   std::printf("alignment: %.1f%% of rod length within 10 deg of a principal direction, mean %.1f deg\n",
               100 * r.alignment.aligned_share_10deg, r.alignment.mean_alignment_deg);
+  if (r.frame) {
+    const auto& f = r.report["frame"];
+    std::printf("frame: %d members, steel %.0f kg (%.0f kg above the lightest section, %d members), max utilisation "
+                "%.2f, %d failing, buckling factor %s, max displacement %.3f m\n",
+                f["members"].get<int>(), f["steel_kg"].get<double>(), f["steel_above_floor_kg"].get<double>(),
+                f["members_above_floor"].get<int>(), f["max_utilisation"].get<double>(), f["failing_members"].get<int>(),
+                f["buckling_factor"].is_null() ? "none" : std::to_string(f["buckling_factor"].get<double>()).c_str(),
+                f["max_displacement_m"].get<double>());
+  }
   std::printf("outputs in %s/ (grid.*, nodes.csv, members.csv, trajectories.*, stress.*, report.json) in %.2f s\n",
               dir.c_str(), r.report["timings"]["total_s"].get<double>());
 }
 
 namespace {
 
-void add_grid_command(CLI::App& app, Common& common, const char* name, const char* help) {
+void add_grid_command(CLI::App& app, Common& common, const char* name, const char* help, bool with_frame) {
   auto* cmd = app.add_subcommand(name, help);
   auto a = std::make_shared<ProjectArgs>();
   a->add(*cmd);
-  cmd->callback([a, &common] {
+  cmd->callback([a, &common, with_frame] {
     Project p = read_project(a->project);
     std::string out = a->out_dir(p.output_dir);
     Progress progress(common.progress_enabled());
-    GridRun r = run_grid_job(p, out, progress);
+    GridRun r = run_grid_job(p, out, progress, with_frame);
     if (!common.quiet) print_guided_summary(r, out);
   });
 }
@@ -43,11 +52,11 @@ void add_grid_command(CLI::App& app, Common& common, const char* name, const cha
 }  // namespace
 
 void add_grid(CLI::App& app, Common& common) {
-  add_grid_command(app, common, "grid", "shell analysis, trajectories and the trajectory-guided grid; stops after the grid");
+  add_grid_command(app, common, "grid", "shell analysis, trajectories and the trajectory-guided grid; stops after the grid", false);
 }
 
 void add_run(CLI::App& app, Common& common) {
-  add_grid_command(app, common, "run", "the whole chain from one project file (frame analysis not yet part of it)");
+  add_grid_command(app, common, "run", "the whole chain from one project file: analysis, trajectories, grid, frame sizing", true);
 }
 
 }  // namespace forcegrid::cli

@@ -23,22 +23,25 @@ target_include_directories(forcegrid_fem SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
 
 forcegrid_module(frame
   SOURCES frame/section.cpp frame/beam_element.cpp frame/frame_model.cpp frame/buckling.cpp frame/sizing.cpp
-  DEPS forcegrid::core)
+          frame/sparse_cholesky.cpp
+  DEPS forcegrid::core
+  PRIVATE_DEPS ${CHOLMOD_LIBRARY})
+target_include_directories(forcegrid_frame SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
 
 forcegrid_module(trajectories
   SOURCES trajectories/tensor_field.cpp trajectories/trace.cpp trajectories/on_surface.cpp
   DEPS forcegrid::core forcegrid::geometry)
 
 forcegrid_module(io
-  SOURCES io/cad_files.cpp io/grid_writers.cpp io/grid_readers.cpp io/field_readers.cpp io/output_dir.cpp
+  SOURCES io/cad_files.cpp io/grid_writers.cpp io/grid_readers.cpp io/field_readers.cpp io/catalogue_file.cpp io/frame_writers.cpp io/output_dir.cpp
           io/report_json.cpp io/project_file.cpp io/stress_writers.cpp io/trajectory_writers.cpp
   DEPS forcegrid::core forcegrid::geometry forcegrid::meshing forcegrid::fem forcegrid::trajectories
-       nlohmann_json::nlohmann_json
+       forcegrid::frame nlohmann_json::nlohmann_json
        tomlplusplus::tomlplusplus
   PRIVATE_DEPS ${FORCEGRID_OCCT_LIBS})
 target_include_directories(forcegrid_io SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_compile_options(forcegrid_io PRIVATE -Wno-array-bounds)
 
 forcegrid_module(pipeline
-  SOURCES pipeline/mesh_job.cpp pipeline/analyze_job.cpp pipeline/trace_job.cpp pipeline/grid_job.cpp
+  SOURCES pipeline/mesh_job.cpp pipeline/analyze_job.cpp pipeline/trace_job.cpp pipeline/grid_job.cpp pipeline/frame_job.cpp
   DEPS forcegrid::core forcegrid::geometry forcegrid::meshing forcegrid::io)

@@ -3,35 +3,45 @@
 #include <cmath>
 
 namespace forcegrid {
-namespace {
-
-//! Calls per_element(area, unit normal) for each triangle and lumps the returned force by thirds.
-template <class F>
-std::vector<Vec3> lump(const std::vector<Vec3>& xyz, const Triangles& triangles, F&& per_element) {
-  std::vector<Vec3> f(xyz.size(), Vec3::Zero());
+std::vector<Vec3> triangle_forces(const std::vector<Vec3>& xyz, const Triangles& triangles, AreaLoad type, double q,
+                                  const Vec3& d) {
+  const Vec3 dir = d.normalized();
+  std::vector<Vec3> f;
+  f.reserve(triangles.size());
   for (const auto& t : triangles) {
     Vec3 n = (xyz[t[1]] - xyz[t[0]]).cross(xyz[t[2]] - xyz[t[0]]);
     double area = 0.5 * n.norm();
-    if (!(area > 0)) continue;
-    Vec3 force = per_element(area, Vec3(n.normalized()));
-    for (int k : t) f[k] += force / 3.0;
+    if (!(area > 0)) {
+      f.push_back(Vec3::Zero());
+      continue;
+    }
+    n.normalize();
+    switch (type) {
+      case AreaLoad::self_weight: f.emplace_back(0, 0, -q * area); break;
+      case AreaLoad::snow: f.emplace_back(0, 0, -q * area * std::abs(n.z())); break;
+      case AreaLoad::wind: f.push_back(q * n.dot(dir) * n * area); break;
+    }
   }
   return f;
 }
 
-}  // namespace
+std::vector<Vec3> lump_to_nodes(const Triangles& triangles, const std::vector<Vec3>& per_triangle, size_t n) {
+  std::vector<Vec3> f(n, Vec3::Zero());
+  for (size_t i = 0; i < triangles.size(); ++i)
+    for (int k : triangles[i]) f[k] += per_triangle[i] / 3.0;
+  return f;
+}
 
 std::vector<Vec3> self_weight_forces(const std::vector<Vec3>& xyz, const Triangles& t, double q) {
-  return lump(xyz, t, [&](double area, const Vec3&) { return Vec3(0, 0, -q * area); });
+  return lump_to_nodes(t, triangle_forces(xyz, t, AreaLoad::self_weight, q), xyz.size());
 }
 
 std::vector<Vec3> snow_forces(const std::vector<Vec3>& xyz, const Triangles& t, double q) {
-  return lump(xyz, t, [&](double area, const Vec3& n) { return Vec3(0, 0, -q * area * std::abs(n.z())); });
+  return lump_to_nodes(t, triangle_forces(xyz, t, AreaLoad::snow, q), xyz.size());
 }
 
 std::vector<Vec3> wind_forces(const std::vector<Vec3>& xyz, const Triangles& t, double q, const Vec3& d) {
-  const Vec3 dir = d.normalized();
-  return lump(xyz, t, [&](double area, const Vec3& n) { return Vec3(q * n.dot(dir) * n * area); });
+  return lump_to_nodes(t, triangle_forces(xyz, t, AreaLoad::wind, q, d), xyz.size());
 }
 
 std::vector<Vec3> line_load_forces(const std::vector<Vec3>& xyz, const std::vector<std::array<int, 2>>& edges,

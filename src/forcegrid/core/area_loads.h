@@ -11,6 +11,14 @@ namespace forcegrid {
 
 using Triangles = std::vector<std::array<int, 3>>;
 
+//! The force of an area load on each triangle [kN]: #triangles. type: self_weight (q per unit surface
+//! area, -z), snow (q per unit plan area, -z) or wind (q (n . d) n per unit area).
+enum class AreaLoad { self_weight, snow, wind };
+std::vector<Vec3> triangle_forces(const std::vector<Vec3>& xyz, const Triangles& t, AreaLoad type, double q,
+                                  const Vec3& d = Vec3::UnitX());
+//! Each triangle's force shared by thirds among its corners: #nodes (n) forces.
+std::vector<Vec3> lump_to_nodes(const Triangles& t, const std::vector<Vec3>& per_triangle, size_t n);
+
 //! Self-weight q per unit surface area, along -z. Returns #nodes forces.
 std::vector<Vec3> self_weight_forces(const std::vector<Vec3>& xyz, const Triangles& t, double q);
 //! Snow q per unit plan area, along -z: a triangle carries q times its plan projection.

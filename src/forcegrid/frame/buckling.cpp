@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "forcegrid/core/errors.h"
+#include "forcegrid/frame/sparse_cholesky.h"
 
 namespace forcegrid {
 namespace {
@@ -16,21 +17,17 @@ using SpMat = Eigen::SparseMatrix<double>;
 class BucklingOperator {
  public:
   using Scalar = double;
-  BucklingOperator(const Eigen::SimplicialLLT<SpMat>& llt, const SpMat& minus_kg) : llt_(llt), kg_(minus_kg) {}
+  BucklingOperator(const SparseCholesky& llt, const SpMat& minus_kg) : llt_(llt), kg_(minus_kg) {}
   Eigen::Index rows() const { return kg_.rows(); }
   Eigen::Index cols() const { return kg_.cols(); }
   void perform_op(const double* x_in, double* y_out) const {
     Eigen::Map<const Eigen::VectorXd> x(x_in, rows());
     Eigen::Map<Eigen::VectorXd> y(y_out, rows());
-    Eigen::VectorXd t = llt_.matrixU().solve(x);
-    Eigen::VectorXd w = llt_.permutationPinv() * t;
-    Eigen::VectorXd v = kg_ * w;
-    Eigen::VectorXd pv = llt_.permutationP() * v;
-    y = llt_.matrixL().solve(pv);
+    y = llt_.lower_solve(kg_ * llt_.upper_solve(x));
   }
 
  private:
-  const Eigen::SimplicialLLT<SpMat>& llt_;
+  const SparseCholesky& llt_;
   const SpMat& kg_;
 };
 
@@ -59,10 +56,11 @@ BucklingResult buckling_factor(const FrameModel& m, const FrameSolution& s) {
     R.setFromTriplets(trip.begin(), trip.end());
     return R;
   };
-  SpMat K = reduce(frame_stiffness(m));
+  SpMat full = frame_stiffness(m);
+  add_skew_springs(m, full);
+  SpMat K = reduce(full);
   SpMat minus_kg = -reduce(frame_geometric_stiffness(m, s));
-  Eigen::SimplicialLLT<SpMat> llt(K);
-  if (llt.info() != Eigen::Success) throw MeshingError("frame stiffness is not positive definite");
+  SparseCholesky llt(K);
   BucklingOperator op(llt, minus_kg);
   const int nev = 1, ncv = std::min(dofs, 30);
   if (dofs < 3) return out;
@@ -76,7 +74,7 @@ BucklingResult buckling_factor(const FrameModel& m, const FrameSolution& s) {
   out.factor = 1.0 / mu;
   // phi = C^-T z = P^T L^-T z
   Eigen::VectorXd z = eig.eigenvectors().col(0);
-  Eigen::VectorXd phi = llt.permutationPinv() * Eigen::VectorXd(llt.matrixU().solve(z));
+  Eigen::VectorXd phi = llt.upper_solve(z);
   out.mode = Eigen::VectorXd::Zero(6 * n);
   double largest = 0;
   for (int i = 0; i < 6 * n; ++i)

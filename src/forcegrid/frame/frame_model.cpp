@@ -5,6 +5,7 @@
 
 #include "forcegrid/core/errors.h"
 #include "forcegrid/core/rigid_motions.h"
+#include "forcegrid/frame/sparse_cholesky.h"
 
 namespace forcegrid {
 namespace {
@@ -78,15 +79,19 @@ void check_supports(const FrameModel& m, const std::vector<int>& part, int count
   for (int p = 0; p < count; ++p) {
     std::vector<Vec3> xyz;
     std::vector<std::uint8_t> fixed;
+    std::vector<int> local(m.node_count(), -1);
     int first = -1, nodes = 0;
     for (int i = 0; i < m.node_count(); ++i) {
       if (part[i] != p) continue;
       if (first < 0) first = i;
-      ++nodes;
+      local[i] = nodes++;
       xyz.push_back(m.xyz[i]);
       for (int d = 0; d < 6; ++d) fixed.push_back(m.fixed.empty() ? 0 : m.fixed[6 * i + d]);
     }
-    std::vector<std::string> free = free_rigid_motions(xyz, fixed);
+    std::vector<std::pair<int, Vec3>> skew;
+    for (const auto& [node, dir] : m.skew)
+      if (local[node] >= 0) skew.push_back({local[node], dir});
+    std::vector<std::string> free = free_rigid_motions(xyz, fixed, skew);
     if (free.empty()) continue;
     std::ostringstream s;
     s << "supports leave the frame a mechanism: " << free.front();
@@ -98,6 +103,22 @@ void check_supports(const FrameModel& m, const std::vector<int>& part, int count
 }
 
 }  // namespace
+
+void add_skew_springs(const FrameModel& m, Eigen::SparseMatrix<double>& K) {
+  if (m.skew.empty()) return;
+  double max_diag = 0;
+  for (int i = 0; i < K.rows(); ++i) max_diag = std::max(max_diag, K.coeff(i, i));
+  const double penalty = 1e8 * max_diag;
+  std::vector<Eigen::Triplet<double>> trip;
+  for (const auto& [node, direction] : m.skew) {
+    Vec3 d = direction.normalized();
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) trip.emplace_back(6 * node + a, 6 * node + b, penalty * d(a) * d(b));
+  }
+  Eigen::SparseMatrix<double> S(K.rows(), K.cols());
+  S.setFromTriplets(trip.begin(), trip.end());
+  K += S;
+}
 
 void FrameModel::resize(int nodes) {
   xyz.resize(nodes, Vec3::Zero());
@@ -142,6 +163,7 @@ FrameSolution solve_frame(const FrameModel& m) {
   for (int i = 0; i < 6 * n; ++i)
     if (part[i / 6] >= 0 && !(m.fixed.size() == size_t(6 * n) && m.fixed[i])) index[i] = dofs++;
   Eigen::SparseMatrix<double> K = frame_stiffness(m);
+  add_skew_springs(m, K);
   std::vector<Eigen::Triplet<double>> trip;
   for (int k = 0; k < K.outerSize(); ++k)
     for (Eigen::SparseMatrix<double>::InnerIterator it(K, k); it; ++it)
@@ -151,9 +173,7 @@ FrameSolution solve_frame(const FrameModel& m) {
   Eigen::VectorXd ff(dofs);
   for (int i = 0; i < 6 * n; ++i)
     if (index[i] >= 0) ff(index[i]) = f(i);
-  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt(Kf);
-  if (llt.info() != Eigen::Success) throw MeshingError("frame stiffness is not positive definite");
-  Eigen::VectorXd x = llt.solve(ff);
+  Eigen::VectorXd x = SparseCholesky(Kf).solve(ff);
   if (!x.allFinite()) throw MeshingError("frame solve failed");
 
   FrameSolution s;

@@ -25,6 +25,7 @@ struct FrameModel {
   std::vector<Section> sections;
   BeamMaterial material;
   std::vector<std::uint8_t> fixed;       //!< 6 #nodes flags: freedom held at zero
+  std::vector<std::pair<int, Vec3>> skew;  //!< (node, direction): translation held along direction (a roller)
   Eigen::VectorXd load;                  //!< 6 #nodes nodal forces [kN] and moments [kN m]
 
   explicit FrameModel(int nodes = 0) { resize(nodes); }
@@ -52,6 +53,8 @@ struct FrameSolution {
 
 //! Global stiffness over all 6 #nodes freedoms (held ones included). #6n by 6n.
 Eigen::SparseMatrix<double> frame_stiffness(const FrameModel& model);
+//! Adds the rollers of model.skew to K as stiff springs (1e8 times K's largest diagonal term).
+void add_skew_springs(const FrameModel& model, Eigen::SparseMatrix<double>& K);
 //! Geometric stiffness from the members' axial forces. #6n by 6n.
 Eigen::SparseMatrix<double> frame_geometric_stiffness(const FrameModel& model, const FrameSolution& solution);
 

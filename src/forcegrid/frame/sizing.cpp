@@ -19,24 +19,37 @@ double utilisation(const Section& s, const MemberForces& f, double E, double len
          f.Mz_max / (s.Wz * o.design_strength);
 }
 
-SizingResult size_members(FrameModel& m, const SizingOptions& o, const std::vector<char>& sized) {
+void apply_member_weight(FrameModel& m, const std::vector<Vec3>& base, double weight_density) {
+  for (size_t i = 0; i < m.members.size(); ++i)
+    m.members[i].load = (i < base.size() ? base[i] : Vec3::Zero()) -
+                        Vec3(0, 0, weight_density * m.sections.at(m.members[i].section).A);
+}
+
+SizingResult size_members(FrameModel& m, const SizingOptions& o, const std::vector<int>& member_catalogue,
+                          std::vector<std::vector<int>> catalogues) {
   SizingResult r;
+  std::vector<Vec3> base;
+  for (const auto& e : m.members) base.push_back(e.load);
   const size_t count = m.members.size();
-  auto may_size = [&](size_t i) { return sized.empty() || sized[i]; };
   std::vector<double> length(count);
   for (size_t i = 0; i < count; ++i) length[i] = (m.xyz[m.members[i].b] - m.xyz[m.members[i].a]).norm();
-  // Sections in order of mass: the catalogue sorted, indices into it.
-  std::vector<int> by_mass(m.sections.size());
-  for (size_t k = 0; k < by_mass.size(); ++k) by_mass[k] = static_cast<int>(k);
-  std::stable_sort(by_mass.begin(), by_mass.end(), [&](int a, int b) { return m.sections[a].A < m.sections[b].A; });
-  for (size_t i = 0; i < count; ++i)
-    if (may_size(i)) m.members[i].section = by_mass.front();
+  if (catalogues.empty()) {
+    catalogues.emplace_back(m.sections.size());
+    for (size_t k = 0; k < m.sections.size(); ++k) catalogues[0][k] = static_cast<int>(k);
+  }
+  for (auto& c : catalogues)  // lightest first
+    std::stable_sort(c.begin(), c.end(), [&](int a, int b) { return m.sections[a].A < m.sections[b].A; });
+  auto catalogue_of = [&](size_t i) -> const std::vector<int>& {
+    return catalogues.at(member_catalogue.empty() ? 0 : member_catalogue[i]);
+  };
+  for (size_t i = 0; i < count; ++i) m.members[i].section = catalogue_of(i).front();
   r.failing.assign(count, 0);
   for (r.iterations = 1; r.iterations <= o.max_iterations; ++r.iterations) {
+    if (o.member_weight > 0) apply_member_weight(m, base, o.member_weight);
     r.solution = solve_frame(m);
     bool changed = false;
     for (size_t i = 0; i < count; ++i) {
-      if (!may_size(i)) continue;
+      const std::vector<int>& by_mass = catalogue_of(i);
       int pick = -1;
       for (int k : by_mass)
         if (utilisation(m.sections[k], r.solution.members[i], m.material.E, length[i], o) <= 1.0) {
@@ -59,6 +72,7 @@ SizingResult size_members(FrameModel& m, const SizingOptions& o, const std::vect
   }
   if (!r.converged) {
     r.iterations = o.max_iterations;
+    if (o.member_weight > 0) apply_member_weight(m, base, o.member_weight);
     r.solution = solve_frame(m);
   }
   r.utilisation.resize(count);

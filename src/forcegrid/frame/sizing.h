@@ -14,6 +14,7 @@ struct SizingOptions {
   double yield_strength = 345e3;   //!< f_y for the slenderness [kN/m^2]
   double imperfection = 0.49;      //!< alpha of the column curve: 0.49 curve c (cold-formed hollow sections)
   double buckling_length_factor = 1.0;  //!< L_cr = factor x member length (pin-ended)
+  double member_weight = 0;  //!< weight density of the members [kN/m^3] (steel: 77.0), carried as a member load
   int max_iterations = 30;
   //! From this iteration on a section may only grow: a member that alternates between two sizes
   //! settles on the heavier, so the loop ends.
@@ -35,8 +36,14 @@ struct SizingResult {
   bool converged = false;
 };
 
-//! Sizes model's members in place (their section indices into model.sections, the catalogue).
-//! sized: #members flags (or empty: all) of the members sizing may change; the others keep theirs.
-SizingResult size_members(FrameModel& model, const SizingOptions& options, const std::vector<char>& sized = {});
+//! Sizes model's members in place: each takes the lightest section of its catalogue. catalogues:
+//! lists of indices into model.sections (empty: one catalogue of all sections); member_catalogue:
+//! #members index into catalogues (empty: all 0). With member_weight, each member's uniform load is
+//! the load it came with plus its own weight.
+SizingResult size_members(FrameModel& model, const SizingOptions& options, const std::vector<int>& member_catalogue = {},
+                          std::vector<std::vector<int>> catalogues = {});
+
+//! Sets each member's uniform load to base (#members, or zero) plus weight_density x A down [kN/m].
+void apply_member_weight(FrameModel& model, const std::vector<Vec3>& base, double weight_density);
 
 }  // namespace forcegrid

@@ -278,9 +278,36 @@ Project read_table(const toml::table& root, const std::string& path) {
     points("seeds_uv", 2, "[u, v]", [&](const Vec3& v) { p.trajectory_seeds_uv.emplace_back(v.x(), v.y()); });
   }
   if (const toml::table* f = table(root, "frame", r)) {
-    r.only(*f, "[frame]", {"design_strength", "catalogue"});
-    p.design_strength = r.number(*f, "design_strength", p.design_strength, "frame");
-    p.catalogue = r.text(*f, "catalogue", p.catalogue, "frame");
+    r.only(*f, "[frame]", {"design_strength", "yield_strength", "catalogue", "boundary_catalogue", "orientation",
+                           "load_transfer", "self_weight", "reference_section"});
+    FrameSpec& fs = p.frame;
+    fs.design_strength = r.number(*f, "design_strength", fs.design_strength, "frame");
+    fs.yield_strength = r.number(*f, "yield_strength", fs.yield_strength, "frame");
+    if (!(fs.design_strength > 0)) r.fail(f->get("design_strength"), "frame.design_strength must be positive [kN/m^2]");
+    if (!(fs.yield_strength > 0)) r.fail(f->get("yield_strength"), "frame.yield_strength must be positive [kN/m^2]");
+    auto catalogue = [&](const char* key, std::string fallback) {
+      std::string value = r.text(*f, key, fallback, "frame");
+      if (value.empty() || value == "rhs") return value;
+      std::filesystem::path file = value;
+      if (file.is_relative()) file = std::filesystem::path(path).parent_path() / file;
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(file, ec))
+        r.fail(f->get(key), std::string("frame.") + key + ": no such file '" + file.string() + "' (or use \"rhs\")");
+      return file.string();
+    };
+    fs.catalogue = catalogue("catalogue", fs.catalogue);
+    fs.boundary_catalogue = catalogue("boundary_catalogue", "");
+    fs.orientation = r.text(*f, "orientation", fs.orientation, "frame");
+    if (fs.orientation != "width_normal" && fs.orientation != "height_normal")
+      r.fail(f->get("orientation"), "frame.orientation must be width_normal or height_normal");
+    fs.load_transfer = r.text(*f, "load_transfer", fs.load_transfer, "frame");
+    if (fs.load_transfer != "nodes" && fs.load_transfer != "rods")
+      r.fail(f->get("load_transfer"), "frame.load_transfer must be nodes or rods");
+    if (const toml::node* w = f->get("self_weight")) {
+      if (!w->is_boolean()) r.fail(w, "frame.self_weight must be true or false");
+      fs.self_weight = *w->value<bool>();
+    }
+    fs.reference_section = r.text(*f, "reference_section", fs.reference_section, "frame");
   }
   if (const toml::table* o = table(root, "output", r)) {
     r.only(*o, "[output]", {"dir"});

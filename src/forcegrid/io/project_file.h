@@ -38,6 +38,18 @@ struct LoadSpec {
   std::string describe;
 };
 
+//! The [frame] table: how the grid's rods are analysed and sized (docs/frame.md).
+struct FrameSpec {
+  double design_strength = 310e3;     //!< f_d [kN/m^2] (Q345)
+  double yield_strength = 345e3;      //!< f_y for the slenderness [kN/m^2]
+  std::string catalogue = "rhs";      //!< "rhs" (the seed's) or a CSV path, resolved against the project
+  std::string boundary_catalogue;     //!< boundary members' own catalogue (a ring beam); empty: the same
+  std::string orientation = "width_normal";  //!< width_normal (seed) | height_normal
+  std::string load_transfer = "nodes";       //!< nodes (tributary lumping) | rods (line loads on the rods)
+  bool self_weight = true;            //!< the members' own weight, steel 7850 kg/m^3
+  std::string reference_section = "60x180x6";  //!< uniform RHS b x h x t [mm] of the comparison
+};
+
 struct Project {
   std::string path;                 //!< the file itself
   std::string surface;              //!< surface spec, relative paths resolved against the file
@@ -54,8 +66,7 @@ struct Project {
   double trajectory_spacing = 0;    //!< [m]; 0: 8 h
   std::vector<Vec3> trajectory_seeds;     //!< manual seeds [m] (`seeds`); none: automatic
   std::vector<Vec2> trajectory_seeds_uv;  //!< manual seeds in (u,v) (`seeds_uv`)
-  double design_strength = 310e3;   //!< [kN/m^2]
-  std::string catalogue = "rhs";
+  FrameSpec frame;
   std::string output_dir = "out";
 };
 

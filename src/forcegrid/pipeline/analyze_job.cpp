@@ -25,19 +25,24 @@ void write_analysis_files(const Analysis& a, const StagedOutput& out, nlohmann::
   report["timings"]["solve_s"] = a.report["solve_s"];
 }
 
-std::vector<int> select_boundary_nodes(const SurfaceMesh& fe, const BoundarySelection& sel) {
-  std::vector<std::uint8_t> on_boundary = boundary_nodes(fe.grid);
+std::vector<int> select_boundary_nodes(const Grid& grid, const std::vector<int>& node_loop,
+                                       const std::vector<std::array<int, 2>>& node_edges, const BoundarySelection& sel) {
+  std::vector<std::uint8_t> on_boundary = boundary_nodes(grid);
   std::vector<int> out;
-  for (int i = 0; i < fe.grid.node_count(); ++i) {
+  for (int i = 0; i < grid.node_count(); ++i) {
     if (!on_boundary[i]) continue;
     bool chosen = false;
-    if (sel.where) chosen |= (*sel.where)(fe.grid.xyz[i]);
-    for (int l : sel.loops) chosen |= fe.node_loop[i] == l;
-    for (int e : sel.edges) chosen |= fe.node_edges[i][0] == e || fe.node_edges[i][1] == e;
+    if (sel.where) chosen |= (*sel.where)(grid.xyz[i]);
+    for (int l : sel.loops) chosen |= node_loop[i] == l;
+    for (int e : sel.edges) chosen |= node_edges[i][0] == e || node_edges[i][1] == e;
     if (chosen) out.push_back(i);
   }
   if (out.empty()) throw InvalidInput(sel.describe + ": selects no boundary node of the surface");
   return out;
+}
+
+std::vector<int> select_boundary_nodes(const SurfaceMesh& fe, const BoundarySelection& sel) {
+  return select_boundary_nodes(fe.grid, fe.node_loop, fe.node_edges, sel);
 }
 
 Analysis analyze(const Project& p, const Face& face, Progress& progress) {

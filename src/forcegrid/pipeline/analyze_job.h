@@ -29,7 +29,11 @@ double fe_mesh_size(const Project& p);
 //! Writes stress.vtu, stress.csv and fe_mesh.obj, and fills report's "fem" and "timings".
 void write_analysis_files(const Analysis& a, const StagedOutput& out, nlohmann::json& report);
 
-//! Nodes of the FE mesh's boundary chosen by sel; InvalidInput naming sel if none is.
+//! Boundary nodes of a grid chosen by sel (node_loop, node_edges: #nodes, as SurfaceMesh's);
+//! InvalidInput naming sel if none is.
+std::vector<int> select_boundary_nodes(const Grid& grid, const std::vector<int>& node_loop,
+                                       const std::vector<std::array<int, 2>>& node_edges, const BoundarySelection& sel);
+//! The same on the FE mesh.
 std::vector<int> select_boundary_nodes(const SurfaceMesh& fe, const BoundarySelection& sel);
 
 Analysis analyze(const Project& p, const Face& face, Progress& progress);

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "forcegrid/io/cad_files.h"
+#include "forcegrid/io/frame_writers.h"
 #include "forcegrid/io/output_dir.h"
 #include "forcegrid/io/report_json.h"
 #include "forcegrid/io/trajectory_writers.h"
@@ -78,7 +79,12 @@ GridRun grid_project(const Project& p, const Face& face, Progress& progress) {
   return r;
 }
 
-GridRun run_grid_job(const Project& p, const std::filesystem::path& out_dir, Progress& progress) {
+void write_frame_files(const Grid& grid, const FrameRun& frame, const StagedOutput& out, const std::string& prefix) {
+  write_frame_members_csv(grid, frame.model, frame.sizing, out.path(prefix + "members.csv"));
+  write_frame_vtu(frame.model, frame.sizing, out.path(prefix + "frame.vtu"));
+}
+
+GridRun run_grid_job(const Project& p, const std::filesystem::path& out_dir, Progress& progress, bool with_frame) {
   const auto t_start = Clock::now();
   auto t0 = Clock::now();
   Face face = load_surface(p.surface);
@@ -86,6 +92,12 @@ GridRun run_grid_job(const Project& p, const std::filesystem::path& out_dir, Pro
   const double load_s = seconds_since(t0);
   StagedOutput out(out_dir);
   GridRun r = grid_project(p, face, progress);
+  if (with_frame) {
+    progress.begin("frame analysis and sizing");
+    const SurfaceMesh& mesh = r.guided.mesh;
+    r.frame = frame_project(p, face, mesh.grid, mesh.node_loop, mesh.node_edges);
+    progress.end();
+  }
 
   t0 = Clock::now();
   nlohmann::json report;
@@ -97,6 +109,11 @@ GridRun run_grid_job(const Project& p, const std::filesystem::path& out_dir, Pro
   write_grid_files(r.guided.mesh.grid, out);
   report["trajectories"] = r.trace.report;
   report["grid"] = r.report["grid"];
+  if (r.frame) {
+    write_frame_files(r.guided.mesh.grid, *r.frame, out);
+    report["frame"] = r.frame->report;
+    report["timings"]["frame_s"] = r.frame->report["frame_s"];
+  }
   nlohmann::json& timings = report["timings"];
   timings["load_s"] = load_s;
   timings["trace_s"] = r.trace.report["trace_s"];

@@ -1,0 +1,81 @@
+#include "forcegrid/frame/sparse_cholesky.h"
+
+#include <cholmod.h>
+
+#include "forcegrid/core/errors.h"
+
+namespace forcegrid {
+
+struct SparseCholesky::Impl {
+  cholmod_common common;
+  cholmod_factor* L = nullptr;
+  Eigen::SparseMatrix<double> lower;  //!< the lower triangle CHOLMOD reads (kept alive while it does)
+
+  Impl() { cholmod_start(&common); }
+  ~Impl() {
+    if (L) cholmod_free_factor(&L, &common);
+    cholmod_finish(&common);
+  }
+
+  Eigen::VectorXd run(int system, const Eigen::VectorXd& b) {
+    cholmod_dense in;
+    in.nrow = b.size();
+    in.ncol = 1;
+    in.nzmax = b.size();
+    in.d = b.size();
+    in.x = const_cast<double*>(b.data());
+    in.z = nullptr;
+    in.xtype = CHOLMOD_REAL;
+    in.dtype = CHOLMOD_DOUBLE;
+    cholmod_dense* out = cholmod_solve(system, L, &in, &common);
+    if (!out) throw MeshingError("sparse Cholesky solve failed");
+    Eigen::VectorXd x = Eigen::Map<Eigen::VectorXd>(static_cast<double*>(out->x), b.size());
+    cholmod_free_dense(&out, &common);
+    return x;
+  }
+};
+
+SparseCholesky::SparseCholesky(const Eigen::SparseMatrix<double>& A) : impl_(std::make_unique<Impl>()), rows_(A.rows()) {
+  Impl& m = *impl_;
+  m.common.supernodal = CHOLMOD_SUPERNODAL;
+  // One ordering (AMD) instead of trying several: frames are small and sparse, the analysis time matters.
+  m.common.nmethods = 1;
+  m.common.method[0].ordering = CHOLMOD_AMD;
+  m.common.postorder = 1;
+  m.lower = A.triangularView<Eigen::Lower>();
+  m.lower.makeCompressed();
+  cholmod_sparse s;
+  s.nrow = m.lower.rows();
+  s.ncol = m.lower.cols();
+  s.nzmax = m.lower.nonZeros();
+  s.p = m.lower.outerIndexPtr();
+  s.i = m.lower.innerIndexPtr();
+  s.nz = nullptr;
+  s.x = m.lower.valuePtr();
+  s.z = nullptr;
+  s.stype = -1;  // symmetric, lower triangle stored
+  s.itype = CHOLMOD_INT;
+  s.xtype = CHOLMOD_REAL;
+  s.dtype = CHOLMOD_DOUBLE;
+  s.sorted = 1;
+  s.packed = 1;
+  m.L = cholmod_analyze(&s, &m.common);
+  if (!m.L) throw MeshingError("sparse Cholesky analysis failed");
+  cholmod_factorize(&s, m.L, &m.common);
+  if (m.common.status != CHOLMOD_OK || m.L->minor < m.L->n)
+    throw MeshingError("stiffness matrix is not positive definite");
+}
+
+SparseCholesky::~SparseCholesky() = default;
+
+Eigen::VectorXd SparseCholesky::solve(const Eigen::VectorXd& b) const { return impl_->run(CHOLMOD_A, b); }
+
+Eigen::VectorXd SparseCholesky::lower_solve(const Eigen::VectorXd& b) const {
+  return impl_->run(CHOLMOD_L, impl_->run(CHOLMOD_P, b));
+}
+
+Eigen::VectorXd SparseCholesky::upper_solve(const Eigen::VectorXd& b) const {
+  return impl_->run(CHOLMOD_Pt, impl_->run(CHOLMOD_Lt, b));
+}
+
+}  // namespace forcegrid

@@ -1,0 +1,54 @@
+#include "forcegrid/io/frame_writers.h"
+
+#include <string>
+
+#include "forcegrid/io/text_file.h"
+
+namespace forcegrid {
+
+void write_frame_members_csv(const Grid& grid, const FrameModel& m, const SizingResult& s,
+                             const std::filesystem::path& path) {
+  TextFile out(path);
+  std::fprintf(out.f, "id,node_a,node_b,length_m,tag,section,N_kn,My_knm,Mz_knm,T_knm,utilisation\n");
+  for (size_t i = 0; i < m.members.size(); ++i) {
+    const FrameMember& e = m.members[i];
+    const MemberForces& f = s.solution.members[i];
+    std::fprintf(out.f, "%zu,%d,%d,%.9g,%s,%s,%.6g,%.6g,%.6g,%.6g,%.4f\n", i, e.a, e.b, (m.xyz[e.b] - m.xyz[e.a]).norm(),
+                 std::string(to_string(grid.rod_tags[i])).c_str(), m.sections[e.section].name.c_str(), f.N, f.My_max,
+                 f.Mz_max, f.T, s.utilisation[i]);
+  }
+}
+
+void write_frame_vtu(const FrameModel& m, const SizingResult& s, const std::filesystem::path& path) {
+  TextFile out(path);
+  std::FILE* f = out.f;
+  std::fprintf(f, "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n");
+  std::fprintf(f, "<UnstructuredGrid>\n<Piece NumberOfPoints=\"%d\" NumberOfCells=\"%zu\">\n", m.node_count(), m.members.size());
+  std::fprintf(f, "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n");
+  for (const auto& p : m.xyz) std::fprintf(f, "%.17g %.17g %.17g\n", p.x(), p.y(), p.z());
+  std::fprintf(f, "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n");
+  for (const auto& e : m.members) std::fprintf(f, "%d %d\n", e.a, e.b);
+  std::fprintf(f, "</DataArray>\n<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">\n");
+  for (size_t i = 0; i < m.members.size(); ++i) std::fprintf(f, "%zu\n", 2 * (i + 1));
+  std::fprintf(f, "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n");
+  for (size_t i = 0; i < m.members.size(); ++i) std::fprintf(f, "3\n");
+  std::fprintf(f, "</DataArray>\n</Cells>\n<PointData Vectors=\"displacement\">\n");
+  std::fprintf(f, "<DataArray type=\"Float64\" Name=\"displacement\" NumberOfComponents=\"3\" format=\"ascii\">\n");
+  for (int i = 0; i < m.node_count(); ++i)
+    std::fprintf(f, "%.9g %.9g %.9g\n", s.solution.u(6 * i), s.solution.u(6 * i + 1), s.solution.u(6 * i + 2));
+  std::fprintf(f, "</DataArray>\n</PointData>\n<CellData Scalars=\"utilisation\">\n");
+  auto column = [&](const char* name, auto value) {
+    std::fprintf(f, "<DataArray type=\"Float64\" Name=\"%s\" format=\"ascii\">\n", name);
+    for (size_t i = 0; i < m.members.size(); ++i) std::fprintf(f, "%.6g\n", value(i));
+    std::fprintf(f, "</DataArray>\n");
+  };
+  column("utilisation", [&](size_t i) { return s.utilisation[i]; });
+  column("N_kn", [&](size_t i) { return s.solution.members[i].N; });
+  column("My_knm", [&](size_t i) { return s.solution.members[i].My_max; });
+  column("Mz_knm", [&](size_t i) { return s.solution.members[i].Mz_max; });
+  column("section_width_mm", [&](size_t i) { return 1e3 * m.sections[m.members[i].section].b; });
+  column("section_height_mm", [&](size_t i) { return 1e3 * m.sections[m.members[i].section].h; });
+  std::fprintf(f, "</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n");
+}
+
+}  // namespace forcegrid

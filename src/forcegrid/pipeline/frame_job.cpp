@@ -1,0 +1,284 @@
+#include "forcegrid/pipeline/frame_job.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <set>
+
+#include "forcegrid/core/area_loads.h"
+#include "forcegrid/core/errors.h"
+#include "forcegrid/io/catalogue_file.h"
+#include "forcegrid/meshing/boundary_locator.h"
+#include "forcegrid/pipeline/analyze_job.h"
+
+namespace forcegrid {
+namespace {
+
+constexpr double kSteelWeight = 7850.0 * 9.81e-3;  //!< [kN/m^3]
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+//! Area-weighted node normals of the grid's panels: #nodes unit vectors (zero where no panel).
+std::vector<Vec3> node_normals(const Grid& g) {
+  std::vector<Vec3> n(g.xyz.size(), Vec3::Zero());
+  for (const auto& t : g.triangles) {
+    Vec3 a = (g.xyz[t[1]] - g.xyz[t[0]]).cross(g.xyz[t[2]] - g.xyz[t[0]]);
+    for (int k : t) n[k] += a;
+  }
+  for (auto& v : n)
+    if (v.norm() > 0) v.normalize();
+  return n;
+}
+
+double load_factor(const Project& p, const LoadSpec& l) {
+  if (p.combination.count(l.name)) return p.combination.at(l.name);
+  return p.combination.empty() ? 1.0 : 0.0;
+}
+
+std::vector<Section> catalogue_of(const std::string& spec) {
+  return spec == "rhs" ? default_rhs_catalogue() : read_catalogue(spec);
+}
+
+FrameFigures figures_of(const FrameModel& m, const FrameSolution& s, const std::vector<double>& utilisation,
+                        double buckling) {
+  FrameFigures f;
+  f.compliance_knm = s.external_work;
+  const double energy = s.bending_energy + s.axial_energy + s.torsion_energy;
+  f.bending_energy_share = energy > 0 ? s.bending_energy / energy : 0.0;
+  for (int i = 0; i < m.node_count(); ++i) f.max_displacement_m = std::max(f.max_displacement_m, s.u.segment<3>(6 * i).norm());
+  f.n_max_kn = -std::numeric_limits<double>::infinity();
+  f.n_min_kn = std::numeric_limits<double>::infinity();
+  for (const auto& mf : s.members) {
+    f.n_max_kn = std::max(f.n_max_kn, mf.N);
+    f.n_min_kn = std::min(f.n_min_kn, mf.N);
+    f.m_max_knm = std::max({f.m_max_knm, mf.My_max, mf.Mz_max});
+  }
+  for (double u : utilisation) f.max_utilisation = std::max(f.max_utilisation, u);
+  f.buckling_factor = buckling;
+  return f;
+}
+
+nlohmann::json figures_json(const FrameFigures& f) {
+  auto finite_or_null = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
+  return {{"compliance_knm", f.compliance_knm},         {"bending_energy_share", f.bending_energy_share},
+          {"max_displacement_m", f.max_displacement_m}, {"max_utilisation", f.max_utilisation},
+          {"buckling_factor", finite_or_null(f.buckling_factor)}, {"n_max_kn", f.n_max_kn},
+          {"n_min_kn", f.n_min_kn},                     {"m_max_knm", f.m_max_knm}};
+}
+
+}  // namespace
+
+Section reference_section(const std::string& text) {
+  double b, h, t;
+  char x1, x2, end;
+  if (std::sscanf(text.c_str(), "%lf %c %lf %c %lf %c", &b, &x1, &h, &x2, &t, &end) != 5 || x1 != 'x' || x2 != 'x')
+    throw InvalidInput("frame.reference_section = \"" + text + "\" must read b x h x t in mm, e.g. \"60x180x6\"");
+  return rhs(b * 1e-3, h * 1e-3, t * 1e-3);
+}
+
+void boundary_tags(const Face& face, const Grid& grid, double tol, std::vector<int>& node_loop,
+                   std::vector<std::array<int, 2>>& node_edges) {
+  node_loop.assign(grid.xyz.size(), -1);
+  node_edges.assign(grid.xyz.size(), {-1, -1});
+  BoundaryLocator locator(face, std::max(1e-6, 0.05 * tol));
+  const std::vector<std::uint8_t> on_boundary = boundary_nodes(grid);
+  for (size_t i = 0; i < grid.xyz.size(); ++i) {
+    if (!on_boundary[i]) continue;
+    BoundaryHit hit = locator.nearest(grid.xyz[i]);
+    if (hit.loop < 0 || hit.distance > tol) continue;
+    const auto& loop = face.loops()[hit.loop];
+    const BoundaryEdge& e = loop.edges[hit.edge];
+    node_loop[i] = hit.loop;
+    node_edges[i][0] = e.edge_index;
+    // At a vertex the node lies on the neighbouring edge too.
+    const double span = std::abs(e.t_end - e.t_start);
+    const int n = static_cast<int>(loop.edges.size());
+    int other = -1;
+    if (std::abs(hit.t - e.t_start) < 1e-6 * span) other = (hit.edge + n - 1) % n;
+    if (std::abs(hit.t - e.t_end) < 1e-6 * span) other = (hit.edge + 1) % n;
+    if (other >= 0 && !loop.edges[other].seam && !loop.edges[other].degenerate)
+      node_edges[i][1] = loop.edges[other].edge_index;
+  }
+}
+
+FrameRun frame_project(const Project& p, const Face& face, const Grid& grid, const std::vector<int>& node_loop,
+                       const std::vector<std::array<int, 2>>& node_edges) {
+  (void)face;
+  const auto t0 = std::chrono::steady_clock::now();
+  const FrameSpec& spec = p.frame;
+  FrameRun r;
+  FrameModel& m = r.model;
+  m.resize(grid.node_count());
+  m.xyz = grid.xyz;
+
+  // Catalogues: the main one, and the boundary members' own.
+  m.sections = catalogue_of(spec.catalogue);
+  std::vector<int> main_catalogue(m.sections.size()), ring_catalogue;
+  for (size_t k = 0; k < main_catalogue.size(); ++k) main_catalogue[k] = static_cast<int>(k);
+  if (!spec.boundary_catalogue.empty()) {
+    for (Section& s : catalogue_of(spec.boundary_catalogue)) {
+      ring_catalogue.push_back(static_cast<int>(m.sections.size()));
+      m.sections.push_back(std::move(s));
+    }
+  }
+
+  // Members along the rods, the section's width (or height) along the surface normal.
+  const std::vector<Vec3> normal = node_normals(grid);
+  std::map<std::array<int, 2>, int> member_of;
+  std::vector<int> member_catalogue;
+  for (size_t i = 0; i < grid.rods.size(); ++i) {
+    const auto& rod = grid.rods[i];
+    Vec3 n = normal[rod[0]] + normal[rod[1]];
+    if (n.norm() == 0) n = Vec3::UnitZ();
+    Vec3 x = (grid.xyz[rod[1]] - grid.xyz[rod[0]]).normalized();
+    Vec3 hint = spec.orientation == "width_normal" ? n : Vec3(n.cross(x));
+    m.members.push_back({rod[0], rod[1], 0, hint, Vec3::Zero()});
+    member_of[{rod[0], rod[1]}] = static_cast<int>(i);
+    member_catalogue.push_back(!ring_catalogue.empty() && grid.rod_tags[i] == RodTag::boundary ? 1 : 0);
+  }
+  if (m.members.empty()) throw InvalidInput("the grid has no rods to analyse");
+
+  // Supports.
+  for (const SupportSpec& s : p.supports)
+    for (int node : select_boundary_nodes(grid, node_loop, node_edges, s.select)) {
+      if (!s.dofs.empty()) {
+        static const std::map<std::string, int> by_name{{"ux", 0}, {"uy", 1}, {"uz", 2}, {"rx", 3}, {"ry", 4}, {"rz", 5}};
+        for (const auto& d : s.dofs) m.fixed[6 * node + by_name.at(d)] = 1;
+      } else if (s.type == "roller") {
+        m.skew.push_back({node, normal[node].norm() > 0 ? normal[node] : Vec3(Vec3::UnitZ())});
+      } else {
+        for (int d = 0; d < (s.type == "fixed" ? 6 : 3); ++d) m.fixed[6 * node + d] = 1;
+      }
+    }
+
+  // Loads, combined with their factors: to the nodes by tributary area, or to the rods.
+  std::vector<Vec3> member_load(m.members.size(), Vec3::Zero());
+  Vec3 centroid = Vec3::Zero();
+  for (const auto& x : m.xyz) centroid += x;
+  centroid /= std::max(1, m.node_count());
+  nlohmann::json cases = nlohmann::json::array();
+  for (const LoadSpec& l : p.loads) {
+    const double factor = load_factor(p, l);
+    std::vector<Vec3> nodal(m.node_count(), Vec3::Zero());
+    if (l.type == "self_weight" || l.type == "snow" || l.type == "wind") {
+      const AreaLoad type = l.type == "self_weight" ? AreaLoad::self_weight : l.type == "snow" ? AreaLoad::snow : AreaLoad::wind;
+      std::vector<Vec3> per_triangle = triangle_forces(grid.xyz, grid.triangles, type, l.value, l.direction);
+      if (spec.load_transfer == "nodes") {
+        nodal = lump_to_nodes(grid.triangles, per_triangle, grid.xyz.size());
+      } else {  // a third of each panel's load along each of its rods, uniform
+        for (size_t t = 0; t < grid.triangles.size(); ++t)
+          for (int k = 0; k < 3; ++k) {
+            int a = grid.triangles[t][k], b = grid.triangles[t][(k + 1) % 3];
+            int e = member_of.at({std::min(a, b), std::max(a, b)});
+            const double L = (grid.xyz[b] - grid.xyz[a]).norm();
+            member_load[e] += factor * per_triangle[t] / (3.0 * L);
+          }
+        Vec3 total = Vec3::Zero();
+        for (const auto& f : per_triangle) total += f;
+        cases.push_back({{"name", l.name}, {"type", l.type}, {"factor", factor}, {"resultant_kn", {total.x(), total.y(), total.z()}}});
+        continue;
+      }
+    } else if (l.type == "point") {
+      int best = 0;
+      for (int i = 1; i < m.node_count(); ++i)
+        if ((m.xyz[i] - l.point).norm() < (m.xyz[best] - l.point).norm()) best = i;
+      nodal[best] += l.vector;
+    } else if (l.type == "line") {
+      std::vector<int> nodes = select_boundary_nodes(grid, node_loop, node_edges, l.select);
+      std::set<int> chosen(nodes.begin(), nodes.end());
+      std::vector<std::array<int, 2>> edges;
+      for (size_t i = 0; i < grid.rods.size(); ++i)
+        if (grid.rod_tags[i] == RodTag::boundary && chosen.count(grid.rods[i][0]) && chosen.count(grid.rods[i][1]))
+          edges.push_back(grid.rods[i]);
+      nodal = line_load_forces(grid.xyz, edges, l.vector, l.radial, centroid);
+    }
+    Vec3 total = Vec3::Zero();
+    for (int i = 0; i < m.node_count(); ++i) {
+      m.load.segment<3>(6 * i) += factor * nodal[i];
+      total += nodal[i];
+    }
+    cases.push_back({{"name", l.name}, {"type", l.type}, {"factor", factor}, {"resultant_kn", {total.x(), total.y(), total.z()}}});
+  }
+  for (size_t i = 0; i < m.members.size(); ++i) m.members[i].load = member_load[i];
+
+  // Sizing, then stability of the sized frame.
+  SizingOptions so;
+  so.design_strength = spec.design_strength;
+  so.yield_strength = spec.yield_strength;
+  so.member_weight = spec.self_weight ? kSteelWeight : 0.0;
+  std::vector<std::vector<int>> catalogues{main_catalogue};
+  if (!ring_catalogue.empty()) catalogues.push_back(ring_catalogue);
+  r.sizing = size_members(m, so, member_catalogue, catalogues);
+  r.buckling = buckling_factor(m, r.sizing.solution);
+  r.sized = figures_of(m, r.sizing.solution, r.sizing.utilisation, r.buckling.factor);
+  const double sized_s = seconds_since(t0);
+
+  // Every member at one reference section, under the same loads and rules.
+  FrameModel ref = m;
+  ref.sections.push_back(reference_section(spec.reference_section));
+  for (auto& e : ref.members) e.section = static_cast<int>(ref.sections.size()) - 1;
+  apply_member_weight(ref, member_load, so.member_weight);
+  FrameSolution ref_solution = solve_frame(ref);
+  std::vector<double> ref_u;
+  for (size_t i = 0; i < ref.members.size(); ++i) {
+    const double L = (ref.xyz[ref.members[i].b] - ref.xyz[ref.members[i].a]).norm();
+    ref_u.push_back(utilisation(ref.sections.back(), ref_solution.members[i], ref.material.E, L, so));
+  }
+  r.reference = figures_of(ref, ref_solution, ref_u, buckling_factor(ref, ref_solution).factor);
+
+  // Take-off.
+  double steel = 0, floor = 0;
+  int above = 0, failing = 0;
+  double bmin = 1e9, bmax = 0, hmin = 1e9, hmax = 0;
+  for (size_t i = 0; i < m.members.size(); ++i) {
+    const FrameMember& e = m.members[i];
+    const double L = (m.xyz[e.b] - m.xyz[e.a]).norm();
+    const Section& s = m.sections[e.section];
+    const Section& lightest = m.sections[catalogues[member_catalogue[i]].front()];
+    steel += s.mass_per_m() * L;
+    floor += lightest.mass_per_m() * L;
+    above += s.A > lightest.A;
+    failing += r.sizing.failing[i];
+    bmin = std::min(bmin, s.b), bmax = std::max(bmax, s.b), hmin = std::min(hmin, s.h), hmax = std::max(hmax, s.h);
+  }
+  nlohmann::json& j = r.report;
+  j = {{"members", m.members.size()},
+       {"nodes", m.node_count()},
+       {"n_max_kn", r.sized.n_max_kn},
+       {"n_min_kn", r.sized.n_min_kn},
+       {"m_max_knm", r.sized.m_max_knm},
+       {"width_mm", {{"min", bmin * 1e3}, {"max", bmax * 1e3}}},
+       {"height_mm", {{"min", hmin * 1e3}, {"max", hmax * 1e3}}},
+       {"steel_kg", steel},
+       {"steel_floor_kg", floor},
+       {"steel_above_floor_kg", steel - floor},
+       {"members_above_floor", above},
+       {"iterations", r.sizing.iterations},
+       {"converged", r.sizing.converged},
+       {"failing_members", failing},
+       {"max_displacement_m", r.sized.max_displacement_m},
+       {"max_utilisation", r.sized.max_utilisation},
+       {"buckling_factor", std::isfinite(r.buckling.factor) ? nlohmann::json(r.buckling.factor) : nlohmann::json(nullptr)},
+       {"compliance_knm", r.sized.compliance_knm},
+       {"bending_energy_share", r.sized.bending_energy_share},
+       {"orientation", spec.orientation},
+       {"load_transfer", spec.load_transfer},
+       {"member_self_weight", spec.self_weight},
+       {"catalogue", spec.catalogue},
+       {"design_strength_kn_m2", spec.design_strength},
+       {"element", "Euler-Bernoulli 3D beam, rigid joints, Saint-Venant torsion"},
+       {"load_cases", cases},
+       {"reference", figures_json(r.reference)},
+       {"sized_s", sized_s},
+       {"frame_s", seconds_since(t0)}};
+  j["reference"]["section"] = ref.sections.back().name;
+  if (!spec.boundary_catalogue.empty()) j["boundary_catalogue"] = spec.boundary_catalogue;
+  return r;
+}
+
+}  // namespace forcegrid

@@ -1,0 +1,52 @@
+#pragma once
+// The grid as a steel frame (issue 9, seed 1 section 5): rods become rigid-jointed beams, the
+// project's supports hold the grid nodes they select, the project's loads reach the rods (lumped by
+// tributary area, or as line loads from the panels), the members' own weight is added, members are
+// sized from the catalogue by fully stressed design, and the lowest buckling factor is found; then
+// the same grid with one uniform reference section gives figures that do not hide behind the
+// catalogue. Works on any grid on the face: forcegrid's own or another tool's.
+#include <array>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "forcegrid/core/grid.h"
+#include "forcegrid/frame/buckling.h"
+#include "forcegrid/frame/sizing.h"
+#include "forcegrid/geometry/face.h"
+#include "forcegrid/io/project_file.h"
+
+namespace forcegrid {
+
+//! Where each node of any grid lies on the face's boundary: node_loop (#nodes, -1 inside) and
+//! node_edges (#nodes, face edge indices, -1 for none), from the nearest boundary point within
+//! tol [m].
+void boundary_tags(const Face& face, const Grid& grid, double tol, std::vector<int>& node_loop,
+                   std::vector<std::array<int, 2>>& node_edges);
+
+//! Figures of a frame analysis that compare two grids.
+struct FrameFigures {
+  double compliance_knm = 0;         //!< external work f . u
+  double bending_energy_share = 0;   //!< bending part of the strain energy
+  double max_displacement_m = 0;
+  double max_utilisation = 0;
+  double buckling_factor = 0;        //!< lambda_cr (infinity: nothing in compression)
+  double n_max_kn = 0, n_min_kn = 0, m_max_knm = 0;
+};
+
+struct FrameRun {
+  FrameModel model;         //!< members in the grid's rod order, sections sized
+  SizingResult sizing;
+  BucklingResult buckling;
+  FrameFigures sized, reference;  //!< with the sized sections, and with the uniform reference section
+  nlohmann::json report;    //!< the "frame" section
+};
+
+//! Analyses and sizes grid (on face) under the project's supports and loads.
+FrameRun frame_project(const Project& p, const Face& face, const Grid& grid, const std::vector<int>& node_loop,
+                       const std::vector<std::array<int, 2>>& node_edges);
+
+//! The section "60x180x6" [mm] as an RHS; InvalidInput naming the text otherwise.
+Section reference_section(const std::string& text);
+
+}  // namespace forcegrid

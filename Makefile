@@ -25,6 +25,7 @@ bench: deps
 	cmake --build $(BUILD) -j$(JOBS)
 	bench/compare_gmsh --forcegrid $(BIN)
 	bench/guided_grid --forcegrid $(BIN)
+	bench/compare_frame --forcegrid $(BIN)
 	$(BUILD)/bench/bench_shell_solve
 
 clean:

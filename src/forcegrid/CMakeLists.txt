@@ -43,5 +43,5 @@ target_include_directories(forcegrid_io SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR
 target_compile_options(forcegrid_io PRIVATE -Wno-array-bounds)
 
 forcegrid_module(pipeline
-  SOURCES pipeline/mesh_job.cpp pipeline/analyze_job.cpp pipeline/trace_job.cpp pipeline/grid_job.cpp pipeline/frame_job.cpp
+  SOURCES pipeline/mesh_job.cpp pipeline/analyze_job.cpp pipeline/trace_job.cpp pipeline/grid_job.cpp pipeline/frame_job.cpp pipeline/compare_job.cpp
   DEPS forcegrid::core forcegrid::geometry forcegrid::meshing forcegrid::io)

@@ -252,6 +252,8 @@ TEST(Cli, DemoRunsTheWholeChainOnTheSunValley) {
   EXPECT_EQ(j["trajectories"]["family"], "dominant");
   EXPECT_EQ(j["trajectories"]["target_spacing_m"], 16.0);
   EXPECT_EQ(j["grid"]["trajectory"]["rods"], j["grid"]["trajectory"]["segments"]);
+  EXPECT_EQ(j["frame"]["members"], j["grid"]["rods"]) << "demo runs the whole chain, frame included";
+  EXPECT_NE(r.out.find("frame:"), std::string::npos) << r.out;
 }
 
 TEST(Cli, GridNamesTheFileLineAndKeyOfEveryBadProject) {
@@ -275,9 +277,47 @@ TEST(Cli, GridNamesTheFileLineAndKeyOfEveryBadProject) {
   }
 }
 
+TEST(Cli, FrameSizesAnyGridAndCompareSetsTwoGridsSideBySide) {
+  fs::path dir = fresh("frame");
+  const std::string project = std::string(FORCEGRID_SOURCE_DIR) + "/examples/dome.toml";
+  ASSERT_EQ(run("mesh builtin:dome --out " + (dir / "plain").string()).code, 0);
+  const std::string plain = (dir / "plain" / "grid.msh").string();
+  Result r = run("frame " + project + " --grid " + plain + " --out " + (dir / "f").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"members.csv", "frame.vtu", "report.json"}) EXPECT_TRUE(fs::exists(dir / "f" / f)) << f;
+  std::string csv = slurp(dir / "f" / "members.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "id,node_a,node_b,length_m,tag,section,N_kn,My_knm,Mz_knm,T_knm,utilisation");
+  auto j = nlohmann::json::parse(slurp(dir / "f" / "report.json"))["frame"];
+  for (const char* k : {"members", "nodes", "n_max_kn", "n_min_kn", "m_max_knm", "width_mm", "height_mm", "steel_kg",
+                        "steel_floor_kg", "members_above_floor", "iterations", "failing_members", "max_displacement_m",
+                        "max_utilisation", "buckling_factor", "reference"})
+    EXPECT_TRUE(j.contains(k)) << k;
+
+  Result c = run("compare " + project + " --against " + plain + " --out " + (dir / "c").string());
+  ASSERT_EQ(c.code, 0) << c.err;
+  auto cmp = nlohmann::json::parse(slurp(dir / "c" / "report.json"))["compare"];
+  for (const char* side : {"forcegrid", "other"})
+    for (const char* k : {"members", "nodes", "steel_kg", "steel_above_floor_kg", "reference"})
+      EXPECT_TRUE(cmp[side].contains(k)) << side << " " << k;
+  EXPECT_NEAR(cmp["steel_ratio"].get<double>(),
+              cmp["forcegrid"]["steel_kg"].get<double>() / cmp["other"]["steel_kg"].get<double>(), 1e-12);
+  for (const char* k : {"reference_compliance_knm", "reference_bending_energy_share", "reference_buckling_factor"})
+    EXPECT_TRUE(cmp["ratios"][k].is_number()) << k;
+  // Bad input: a missing grid, a grid on another surface (no node on the supports' edge).
+  Result missing = run("frame " + project + " --grid " + (dir / "none.obj").string() + " --out " + (dir / "g").string());
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_NE(missing.err.find("no such file"), std::string::npos) << missing.err;
+  ASSERT_EQ(run("mesh builtin:plate --out " + (dir / "elsewhere").string()).code, 0);
+  Result wrong = run("frame " + project + " --grid " + (dir / "elsewhere" / "grid.obj").string() + " --out " + (dir / "g").string());
+  EXPECT_EQ(wrong.code, 2);
+  EXPECT_NE(wrong.err.find("selects no boundary node"), std::string::npos) << wrong.err;
+  EXPECT_EQ(lines(wrong.err), 1) << wrong.err;
+  EXPECT_FALSE(fs::exists(dir / "g"));
+}
+
 TEST(Cli, HelpOnEveryCommand) {
   for (const char* cmd : {"", "mesh ", "quality ", "surfaces ", "export-surface ", "demo ", "analyze ", "trace ",
-                          "grid ", "run "}) {
+                          "grid ", "run ", "frame ", "compare "}) {
     Result r = run(std::string(cmd) + "--help");
     EXPECT_EQ(r.code, 0) << cmd;
     EXPECT_NE(r.out.find("--"), std::string::npos) << cmd;

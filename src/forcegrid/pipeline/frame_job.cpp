@@ -23,12 +23,14 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-//! Area-weighted node normals of the grid's panels: #nodes unit vectors (zero where no panel).
+//! Area-weighted node normals of the grid's panels: #nodes unit vectors (zero where no panel). Each
+//! panel's normal is turned to agree with the sum so far, so that a grid whose panels are not
+//! consistently oriented (another tool's) still gets its normals.
 std::vector<Vec3> node_normals(const Grid& g) {
   std::vector<Vec3> n(g.xyz.size(), Vec3::Zero());
   for (const auto& t : g.triangles) {
     Vec3 a = (g.xyz[t[1]] - g.xyz[t[0]]).cross(g.xyz[t[2]] - g.xyz[t[0]]);
-    for (int k : t) n[k] += a;
+    for (int k : t) n[k] += n[k].dot(a) < 0 ? Vec3(-a) : a;
   }
   for (auto& v : n)
     if (v.norm() > 0) v.normalize();

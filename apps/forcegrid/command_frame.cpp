@@ -1,0 +1,65 @@
+// forcegrid frame PROJECT.toml --grid GRID: any grid (OBJ, Gmsh .msh, forcegrid output) analysed and
+// sized as a steel frame; forcegrid compare PROJECT.toml --against GRID: forcegrid's grid against it.
+#include <cstdio>
+
+#include "commands.h"
+#include "forcegrid/io/project_file.h"
+#include "forcegrid/pipeline/compare_job.h"
+
+namespace forcegrid::cli {
+
+void add_frame(CLI::App& app, Common& common) {
+  auto* cmd = app.add_subcommand("frame", "analyse and size any grid on the project's surface as a steel frame");
+  auto a = std::make_shared<ProjectArgs>();
+  auto grid = std::make_shared<std::string>();
+  a->add(*cmd);
+  cmd->add_option("--grid", *grid, "grid file: .obj or .msh (forcegrid's grid.obj, Gmsh's mesh)")->required();
+  cmd->callback([a, grid, &common] {
+    Project p = read_project(a->project);
+    std::string out = a->out_dir(p.output_dir);
+    FrameRun r = run_frame_job(p, *grid, out);
+    if (common.quiet) return;
+    const auto& f = r.report;
+    std::printf("frame: %d members, %d nodes, steel %.0f kg (%.0f kg above the lightest section), max utilisation %.2f, "
+                "%d failing, buckling factor %s\noutputs in %s/ (members.csv, frame.vtu, report.json)\n",
+                f["members"].get<int>(), f["nodes"].get<int>(), f["steel_kg"].get<double>(),
+                f["steel_above_floor_kg"].get<double>(), f["max_utilisation"].get<double>(),
+                f["failing_members"].get<int>(),
+                f["buckling_factor"].is_null() ? "none" : std::to_string(f["buckling_factor"].get<double>()).c_str(),
+                out.c_str());
+  });
+}
+
+void add_compare(CLI::App& app, Common& common) {
+  auto* cmd = app.add_subcommand("compare", "forcegrid's grid against another grid: same loads, supports and sizing rules");
+  auto a = std::make_shared<ProjectArgs>();
+  auto other = std::make_shared<std::string>();
+  a->add(*cmd);
+  cmd->add_option("--against", *other, "the other grid: .obj or .msh on the same surface")->required();
+  cmd->callback([a, other, &common] {
+    Project p = read_project(a->project);
+    std::string out = a->out_dir(p.output_dir);
+    Progress progress(common.progress_enabled());
+    nlohmann::json r = run_compare_job(p, *other, out, progress);
+    if (common.quiet) return;
+    const auto& c = r["compare"];
+    std::printf("%-28s %12s %12s %8s\n", "", "forcegrid", "other", "ratio");
+    auto row = [&](const char* label, const nlohmann::json& x, const nlohmann::json& y, const nlohmann::json& q) {
+      auto num = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : NAN; };
+      std::printf("%-28s %12.4g %12.4g %8.3f\n", label, num(x), num(y), num(q));
+    };
+    const auto &F = c["forcegrid"], &O = c["other"], &R = c["ratios"];
+    row("members", F["members"], O["members"], R["members"]);
+    row("nodes", F["nodes"], O["nodes"], R["nodes"]);
+    row("steel [kg]", F["steel_kg"], O["steel_kg"], R["steel_kg"]);
+    row("steel above floor [kg]", F["steel_above_floor_kg"], O["steel_above_floor_kg"], R["steel_above_floor_kg"]);
+    row("max utilisation", F["max_utilisation"], O["max_utilisation"], R["max_utilisation"]);
+    row("buckling factor", F["buckling_factor"], O["buckling_factor"], R["buckling_factor"]);
+    for (const char* k : {"compliance_knm", "bending_energy_share", "max_displacement_m", "max_utilisation", "buckling_factor"})
+      row((std::string("ref. ") + k).c_str(), F["reference"][k], O["reference"][k], R[std::string("reference_") + k]);
+    std::printf("outputs in %s/ (report.json with \"compare\", grid and frame files, other_members.csv, other_frame.vtu)\n",
+                out.c_str());
+  });
+}
+
+}  // namespace forcegrid::cli

@@ -1,0 +1,101 @@
+#include "forcegrid/pipeline/compare_job.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "forcegrid/io/cad_files.h"
+#include "forcegrid/io/frame_writers.h"
+#include "forcegrid/io/grid_readers.h"
+#include "forcegrid/io/output_dir.h"
+#include "forcegrid/io/report_json.h"
+#include "forcegrid/pipeline/mesh_job.h"
+
+namespace forcegrid {
+
+ForeignGrid read_foreign_grid(const std::string& path, const Face& face, const SizeField& size) {
+  ForeignGrid g;
+  g.grid = read_grid(path);
+  // A node within 1 % of the shortest rod of the boundary counts as on it (meshers put boundary
+  // nodes on the CAD curves; OBJ files round them).
+  boundary_tags(face, g.grid, 0.01 * size.h_min, g.node_loop, g.node_edges);
+  return g;
+}
+
+nlohmann::json compare_row(const FrameRun& run, const std::string& source) {
+  const nlohmann::json& f = run.report;
+  nlohmann::json row;
+  row["source"] = source;
+  for (const char* k : {"members", "nodes", "n_max_kn", "n_min_kn", "m_max_knm", "width_mm", "height_mm", "steel_kg",
+                        "steel_floor_kg", "steel_above_floor_kg", "members_above_floor", "failing_members",
+                        "max_utilisation", "buckling_factor", "max_displacement_m", "iterations"})
+    row[k] = f[k];
+  row["reference"] = f["reference"];
+  return row;
+}
+
+FrameRun run_frame_job(const Project& p, const std::string& grid_path, const std::filesystem::path& out_dir) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Face face = load_surface(p.surface);
+  check_size(face, p.grid);
+  ForeignGrid g = read_foreign_grid(grid_path, face, p.grid);
+  StagedOutput out(out_dir);
+  FrameRun r = frame_project(p, face, g.grid, g.node_loop, g.node_edges);
+  write_frame_files(g.grid, r, out);
+  nlohmann::json report;
+  report["surface"] = surface_section(face);
+  QualityOptions qo{p.grid.h, p.grid.h_min, p.grid.h_max};
+  report["grid"] = grid_section(measure_quality(g.grid, qo), qo);
+  report["grid"]["source"] = grid_path;
+  report["frame"] = r.report;
+  report["timings"] = {{"frame_s", r.report["frame_s"]},
+                       {"total_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
+  write_json(report, out.path("report.json"));
+  out.commit();
+  return r;
+}
+
+nlohmann::json run_compare_job(const Project& p, const std::string& other_path, const std::filesystem::path& out_dir,
+                               Progress& progress) {
+  Face face = load_surface(p.surface);
+  check_size(face, p.grid);
+  ForeignGrid other = read_foreign_grid(other_path, face, p.grid);
+  StagedOutput out(out_dir);
+  GridRun own = grid_project(p, face, progress);
+  const SurfaceMesh& mesh = own.guided.mesh;
+  progress.begin("frame analysis and sizing");
+  FrameRun ours = frame_project(p, face, mesh.grid, mesh.node_loop, mesh.node_edges);
+  FrameRun theirs = frame_project(p, face, other.grid, other.node_loop, other.node_edges);
+  progress.end();
+
+  write_grid_files(mesh.grid, out);
+  write_frame_files(mesh.grid, ours, out);
+  write_frame_files(other.grid, theirs, out, "other_");
+  nlohmann::json report;
+  report["surface"] = surface_section(face);
+  report["grid"] = own.report["grid"];
+  report["frame"] = ours.report;
+  nlohmann::json& c = report["compare"];
+  c["forcegrid"] = compare_row(ours, "forcegrid trajectory-guided grid");
+  c["other"] = compare_row(theirs, other_path);
+  auto ratio = [](const nlohmann::json& a, const nlohmann::json& b) {
+    if (!a.is_number() || !b.is_number() || b.get<double>() == 0) return nlohmann::json(nullptr);
+    return nlohmann::json(a.get<double>() / b.get<double>());
+  };
+  const nlohmann::json &F = c["forcegrid"], &O = c["other"];
+  c["steel_ratio"] = ratio(F["steel_kg"], O["steel_kg"]);
+  nlohmann::json& r = c["ratios"];
+  for (const char* k : {"steel_kg", "steel_above_floor_kg", "members", "nodes", "m_max_knm", "max_utilisation",
+                        "buckling_factor", "max_displacement_m"})
+    r[k] = ratio(F[k], O[k]);
+  for (const char* k : {"compliance_knm", "bending_energy_share", "max_displacement_m", "max_utilisation", "buckling_factor"})
+    r[std::string("reference_") + k] = ratio(F["reference"][k], O["reference"][k]);
+  c["rules"] = {{"loads", "the project's, identical for both grids"},
+                {"load_transfer", p.frame.load_transfer},
+                {"orientation", p.frame.orientation},
+                {"reference_section", ours.report["reference"]["section"]}};
+  write_json(report, out.path("report.json"));
+  out.commit();
+  return report;
+}
+
+}  // namespace forcegrid

@@ -1,0 +1,35 @@
+#pragma once
+// `forcegrid frame` (any grid file, sized under the project's loads and supports) and
+// `forcegrid compare` (forcegrid's trajectory-guided grid against another grid on the same face,
+// under identical loads, supports and rules: seed 1's Table 1, plus the figures of one uniform
+// reference section that do not hide behind the catalogue).
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "forcegrid/pipeline/grid_job.h"
+
+namespace forcegrid {
+
+//! A grid file read for the frame: nodes on the project's face, boundary nodes tagged by loop and
+//! edge, so that the project's supports select them like forcegrid's own.
+struct ForeignGrid {
+  Grid grid;
+  std::vector<int> node_loop;
+  std::vector<std::array<int, 2>> node_edges;
+};
+ForeignGrid read_foreign_grid(const std::string& path, const Face& face, const SizeField& size);
+
+//! One row of the comparison (Table 1 and the reference-section figures).
+nlohmann::json compare_row(const FrameRun& run, const std::string& source);
+
+//! Writes members.csv, frame.vtu and report.json {surface, grid, frame} for the grid file.
+FrameRun run_frame_job(const Project& p, const std::string& grid_path, const std::filesystem::path& out);
+
+//! Runs the guided grid and sizes it and the other grid; writes forcegrid's grid and frame files,
+//! other_members.csv, other_frame.vtu and report.json with "compare". Returns the report.
+nlohmann::json run_compare_job(const Project& p, const std::string& other_path, const std::filesystem::path& out,
+                               Progress& progress);
+
+}  // namespace forcegrid

@@ -1,0 +1,93 @@
+// The grid as a sized steel frame under the project's loads: equilibrium with everything applied,
+// every member that some section carries at u <= 1, the take-off consistent, supports found on any
+// grid's boundary.
+#include "forcegrid/pipeline/frame_job.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "forcegrid/geometry/builtin_surfaces.h"
+#include "forcegrid/io/project_file.h"
+#include "forcegrid/meshing/surface_mesher.h"
+
+namespace forcegrid {
+namespace {
+
+struct DomeFrame {
+  Project p;
+  Face face = builtin_surface("dome");
+  SurfaceMesh mesh;
+  FrameRun run;
+};
+
+DomeFrame dome_frame(const std::string& transfer) {
+  DomeFrame d;
+  d.p = read_project(std::string(FORCEGRID_SOURCE_DIR) + "/examples/dome.toml");
+  d.p.frame.load_transfer = transfer;
+  MeshOptions mo;
+  mo.size = d.p.grid;
+  Progress quiet;
+  d.mesh = mesh_surface(d.face, mo, quiet);
+  d.run = frame_project(d.p, d.face, d.mesh.grid, d.mesh.node_loop, d.mesh.node_edges);
+  return d;
+}
+
+//! Sum of all applied forces: nodal loads plus every member's uniform load over its length.
+Vec3 applied(const FrameModel& m) {
+  Vec3 f = Vec3::Zero();
+  for (int i = 0; i < m.node_count(); ++i) f += m.load.segment<3>(6 * i);
+  for (const auto& e : m.members) f += e.load * (m.xyz[e.b] - m.xyz[e.a]).norm();
+  return f;
+}
+
+TEST(FrameJob, DomeFrameIsInEquilibriumAndSized) {
+  for (const char* transfer : {"nodes", "rods"}) {
+    DomeFrame d = dome_frame(transfer);
+    const FrameModel& m = d.run.model;
+    const FrameSolution& s = d.run.sizing.solution;
+    Vec3 reactions = Vec3::Zero();
+    for (int i = 0; i < m.node_count(); ++i) reactions += s.reactions.segment<3>(6 * i);
+    const Vec3 f = applied(m);
+    EXPECT_LT((reactions + f).norm(), 1e-9 * f.norm()) << transfer;
+    // The applied load is the project's: 1.35 G + 1.5 S on the panels, plus the steel's weight.
+    double panels = 0;
+    for (const auto& c : d.run.report["load_cases"]) panels += c["factor"].get<double>() * c["resultant_kn"][2].get<double>();
+    const double steel_kn = d.run.report["steel_kg"].get<double>() * 9.81e-3;
+    EXPECT_NEAR(f.z(), panels - steel_kn, 1e-6 * std::abs(f.z())) << transfer;
+    EXPECT_TRUE(d.run.sizing.converged);
+    for (size_t i = 0; i < m.members.size(); ++i) {
+      if (d.run.sizing.failing[i]) continue;
+      EXPECT_LE(d.run.sizing.utilisation[i], 1.0 + 1e-12) << "member " << i;
+    }
+    EXPECT_GE(d.run.report["steel_kg"].get<double>(), d.run.report["steel_floor_kg"].get<double>());
+    EXPECT_GT(d.run.report["buckling_factor"].get<double>(), 0.0);
+  }
+}
+
+TEST(FrameJob, LoadsCarriedByTheRodsBendThemMore) {
+  DomeFrame nodes = dome_frame("nodes"), rods = dome_frame("rods");
+  EXPECT_GT(rods.run.reference.bending_energy_share, nodes.run.reference.bending_energy_share);
+}
+
+TEST(FrameJob, BoundaryTagsOfAnyGridMatchTheMeshersOwn) {
+  Face face = builtin_surface("canopy-hole");  // an outer loop and a hole
+  MeshOptions mo;
+  mo.size = {2.0, 1.5, 3.0, {}};
+  Progress quiet;
+  SurfaceMesh mesh = mesh_surface(face, mo, quiet);
+  std::vector<int> loop;
+  std::vector<std::array<int, 2>> edges;
+  boundary_tags(face, mesh.grid, 0.015, loop, edges);
+  int compared = 0;
+  for (int i = 0; i < mesh.grid.node_count(); ++i) {
+    if (mesh.node_loop[i] < 0) continue;
+    EXPECT_EQ(loop[i], mesh.node_loop[i]) << "node " << i;
+    EXPECT_EQ(edges[i][0] == mesh.node_edges[i][0] || edges[i][0] == mesh.node_edges[i][1], true) << "node " << i;
+    ++compared;
+  }
+  EXPECT_GT(compared, 20);
+}
+
+}  // namespace
+}  // namespace forcegrid

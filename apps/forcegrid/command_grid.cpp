@@ -2,6 +2,7 @@
 // project file (shell analysis, trajectories, guided front, optimisation), every output and one
 // report.json; `run` goes on to the frame analysis and sizing.
 #include <cstdio>
+#include <filesystem>
 
 #include "commands.h"
 #include "forcegrid/io/project_file.h"
@@ -30,8 +31,9 @@ void print_guided_summary(const GridRun& r, const std::string& dir) {
                 f["buckling_factor"].is_null() ? "none" : std::to_string(f["buckling_factor"].get<double>()).c_str(),
                 f["max_displacement_m"].get<double>());
   }
-  std::printf("outputs in %s/ (grid.*, nodes.csv, members.csv, trajectories.*, stress.*, report.json) in %.2f s\n",
+  std::printf("outputs in %s/ (grid.*, nodes.csv, members.csv, trajectories.*, stress.*, pictures, report.json) in %.2f s\n",
               dir.c_str(), r.report["timings"]["total_s"].get<double>());
+  std::printf("report: %s\n", (std::filesystem::absolute(dir) / "report.html").lexically_normal().c_str());
 }
 
 namespace {

@@ -42,6 +42,18 @@ forcegrid_module(io
 target_include_directories(forcegrid_io SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_compile_options(forcegrid_io PRIVATE -Wno-array-bounds)
 
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET GLOBAL cairo)
+# three.js for the report's 3D viewer: Debian's libjs-three, bundled into the binary at build time.
+find_file(THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH REQUIRED)
+find_file(THREE_ORBIT_JS OrbitControls.js PATHS /usr/share/javascript/three/examples/js/controls NO_DEFAULT_PATH REQUIRED)
+configure_file(report/assets.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp @ONLY)
+set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp PROPERTIES OBJECT_DEPENDS "${THREE_JS};${THREE_ORBIT_JS}")
+forcegrid_module(report
+  SOURCES report/picture.cpp report/figures.cpp report/html_report.cpp ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
+  DEPS forcegrid::core nlohmann_json::nlohmann_json
+  PRIVATE_DEPS PkgConfig::CAIRO)
+
 forcegrid_module(pipeline
-  SOURCES pipeline/mesh_job.cpp pipeline/analyze_job.cpp pipeline/trace_job.cpp pipeline/grid_job.cpp pipeline/frame_job.cpp pipeline/compare_job.cpp
-  DEPS forcegrid::core forcegrid::geometry forcegrid::meshing forcegrid::io)
+  SOURCES pipeline/mesh_job.cpp pipeline/analyze_job.cpp pipeline/trace_job.cpp pipeline/grid_job.cpp pipeline/frame_job.cpp pipeline/compare_job.cpp pipeline/report_files.cpp
+  DEPS forcegrid::core forcegrid::geometry forcegrid::meshing forcegrid::io forcegrid::report)

@@ -8,6 +8,7 @@
 #include "forcegrid/io/report_json.h"
 #include "forcegrid/io/trajectory_writers.h"
 #include "forcegrid/pipeline/mesh_job.h"
+#include "forcegrid/pipeline/report_files.h"
 
 namespace forcegrid {
 namespace {
@@ -119,6 +120,11 @@ GridRun run_grid_job(const Project& p, const std::filesystem::path& out_dir, Pro
   timings["trace_s"] = r.trace.report["trace_s"];
   timings.update(r.report["timings"]);
   timings["write_s"] = seconds_since(t0);
+  t0 = Clock::now();
+  progress.begin("pictures and report.html");
+  write_report_files(figure_data(r, p.grid.h, p.grid.h_min, p.grid.h_max), report, out);
+  progress.end();
+  timings["report_s"] = seconds_since(t0);
   timings["total_s"] = seconds_since(t_start);
   write_json(report, out.path("report.json"));
   out.commit();

@@ -1,0 +1,42 @@
+#include "forcegrid/pipeline/report_files.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "forcegrid/io/output_dir.h"
+#include "forcegrid/meshing/quality.h"
+#include "forcegrid/pipeline/grid_job.h"
+#include "forcegrid/report/html_report.h"
+
+namespace forcegrid {
+
+FigureData figure_data(const GridRun& r, double h, double h_min, double h_max) {
+  FigureData d;
+  d.grid = r.guided.mesh.grid;
+  d.h = h, d.h_min = h_min, d.h_max = h_max;
+  for (const auto& t : d.grid.triangles)
+    d.triangle_et.push_back(element_quality(d.grid.xyz[t[0]], d.grid.xyz[t[1]], d.grid.xyz[t[2]], h));
+  const Analysis& a = r.trace.analysis;
+  d.fe_xyz = a.model.xyz;
+  d.fe_triangles = a.model.triangles;
+  for (const auto& s : a.nodal) d.fe_force.push_back(std::max(std::abs(s.N1), std::abs(s.N2)));
+  for (const auto& c : r.trace.curves) d.trajectories.push_back(c.xyz);
+  if (r.frame) {
+    const FrameRun& f = *r.frame;
+    for (size_t i = 0; i < f.model.members.size(); ++i) {
+      d.rod_axial_kn.push_back(f.sizing.solution.members[i].N);
+      d.rod_utilisation.push_back(f.sizing.utilisation[i]);
+      d.rod_section.push_back(f.model.members[i].section);
+    }
+    for (const auto& s : f.model.sections) d.section_names.push_back(s.name);
+  }
+  return d;
+}
+
+void write_report_files(const FigureData& data, const nlohmann::json& report, const StagedOutput& out) {
+  const std::string dir = out.path("").string();
+  std::vector<Figure> figures = write_figures(data, dir);
+  write_html_report(data, figures, dir, report, out.path("report.html").string());
+}
+
+}  // namespace forcegrid

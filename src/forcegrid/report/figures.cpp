@@ -1,0 +1,125 @@
+#include "forcegrid/report/figures.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "forcegrid/report/picture.h"
+
+namespace forcegrid {
+namespace {
+
+constexpr int W = 1200, H = 900;
+const Rgb kTrajectory{0.85, 0.1, 0.1}, kBoundary{0.1, 0.1, 0.1}, kInterior{0.35, 0.42, 0.62};
+
+std::map<std::pair<int, int>, size_t> rod_index(const Grid& g) {
+  std::map<std::pair<int, int>, size_t> m;
+  for (size_t i = 0; i < g.rods.size(); ++i) m[{g.rods[i][0], g.rods[i][1]}] = i;
+  return m;
+}
+
+Rgb categorical(int k) {
+  static const std::vector<Rgb> c{{0.12, 0.47, 0.71}, {1.0, 0.5, 0.05}, {0.17, 0.63, 0.17}, {0.84, 0.15, 0.16},
+                                  {0.58, 0.4, 0.74},  {0.55, 0.34, 0.29}, {0.89, 0.47, 0.76}, {0.5, 0.5, 0.5},
+                                  {0.74, 0.74, 0.13}, {0.09, 0.75, 0.81}};
+  return c[k % c.size()];
+}
+
+}  // namespace
+
+std::vector<Figure> write_figures(const FigureData& d, const std::string& dir) {
+  namespace fs = std::filesystem;
+  std::vector<Figure> out;
+  const Grid& g = d.grid;
+  const auto index = rod_index(g);
+  auto rod_of = [&](int a, int b) { return index.at({std::min(a, b), std::max(a, b)}); };
+  auto save = [&](Picture& p, const std::string& file, const std::string& title) {
+    p.write_png((fs::path(dir) / file).string());
+    out.push_back({file, title});
+  };
+  auto tag_colour = [&](int a, int b) {
+    RodTag t = g.rod_tags[rod_of(a, b)];
+    return t == RodTag::trajectory ? kTrajectory : t == RodTag::boundary ? kBoundary : kInterior;
+  };
+  const std::vector<std::pair<std::string, Rgb>> tags{{"trajectory rod", kTrajectory}, {"boundary rod", kBoundary},
+                                                     {"interior rod", kInterior}};
+  for (View v : {View::plan(), View::elevation(), View::perspective()}) {
+    v.title = "grid, " + v.title + " (" + std::to_string(g.rods.size()) + " rods)";
+    Picture p(W, H, v, g.xyz, true);
+    p.surface(g.xyz, g.triangles, {}, tag_colour, 1.2);
+    p.key(tags);
+    p.caption("rods by kind; panels shaded by their slope to the view");
+    std::string name = v.elevation_deg == 90 ? "grid_plan.png" : v.elevation_deg == 0 ? "grid_elevation.png" : "grid_3d.png";
+    save(p, name, v.title);
+  }
+  if (d.triangle_et.size() == g.triangles.size() && !g.triangles.empty()) {
+    ColourScale s{1.0, 1.3, false, "E(T), 1: ideal"};
+    Picture p(W, H, {-35, 30, "element quality E(T)"}, g.xyz, true);
+    p.surface(g.xyz, g.triangles, [&](size_t t) { return s.at(d.triangle_et[t]); }, {}, 1.0);
+    p.legend(s);
+    p.caption("seed 1, eq. (6); colour clipped at 1.3");
+    save(p, "quality_et.png", "element quality E(T)");
+  }
+  {
+    std::vector<double> lengths;
+    for (const auto& r : g.rods) lengths.push_back((g.xyz[r[1]] - g.xyz[r[0]]).norm());
+    histogram_png(lengths, d.h_min, d.h_max, "rod length [m]", "rod lengths (target " + std::to_string(d.h).substr(0, 4) + " m)",
+                  (fs::path(dir) / "rod_lengths.png").string());
+    out.push_back({"rod_lengths.png", "rod lengths"});
+  }
+  if (!d.fe_force.empty()) {
+    ColourScale s{0, *std::max_element(d.fe_force.begin(), d.fe_force.end()), false, "max(|N1|, |N2|) [kN/m]"};
+    Picture p(W, H, {-35, 30, "principal stress trajectories over the membrane force"}, d.fe_xyz, true);
+    p.surface(d.fe_xyz, d.fe_triangles, [&](size_t t) {
+      const auto& tri = d.fe_triangles[t];
+      return s.at((d.fe_force[tri[0]] + d.fe_force[tri[1]] + d.fe_force[tri[2]]) / 3.0);
+    }, {}, 1.0);
+    std::vector<std::array<Vec3, 2>> lines;
+    for (const auto& c : d.trajectories)
+      for (size_t i = 1; i < c.size(); ++i) lines.push_back({c[i - 1], c[i]});
+    p.segments(lines, std::vector<Rgb>(lines.size(), Rgb{0.05, 0.05, 0.05}), 2.5);
+    p.legend(s);
+    p.caption(std::to_string(d.trajectories.size()) + " trajectories (black) on the shell analysis");
+    save(p, "trajectories.png", "trajectories over the principal-force field");
+  }
+  if (d.rod_axial_kn.size() == g.rods.size() && !g.rods.empty()) {
+    auto [lo, hi] = std::minmax_element(d.rod_axial_kn.begin(), d.rod_axial_kn.end());
+    ColourScale s{*lo, *hi, true, "N [kN], tension +"};
+    Picture p(W, H, {-35, 30, "rods by axial force"}, g.xyz, true);
+    p.surface(g.xyz, g.triangles, [](size_t) { return Rgb{0.95, 0.95, 0.95}; },
+              [&](int a, int b) { return s.at(d.rod_axial_kn[rod_of(a, b)]); }, 2.0);
+    p.legend(s);
+    save(p, "frame_axial.png", "rods by axial force");
+  }
+  if (d.rod_utilisation.size() == g.rods.size() && !g.rods.empty()) {
+    double top = std::max(1.0, *std::max_element(d.rod_utilisation.begin(), d.rod_utilisation.end()));
+    ColourScale s{0, top, false, "utilisation u"};
+    Picture p(W, H, {-35, 30, "rods by utilisation"}, g.xyz, true);
+    p.surface(g.xyz, g.triangles, [](size_t) { return Rgb{0.95, 0.95, 0.95}; },
+              [&](int a, int b) { return s.at(d.rod_utilisation[rod_of(a, b)]); }, 2.0);
+    p.legend(s);
+    save(p, "frame_utilisation.png", "rods by utilisation");
+  }
+  if (d.rod_section.size() == g.rods.size() && !g.rods.empty()) {
+    // Sections in use, most used first, each its colour.
+    std::map<int, int> used;
+    for (int s : d.rod_section) ++used[s];
+    std::vector<std::pair<int, int>> by_use(used.begin(), used.end());
+    std::stable_sort(by_use.begin(), by_use.end(), [](auto a, auto b) { return a.second > b.second; });
+    std::map<int, Rgb> colour;
+    std::vector<std::pair<std::string, Rgb>> key;
+    for (size_t k = 0; k < by_use.size(); ++k) {
+      colour[by_use[k].first] = categorical(static_cast<int>(k));
+      key.push_back({d.section_names.at(by_use[k].first) + " (" + std::to_string(by_use[k].second) + ")", colour[by_use[k].first]});
+    }
+    Picture p(W, H, {-35, 30, "rods by section"}, g.xyz, true);
+    p.surface(g.xyz, g.triangles, [](size_t) { return Rgb{0.95, 0.95, 0.95}; },
+              [&](int a, int b) { return colour[d.rod_section[rod_of(a, b)]]; }, 2.0);
+    p.key(key);
+    save(p, "frame_sections.png", "rods by section");
+  }
+  return out;
+}
+
+}  // namespace forcegrid

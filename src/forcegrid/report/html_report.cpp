@@ -1,0 +1,329 @@
+#include "forcegrid/report/html_report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "forcegrid/core/errors.h"
+#include "forcegrid/report/assets.h"
+
+namespace forcegrid {
+namespace {
+
+std::string base64(const std::string& bytes) {
+  static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3) {
+    unsigned v = (unsigned char)bytes[i] << 16 | (unsigned char)bytes[i + 1] << 8 | (unsigned char)bytes[i + 2];
+    for (int k = 3; k >= 0; --k) out += table[(v >> (6 * k)) & 63];
+  }
+  if (i < bytes.size()) {
+    unsigned v = (unsigned char)bytes[i] << 16 | (i + 1 < bytes.size() ? (unsigned char)bytes[i + 1] << 8 : 0);
+    out += table[(v >> 18) & 63];
+    out += table[(v >> 12) & 63];
+    out += i + 1 < bytes.size() ? table[(v >> 6) & 63] : '=';
+    out += '=';
+  }
+  return out;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '<') out += "&lt;";
+    else if (c == '>') out += "&gt;";
+    else if (c == '&') out += "&amp;";
+    else out += c;
+  }
+  return out;
+}
+
+//! A flat JSON array of numbers with a fixed number of decimals (keeps the page small).
+template <class Range, class Get>
+void array(std::ostream& o, const Range& r, Get&& get, const char* fmt) {
+  o << '[';
+  bool first = true;
+  char buf[48];
+  for (const auto& x : r)
+    for (double v : get(x)) {
+      std::snprintf(buf, sizeof buf, fmt, std::isfinite(v) ? v : 0.0);
+      o << (first ? "" : ",") << buf;
+      first = false;
+    }
+  o << ']';
+}
+
+std::string cell(const nlohmann::json& v) {
+  if (v.is_null()) return "&ndash;";
+  if (v.is_number_integer()) return std::to_string(v.get<long>());
+  if (v.is_number()) {
+    char buf[32];
+    double x = v.get<double>();
+    if (std::abs(x) >= 1e4) std::snprintf(buf, sizeof buf, "%.0f", x);
+    else std::snprintf(buf, sizeof buf, std::abs(x) < 1e-3 && x != 0 ? "%.3e" : "%.4g", x);
+    return buf;
+  }
+  if (v.is_boolean()) return v.get<bool>() ? "yes" : "no";
+  if (v.is_string()) return escape(v.get<std::string>());
+  if (v.is_object() && v.contains("min") && v.contains("max")) return cell(v["min"]) + " &ndash; " + cell(v["max"]);
+  return escape(v.dump());
+}
+
+//! A two-column table of the keys of section that are present.
+std::string table(const std::string& title, const nlohmann::json& section,
+                  const std::vector<std::pair<std::string, std::string>>& rows) {
+  if (!section.is_object()) return "";
+  std::string s = "<div><h2>" + title + "</h2>\n<table>\n";
+  for (const auto& [key, label] : rows) {
+    const nlohmann::json* v = &section;
+    std::stringstream path(key);
+    for (std::string part; std::getline(path, part, '.');) {
+      if (!v->is_object() || !v->contains(part)) {
+        v = nullptr;
+        break;
+      }
+      v = &(*v)[part];
+    }
+    if (v) s += "<tr><th>" + label + "</th><td>" + cell(*v) + "</td></tr>\n";
+  }
+  return s + "</table></div>\n";
+}
+
+std::string compare_table(const nlohmann::json& c) {
+  if (!c.is_object()) return "";
+  const std::vector<std::pair<std::string, std::string>> rows{
+      {"members", "members (NE)"}, {"nodes", "nodes (NP)"}, {"n_max_kn", "N max [kN]"}, {"n_min_kn", "N min [kN]"},
+      {"m_max_knm", "M max [kN m]"}, {"width_mm", "width [mm]"}, {"height_mm", "height [mm]"}, {"steel_kg", "steel [kg]"},
+      {"steel_above_floor_kg", "steel above the floor [kg]"}, {"max_utilisation", "max utilisation"},
+      {"buckling_factor", "buckling factor"}, {"reference.compliance_knm", "reference: compliance [kN m]"},
+      {"reference.bending_energy_share", "reference: bending energy share"},
+      {"reference.max_displacement_m", "reference: max displacement [m]"},
+      {"reference.max_utilisation", "reference: max utilisation"}, {"reference.buckling_factor", "reference: buckling factor"}};
+  std::string s = "<div><h2>Comparison</h2>\n<table>\n<tr><th></th><th>forcegrid</th><th>" +
+                  escape(c["other"].value("source", "other")) + "</th></tr>\n";
+  auto get = [](const nlohmann::json& row, const std::string& key) {
+    size_t dot = key.find('.');
+    if (dot == std::string::npos) return row.value(key, nlohmann::json());
+    return row.value(key.substr(0, dot), nlohmann::json::object()).value(key.substr(dot + 1), nlohmann::json());
+  };
+  for (const auto& [key, label] : rows)
+    s += "<tr><th>" + label + "</th><td>" + cell(get(c["forcegrid"], key)) + "</td><td>" + cell(get(c["other"], key)) + "</td></tr>\n";
+  return s + "</table>\n<p>steel ratio (forcegrid &divide; other): " + cell(c.value("steel_ratio", nlohmann::json())) + "</p></div>\n";
+}
+
+const char* kStyle = R"(
+body { font-family: sans-serif; margin: 0 auto; max-width: 1250px; padding: 0 16px; color: #222; }
+h1 { font-size: 24px; } h2 { font-size: 18px; margin-top: 28px; }
+table { border-collapse: collapse; margin: 6px 0; } th, td { padding: 3px 10px; border-bottom: 1px solid #ddd; }
+th { text-align: left; font-weight: normal; color: #555; } td { text-align: right; font-variant-numeric: tabular-nums; }
+.tables { display: flex; flex-wrap: wrap; gap: 28px; align-items: flex-start; }
+#viewer { position: relative; width: 100%; height: 640px; border: 1px solid #ccc; }
+#view { width: 100%; height: 100%; display: block; }
+#layers { position: absolute; top: 8px; left: 8px; background: rgba(255,255,255,0.88); padding: 8px; font-size: 13px; }
+#legend { position: absolute; bottom: 8px; right: 8px; background: rgba(255,255,255,0.88); padding: 8px; font-size: 12px; }
+#legend .bar { width: 220px; height: 12px; }
+figure { display: inline-block; margin: 8px; width: 580px; } figure img { width: 100%; border: 1px solid #eee; }
+)";
+
+const char* kViewer = R"JS(
+(function () {
+  var S = JSON.parse(document.getElementById('scene').textContent);
+  var body = document.body, canvas = document.getElementById('view');
+  var renderer = new THREE.WebGLRenderer({canvas: canvas, antialias: true, preserveDrawingBuffer: true});
+  renderer.setClearColor(0xffffff, 1);
+  var scene = new THREE.Scene();
+  scene.add(new THREE.AmbientLight(0xffffff, 0.55));
+  var sun = new THREE.DirectionalLight(0xffffff, 0.6); sun.position.set(1, -1, 2); scene.add(sun);
+  var box = new THREE.Box3();
+  for (var i = 0; i < S.nodes.length; i += 3) box.expandByPoint(new THREE.Vector3(S.nodes[i], S.nodes[i + 1], S.nodes[i + 2]));
+  var centre = box.getCenter(new THREE.Vector3()), radius = box.getSize(new THREE.Vector3()).length() / 2 || 1;
+  var camera = new THREE.PerspectiveCamera(40, 1, radius / 100, radius * 100);
+  camera.up.set(0, 0, 1);
+  camera.position.set(centre.x - 1.15 * radius, centre.y - 1.45 * radius, centre.z + 1.0 * radius);
+  var controls = new THREE.OrbitControls(camera, canvas);
+  controls.target.copy(centre); controls.update();
+  function viridis(t) {
+    var s = [[0.267,0.005,0.329],[0.229,0.322,0.546],[0.128,0.567,0.551],[0.369,0.789,0.383],[0.993,0.906,0.144]];
+    t = Math.min(1, Math.max(0, t)) * 4; var i = Math.min(3, Math.floor(t)), f = t - i;
+    return [0,1,2].map(function (k) { return s[i][k] + (s[i + 1][k] - s[i][k]) * f; });
+  }
+  function diverging(t) {  // t in [-1, 1]
+    var s = [[0.13,0.30,0.70],[0.55,0.70,0.95],[0.93,0.93,0.93],[0.98,0.60,0.45],[0.75,0.10,0.12]];
+    t = (Math.min(1, Math.max(-1, t)) + 1) * 2; var i = Math.min(3, Math.floor(t)), f = t - i;
+    return [0,1,2].map(function (k) { return s[i][k] + (s[i + 1][k] - s[i][k]) * f; });
+  }
+  function geometry(nodes, index) {
+    var g = new THREE.BufferGeometry();
+    g.setAttribute('position', new THREE.Float32BufferAttribute(nodes, 3));
+    if (index) g.setIndex(index);
+    g.computeVertexNormals();
+    return g;
+  }
+  var layers = {};
+  layers.surface = new THREE.Mesh(geometry(S.nodes, S.triangles), new THREE.MeshLambertMaterial(
+      {color: 0xdfe4ee, side: THREE.DoubleSide, polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1}));
+  if (S.fe && S.fe.nodes.length) {
+    var fg = geometry(S.fe.nodes, S.fe.triangles), top = Math.max.apply(null, S.fe.force) || 1, colours = [];
+    for (var i = 0; i < S.fe.force.length; ++i) Array.prototype.push.apply(colours, viridis(S.fe.force[i] / top));
+    fg.setAttribute('color', new THREE.Float32BufferAttribute(colours, 3));
+    layers.fe = new THREE.Mesh(fg, new THREE.MeshBasicMaterial({vertexColors: THREE.VertexColors, side: THREE.DoubleSide,
+        polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1}));
+  }
+  if (S.trajectories.length) {
+    var tp = [];
+    S.trajectories.forEach(function (c) { for (var i = 3; i < c.length; i += 3) tp.push(c[i - 3], c[i - 2], c[i - 1], c[i], c[i + 1], c[i + 2]); });
+    layers.trajectories = new THREE.LineSegments(geometry(tp), new THREE.LineBasicMaterial({color: 0x111111}));
+  }
+  var rp = [];
+  for (var r = 0; r < S.rods.length; r += 2) {
+    var a = 3 * S.rods[r], b = 3 * S.rods[r + 1];
+    rp.push(S.nodes[a], S.nodes[a + 1], S.nodes[a + 2], S.nodes[b], S.nodes[b + 1], S.nodes[b + 2]);
+  }
+  var rodGeometry = geometry(rp);
+  rodGeometry.setAttribute('color', new THREE.Float32BufferAttribute(new Array(rp.length).fill(0), 3));
+  layers.rods = new THREE.LineSegments(rodGeometry, new THREE.LineBasicMaterial({vertexColors: THREE.VertexColors}));
+  var names = {surface: 'surface', fe: 'FE stress field', trajectories: 'trajectories', rods: 'rods'};
+  var modes = {kind: 'by kind'};
+  if (S.axial.length) modes.force = 'by axial force';
+  if (S.utilisation.length) modes.utilisation = 'by utilisation';
+  var legend = document.getElementById('legend');
+  function colourRods(mode) {
+    var c = rodGeometry.attributes.color.array, n = S.rods.length / 2, html = '';
+    var kinds = [[0.35,0.42,0.62],[0.1,0.1,0.1],[0.85,0.1,0.1]];
+    var amax = 1; S.axial.forEach(function (v) { amax = Math.max(amax, Math.abs(v)); });
+    var umax = 1; S.utilisation.forEach(function (v) { umax = Math.max(umax, v); });
+    for (var i = 0; i < n; ++i) {
+      var col = mode === 'force' ? diverging(S.axial[i] / amax) : mode === 'utilisation' ? viridis(S.utilisation[i] / umax) : kinds[S.tags[i]];
+      for (var k = 0; k < 6; ++k) c[6 * i + k] = col[k % 3];
+    }
+    rodGeometry.attributes.color.needsUpdate = true;
+    function bar(f) { var s = []; for (var t = 0; t <= 1.0001; t += 0.25) { var q = f(t); s.push('rgb(' + q.map(function (x) { return Math.round(255 * x); }).join(',') + ')'); } return '<div class="bar" style="background: linear-gradient(to right,' + s.join(',') + ')"></div>'; }
+    if (mode === 'force') html = 'axial force N [kN]' + bar(function (t) { return diverging(2 * t - 1); }) + (-amax).toFixed(1) + ' (compression) &hellip; ' + amax.toFixed(1) + ' (tension)';
+    else if (mode === 'utilisation') html = 'utilisation u' + bar(viridis) + '0 &hellip; ' + umax.toFixed(2);
+    else html = '<span style="color:#d91a1a">&#9632;</span> trajectory &nbsp; <span style="color:#1a1a1a">&#9632;</span> boundary &nbsp; <span style="color:#5a6b9e">&#9632;</span> interior';
+    if (layers.fe && layers.fe.visible) html += '<br>FE field: max(|N1|, |N2|) [kN/m]' + bar(viridis) + '0 &hellip; ' + (Math.max.apply(null, S.fe.force)).toFixed(1);
+    legend.innerHTML = html;
+  }
+  var hash = {};
+  location.hash.replace(/^#/, '').split('&').forEach(function (kv) { var p = kv.split('='); if (p[0]) hash[p[0]] = p[1] || ''; });
+  // Shown at first: everything but the FE field, which lies on the grid's surface; #hide= and #show= change that.
+  var hidden = (hash.hide || '').split(',').concat(['fe']), shown = (hash.show || '').split(',');
+  var mode = hash.rods && modes[hash.rods] ? hash.rods : 'kind';
+  var panel = document.getElementById('layers'), controlsHtml = '';
+  Object.keys(layers).forEach(function (key) {
+    layers[key].visible = shown.indexOf(key) >= 0 || hidden.indexOf(key) < 0;
+    scene.add(layers[key]);
+    controlsHtml += '<label><input type="checkbox" id="layer-' + key + '"' + (layers[key].visible ? ' checked' : '') + '> ' + names[key] + '</label><br>';
+  });
+  controlsHtml += 'rods: <select id="rod-mode">' + Object.keys(modes).map(function (m) { return '<option value="' + m + '"' + (m === mode ? ' selected' : '') + '>' + modes[m] + '</option>'; }).join('') + '</select>';
+  panel.innerHTML = controlsHtml;
+  function visibleLayers() { return Object.keys(layers).filter(function (k) { return layers[k].visible; }).join(','); }
+  function resize() {
+    var w = canvas.clientWidth || 800, h = canvas.clientHeight || 600;
+    renderer.setSize(w, h, false); camera.aspect = w / h; camera.updateProjectionMatrix();
+  }
+  function render() {
+    resize();
+    renderer.render(scene, camera);
+    var gl = renderer.getContext(), w = gl.drawingBufferWidth, h = gl.drawingBufferHeight, px = new Uint8Array(4), hit = 0, n = 0;
+    for (var y = 0; y < 24; ++y) for (var x = 0; x < 24; ++x) {
+      gl.readPixels(Math.floor((x + 0.5) * w / 24), Math.floor((y + 0.5) * h / 24), 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, px);
+      ++n; if (px[0] < 250 || px[1] < 250 || px[2] < 250) ++hit;
+    }
+    body.dataset.nonblank = (hit / n).toFixed(3);
+    body.dataset.drawn = 'yes';
+    body.dataset.visible = visibleLayers();
+  }
+  Object.keys(layers).forEach(function (key) {
+    document.getElementById('layer-' + key).addEventListener('change', function (e) { layers[key].visible = e.target.checked; colourRods(mode); render(); });
+  });
+  document.getElementById('rod-mode').addEventListener('change', function (e) { mode = e.target.value; colourRods(mode); render(); });
+  controls.addEventListener('change', render);
+  window.addEventListener('resize', render);
+  body.dataset.rods = String(S.rods.length / 2);
+  colourRods(mode);
+  render();
+})();
+)JS";
+
+}  // namespace
+
+void write_html_report(const FigureData& d, const std::vector<Figure>& figures, const std::string& dir,
+                       const nlohmann::json& report, const std::string& path) {
+  std::ofstream o(path, std::ios::binary);
+  if (!o) throw InvalidInput("cannot write '" + path + "'");
+  const nlohmann::json surface = report.value("surface", nlohmann::json::object());
+  const std::string title = "forcegrid report: " + surface.value("source", std::string("grid"));
+  o << "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << escape(title)
+    << "</title>\n<style>" << kStyle << "</style>\n</head>\n<body>\n<h1>" << escape(title) << "</h1>\n";
+  o << "<div id=\"viewer\"><canvas id=\"view\"></canvas><div id=\"layers\"></div><div id=\"legend\"></div></div>\n";
+  o << "<p>Drag to orbit, scroll to zoom, right-drag to pan; the boxes toggle the layers.</p>\n<div class=\"tables\">\n";
+  o << table("Surface", surface, {{"source", "source"}, {"area_m2", "area [m&sup2;]"}, {"loops", "boundary loops"},
+                                  {"holes", "holes"}, {"seam", "seam"}, {"pole", "pole"}});
+  o << table("Grid", report.value("grid", nlohmann::json()),
+             {{"method", "method"}, {"nodes", "nodes"}, {"rods", "rods"}, {"triangles", "triangles"},
+              {"size_m.target", "target length h [m]"}, {"rods_in_range", "rods in [h_min, h_max]"},
+              {"rod_length_m.mean", "mean rod length [m]"}, {"rod_length_m.cv", "rod-length cv"},
+              {"et_mean", "mean E(T)"}, {"et_max", "max E(T)"}, {"min_angle_deg", "min angle [&deg;]"},
+              {"irregular_valence_share", "irregular valence"}, {"aligned_share_10deg", "aligned share (10&deg;)"},
+              {"mean_alignment_deg", "mean alignment [&deg;]"}, {"trajectory.rods", "trajectory rods"},
+              {"optimization.et_mean_before", "E(T) before optimisation"}, {"optimization.et_mean_after", "E(T) after"}});
+  o << table("Trajectories", report.value("trajectories", nlohmann::json()),
+             {{"family", "family"}, {"count", "curves"}, {"total_length_m", "length [m]"},
+              {"target_spacing_m", "target spacing [m]"}, {"spacing_m.mean", "mean spacing [m]"}, {"closed", "closed"}});
+  o << table("Frame", report.value("frame", nlohmann::json()),
+             {{"members", "members"}, {"nodes", "nodes"}, {"steel_kg", "steel [kg]"},
+              {"steel_floor_kg", "steel, all at the lightest section [kg]"}, {"steel_above_floor_kg", "steel above it [kg]"},
+              {"members_above_floor", "members above the lightest"}, {"width_mm", "width [mm]"}, {"height_mm", "height [mm]"},
+              {"n_max_kn", "N max [kN]"}, {"n_min_kn", "N min [kN]"}, {"m_max_knm", "M max [kN m]"},
+              {"max_utilisation", "max utilisation"}, {"failing_members", "failing members"},
+              {"buckling_factor", "buckling factor &lambda;<sub>cr</sub>"}, {"max_displacement_m", "max displacement [m]"},
+              {"iterations", "sizing iterations"}, {"orientation", "section orientation"}, {"load_transfer", "load transfer"}});
+  o << compare_table(report.value("compare", nlohmann::json())) << "</div>\n<h2>Pictures</h2>\n";
+  for (const Figure& f : figures)
+    o << "<figure><img alt=\"" << escape(f.title) << "\" src=\"data:image/png;base64,"
+      << base64(slurp((std::filesystem::path(dir) / f.file).string())) << "\"><figcaption>" << escape(f.title)
+      << "</figcaption></figure>\n";
+
+  // The scene, then three.js and the viewer.
+  o << "<script type=\"application/json\" id=\"scene\">{\"nodes\":";
+  auto xyz = [](const Vec3& p) { return std::array<double, 3>{p.x(), p.y(), p.z()}; };
+  array(o, d.grid.xyz, xyz, "%.3f");
+  o << ",\"triangles\":";
+  array(o, d.grid.triangles, [](const std::array<int, 3>& t) { return std::array<double, 3>{double(t[0]), double(t[1]), double(t[2])}; }, "%.0f");
+  o << ",\"rods\":";
+  array(o, d.grid.rods, [](const std::array<int, 2>& r) { return std::array<double, 2>{double(r[0]), double(r[1])}; }, "%.0f");
+  o << ",\"tags\":";
+  array(o, d.grid.rod_tags, [](RodTag t) { return std::array<double, 1>{double(static_cast<int>(t))}; }, "%.0f");
+  o << ",\"axial\":";
+  array(o, d.rod_axial_kn, [](double v) { return std::array<double, 1>{v}; }, "%.2f");
+  o << ",\"utilisation\":";
+  array(o, d.rod_utilisation, [](double v) { return std::array<double, 1>{v}; }, "%.3f");
+  o << ",\"fe\":{\"nodes\":";
+  array(o, d.fe_xyz, xyz, "%.3f");
+  o << ",\"triangles\":";
+  array(o, d.fe_triangles, [](const std::array<int, 3>& t) { return std::array<double, 3>{double(t[0]), double(t[1]), double(t[2])}; }, "%.0f");
+  o << ",\"force\":";
+  array(o, d.fe_force, [](double v) { return std::array<double, 1>{v}; }, "%.2f");
+  o << "},\"trajectories\":[";
+  for (size_t c = 0; c < d.trajectories.size(); ++c) {
+    o << (c ? "," : "");
+    array(o, d.trajectories[c], xyz, "%.3f");
+  }
+  o << "]}</script>\n<script>" << three_js() << "</script>\n<script>" << orbit_controls_js() << "</script>\n<script>"
+    << kViewer << "</script>\n</body>\n</html>\n";
+  if (!o) throw InvalidInput("cannot write '" + path + "'");
+}
+
+}  // namespace forcegrid

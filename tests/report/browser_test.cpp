@@ -1,0 +1,114 @@
+// The report a person opens: headless Chromium (Debian's chromium, SwiftShader WebGL) loads
+// report.html of a small run from disk, the viewer draws (canvas not blank, every rod of the grid
+// in the scene), a layer toggled from the URL is hidden, and a screenshot is saved and not blank.
+// The PNG pictures of the run are checked alike.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cairo.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <sstream>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string run(const std::string& cmd) {
+  std::string out;
+  FILE* p = popen((cmd + " 2>/dev/null").c_str(), "r");
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) out.append(buf.data(), n);
+  pclose(p);
+  return out;
+}
+
+//! Share of pixels that are not white (a blank picture gives 0).
+double ink(const fs::path& png) {
+  cairo_surface_t* s = cairo_image_surface_create_from_png(png.c_str());
+  if (cairo_surface_status(s) != CAIRO_STATUS_SUCCESS) {
+    cairo_surface_destroy(s);
+    return -1;
+  }
+  const int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s), stride = cairo_image_surface_get_stride(s);
+  const unsigned char* data = cairo_image_surface_get_data(s);
+  long inked = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const unsigned char* p = data + y * stride + 4 * x;
+      inked += p[0] < 245 || p[1] < 245 || p[2] < 245;
+    }
+  cairo_surface_destroy(s);
+  return double(inked) / (double(w) * h);
+}
+
+std::string attribute(const std::string& dom, const std::string& name) {
+  std::smatch m;
+  return std::regex_search(dom, m, std::regex(name + "=\"([^\"]*)\"")) ? m[1].str() : "";
+}
+
+struct DomeRun {
+  fs::path dir;
+  nlohmann::json report;
+};
+
+const DomeRun& dome_run() {
+  static DomeRun r = [] {
+    DomeRun x;
+    x.dir = fs::path(::testing::TempDir()) / ("report_" + std::to_string(::getpid()));
+    fs::remove_all(x.dir);
+    run(std::string(FORCEGRID_BIN) + " -q run " + FORCEGRID_SOURCE_DIR + "/examples/dome.toml --out " + x.dir.string());
+    std::ifstream in(x.dir / "report.json");
+    std::stringstream s;
+    s << in.rdbuf();
+    x.report = nlohmann::json::parse(s.str(), nullptr, false);
+    return x;
+  }();
+  return r;
+}
+
+std::string chromium(const DomeRun& r, const std::string& extra, const std::string& hash) {
+  const fs::path profile = r.dir.parent_path() / ("chromium_profile_" + std::to_string(::getpid()));
+  return run("chromium --headless --no-sandbox --disable-gpu --use-angle=swiftshader --enable-unsafe-swiftshader "
+             "--user-data-dir=" + profile.string() + " --window-size=1280,900 --virtual-time-budget=8000 " + extra +
+             " 'file://" + (r.dir / "report.html").string() + hash + "'");
+}
+
+TEST(Report, PicturesAreWrittenAndNotBlank) {
+  const DomeRun& r = dome_run();
+  ASSERT_TRUE(r.report.is_object()) << "the run failed";
+  for (const char* f : {"grid_plan.png", "grid_elevation.png", "grid_3d.png", "quality_et.png", "rod_lengths.png",
+                        "trajectories.png", "frame_axial.png", "frame_utilisation.png", "frame_sections.png"}) {
+    double share = ink(r.dir / f);
+    EXPECT_GT(share, 0.05) << f << " is blank or unreadable";
+    EXPECT_LT(share, 0.95) << f << " is all ink";
+  }
+}
+
+TEST(Report, TheViewerDrawsEveryRodAndTogglesALayer) {
+  const DomeRun& r = dome_run();
+  ASSERT_TRUE(r.report.is_object()) << "the run failed";
+  const std::string dom = chromium(r, "--dump-dom", "#hide=trajectories");
+  ASSERT_FALSE(dom.empty()) << "chromium printed nothing";
+  EXPECT_EQ(attribute(dom, "data-drawn"), "yes") << "the viewer did not draw";
+  EXPECT_EQ(attribute(dom, "data-rods"), std::to_string(r.report["grid"]["rods"].get<int>()));
+  EXPECT_GT(std::stod("0" + attribute(dom, "data-nonblank")), 0.05) << "the canvas is blank";
+  const std::string visible = attribute(dom, "data-visible");
+  EXPECT_EQ(visible.find("trajectories"), std::string::npos) << visible;
+  EXPECT_NE(visible.find("rods"), std::string::npos) << visible;
+  EXPECT_NE(visible.find("surface"), std::string::npos) << visible;
+
+  const fs::path shot = r.dir.parent_path() / ("report_screenshot_" + std::to_string(::getpid()) + ".png");
+  chromium(r, "--screenshot=" + shot.string(), "#rods=force&show=fe");
+  EXPECT_GT(ink(shot), 0.05) << "screenshot " << shot << " is blank";
+  std::printf("[ value    ] screenshot saved to %s\n", shot.c_str());
+}
+
+}  // namespace

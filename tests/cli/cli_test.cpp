@@ -300,6 +300,7 @@ TEST(Cli, FrameSizesAnyGridAndCompareSetsTwoGridsSideBySide) {
   Result c = run("compare " + project + " --against " + plain + " --out " + (dir / "c").string());
   ASSERT_EQ(c.code, 0) << c.err;
   auto cmp = nlohmann::json::parse(slurp(dir / "c" / "report.json"))["compare"];
+  EXPECT_NE(slurp(dir / "c" / "report.html").find("<h2>Comparison</h2>"), std::string::npos) << "the report shows the table";
   for (const char* side : {"forcegrid", "other"})
     for (const char* k : {"members", "nodes", "steel_kg", "steel_above_floor_kg", "reference"})
       EXPECT_TRUE(cmp[side].contains(k)) << side << " " << k;

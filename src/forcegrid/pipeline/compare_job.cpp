@@ -9,6 +9,7 @@
 #include "forcegrid/io/output_dir.h"
 #include "forcegrid/io/report_json.h"
 #include "forcegrid/pipeline/mesh_job.h"
+#include "forcegrid/pipeline/report_files.h"
 
 namespace forcegrid {
 
@@ -93,6 +94,8 @@ nlohmann::json run_compare_job(const Project& p, const std::string& other_path, 
                 {"load_transfer", p.frame.load_transfer},
                 {"orientation", p.frame.orientation},
                 {"reference_section", ours.report["reference"]["section"]}};
+  own.frame = ours;
+  write_report_files(figure_data(own, p.grid.h, p.grid.h_min, p.grid.h_max), report, out);
   write_json(report, out.path("report.json"));
   out.commit();
   return report;

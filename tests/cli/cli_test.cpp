@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -244,6 +245,19 @@ TEST(Cli, RunAndGridAreByteIdenticalRunToRun) {
   for (const char* f : {"grid.obj", "nodes.csv", "grid.msh", "trajectories.csv"})
     EXPECT_EQ(slurp(a / f), slurp(g / f)) << "grid stops after the same grid: " << f;
   EXPECT_FALSE(fs::exists(g / "frame.vtu"));
+}
+
+TEST(Cli, OutputsDoNotDependOnTheBlasThreadCount) {
+  // A multithreaded BLAS sums in thread-dependent order; forcegrid asks it for one thread.
+  fs::path a = fresh("threads_1"), b = fresh("threads_2");
+  const std::string project = std::string(FORCEGRID_SOURCE_DIR) + "/examples/dome.toml";
+  std::string cmd = std::string("env OPENBLAS_NUM_THREADS=2 ") + FORCEGRID_BIN + " run " + project + " --out " + b.string();
+  ASSERT_EQ(std::system((cmd + " > /dev/null 2>&1").c_str()), 0);
+  std::string one = std::string("env OPENBLAS_NUM_THREADS=1 ") + FORCEGRID_BIN + " run " + project + " --out " + a.string() + "_1";
+  fs::remove_all(a.string() + "_1");
+  ASSERT_EQ(std::system((one + " > /dev/null 2>&1").c_str()), 0);
+  for (const char* f : {"grid.obj", "members.csv", "stress.csv", "trajectories.csv", "frame.vtu"})
+    EXPECT_EQ(slurp(fs::path(a.string() + "_1") / f), slurp(b / f)) << f;
 }
 
 TEST(Cli, DemoRunsTheWholeChainOnTheSunValley) {

@@ -5,6 +5,7 @@
 
 #include <Eigen/CholmodSupport>
 
+#include "forcegrid/core/blas_threads.h"
 #include "forcegrid/core/errors.h"
 #include "forcegrid/core/rigid_motions.h"
 
@@ -83,6 +84,7 @@ ShellSolution solve_shell(const ShellModel& m) {
   t0 = std::chrono::steady_clock::now();
   // CHOLMOD's supernodal Cholesky (SuiteSparse): K is symmetric positive definite once the
   // supports hold every rigid motion (checked above).
+  use_single_threaded_blas();
   Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> llt(K);
   if (llt.info() != Eigen::Success)
     throw MeshingError("shell stiffness is not positive definite: a part of the shell is not held");

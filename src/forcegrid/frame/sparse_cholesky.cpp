@@ -2,6 +2,7 @@
 
 #include <cholmod.h>
 
+#include "forcegrid/core/blas_threads.h"
 #include "forcegrid/core/errors.h"
 
 namespace forcegrid {
@@ -36,6 +37,7 @@ struct SparseCholesky::Impl {
 };
 
 SparseCholesky::SparseCholesky(const Eigen::SparseMatrix<double>& A) : impl_(std::make_unique<Impl>()), rows_(A.rows()) {
+  use_single_threaded_blas();
   Impl& m = *impl_;
   m.common.supernodal = CHOLMOD_SUPERNODAL;
   // One ordering (AMD) instead of trying several: frames are small and sparse, the analysis time matters.

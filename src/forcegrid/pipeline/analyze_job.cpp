@@ -117,8 +117,10 @@ Analysis analyze(const Project& p, const Face& face, Progress& progress) {
                      {"resultant_kn", {total.x(), total.y(), total.z()}}});
   }
 
+  progress.begin("shell analysis");
   a.solution = solve_shell(m);
   a.nodal = nodal_stress(m, a.solution);
+  progress.end();
 
   double umax = 0, n1 = -1e300, n2 = 1e300;
   int isotropic = 0;

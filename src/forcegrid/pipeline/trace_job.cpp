@@ -14,6 +14,7 @@ TraceRun trace_project(const Project& p, const Face& face, Progress& progress) {
   TraceRun r;
   r.analysis = analyze(p, face, progress);
   auto t0 = std::chrono::steady_clock::now();
+  progress.begin("trajectories");
   TensorField field;
   field.xyz = r.analysis.model.xyz;
   field.uv = r.analysis.fe.grid.uv;
@@ -54,6 +55,7 @@ TraceRun trace_project(const Project& p, const Face& face, Progress& progress) {
     }
     r.curves.insert(r.curves.end(), curves.begin(), curves.end());
   }
+  progress.end();
   const auto& first = spacing.begin().value();
   r.report = {{"family", p.trajectory_family},
               {"count", r.curves.size()},

@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= 2
 BIN := $(BUILD)/apps/forcegrid/forcegrid
 
-.PHONY: deps build demo test bench clean
+.PHONY: deps build demo test test-asan fuzz bench clean
 
 deps:
 	@scripts/install-deps
@@ -20,6 +20,22 @@ demo: build
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j$(JOBS)
 
+# The whole test suite under AddressSanitizer and UndefinedBehaviorSanitizer (gcc), in build-asan/.
+test-asan: deps
+	cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFORCEGRID_SANITIZE=ON
+	cmake --build build-asan -j$(JOBS)
+	cd build-asan && ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  ctest --output-on-failure -j$(JOBS)
+
+# libFuzzer targets (clang) for every reader, FUZZ_SECONDS each (default 60), in build-fuzz/.
+FUZZ_SECONDS ?= 60
+fuzz: deps
+	scripts/install-deps fuzz
+	CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DFORCEGRID_FUZZ=ON \
+	  -DFORCEGRID_TESTS=OFF -DFORCEGRID_WERROR=OFF
+	cmake --build build-fuzz -j$(JOBS) --target fuzz_project fuzz_grid_obj fuzz_grid_msh fuzz_csv fuzz_cad_step fuzz_cad_igs
+	fuzz/run build-fuzz $(FUZZ_SECONDS)
+
 bench: deps
 	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release -DFORCEGRID_BENCH=ON
 	cmake --build $(BUILD) -j$(JOBS)
@@ -29,4 +45,4 @@ bench: deps
 	$(BUILD)/bench/bench_shell_solve
 
 clean:
-	rm -rf $(BUILD)
+	rm -rf $(BUILD) build-asan build-fuzz

@@ -20,12 +20,12 @@ struct Result {
   std::string out, err;
 };
 
-Result run(const std::string& args) {
+Result run(const std::string& args, const std::string& env = "") {
   // One stderr file per call and process: ctest runs the test cases in parallel.
   static int calls = 0;
   fs::path err_file = fs::path(::testing::TempDir()) /
                       ("cli_stderr_" + std::to_string(::getpid()) + "_" + std::to_string(++calls) + ".txt");
-  std::string cmd = std::string(FORCEGRID_BIN) + " " + args + " 2> " + err_file.string();
+  std::string cmd = (env.empty() ? "" : "env " + env + " ") + std::string(FORCEGRID_BIN) + " " + args + " 2> " + err_file.string();
   Result r;
   FILE* p = popen(cmd.c_str(), "r");
   std::array<char, 4096> buf;
@@ -144,6 +144,31 @@ TEST(Cli, BadInputExitsTwoWithOneLineAndLeavesNothing) {
     EXPECT_NE(r.err.find(c.expected), std::string::npos) << c.args << "\n" << r.err;
     EXPECT_FALSE(fs::exists(out)) << c.args << ": output folder left behind";
   }
+}
+
+TEST(Cli, ACadFileThatCrashesOpenCascadeIsOneClearLine) {
+  // Found by fuzzing: a damaged STEP file on which OpenCASCADE 7.6's reader segfaults
+  // (StepGeom_CartesianPoint::NbCoordinates). The reader runs in a child process.
+  const std::string file = std::string(FORCEGRID_SOURCE_DIR) + "/tests/data/fuzz/step_reader_segv.step";
+  fs::path out = fresh("crash");
+  Result r = run("mesh " + file + " --out " + out.string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("the STEP reader (OpenCASCADE) crashed on it"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(Cli, ACadFileTooLargeForTheMemoryBoundIsOneClearLine) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "no memory bound under AddressSanitizer";
+#endif
+  fs::path dir = fresh("memory");
+  fs::create_directories(dir);
+  ASSERT_EQ(run("export-surface builtin:sun-valley " + (dir / "sv.step").string()).code, 0);
+  Result r = run("surfaces " + (dir / "sv.step").string(), "FORCEGRID_READER_MEMORY_MB=40");
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("40 MiB"), std::string::npos) << r.err;
 }
 
 TEST(Cli, AnalyzeWritesTheStressFieldAndReport) {

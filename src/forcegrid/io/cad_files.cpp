@@ -15,13 +15,22 @@
 #include <STEPControl_Reader.hxx>
 #include <STEPControl_Writer.hxx>
 #include <Standard_Failure.hxx>
+#include <Standard_OutOfMemory.hxx>
 #include <TopExp.hxx>
 #include <BRepBuilderAPI_Transform.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstdlib>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include "forcegrid/core/errors.h"
 #include "forcegrid/geometry/builtin_surfaces.h"
@@ -44,6 +53,114 @@ void quiet_occt() {
   (void)done;
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+#else
+constexpr bool kSanitized = false;
+#endif
+
+constexpr rlim_t kReaderSeconds = 600;  //!< CPU time a STEP or IGES file may take to read
+
+//! Memory a STEP or IGES file may take to read: half the machine, at most 16 GiB
+//! (FORCEGRID_READER_MEMORY_MB sets it, for tests).
+rlim_t reader_memory() {
+  if (const char* mb = std::getenv("FORCEGRID_READER_MEMORY_MB"); mb && std::atol(mb) > 0) return rlim_t(std::atol(mb)) << 20;
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
+  const rlim_t half = pages > 0 && page > 0 ? rlim_t(pages) * rlim_t(page) / 2 : rlim_t(8) << 30;
+  return std::min(half, rlim_t(16) << 30);
+}
+
+//! Runs read() in a child process with bounded memory and CPU time and hands its shape back
+//! through a BREP file. OpenCASCADE's STEP and IGES readers can crash on damaged files (fuzzing
+//! found a SEGV in StepGeom_CartesianPoint::NbCoordinates), and a file can ask for absurd sizes;
+//! either way the user gets one clear line and exit code 2, never a crash or an out-of-memory kill.
+TopoDS_Shape read_isolated(const std::string& path, const char* kind, const std::function<TopoDS_Shape()>& read) {
+  char shape_file[] = "/tmp/forcegrid_shape_XXXXXX";
+  int fd = ::mkstemp(shape_file);
+  int pipe_fd[2];
+  if (fd < 0 || ::pipe(pipe_fd) != 0) {  // no room for a child: read here
+    if (fd >= 0) ::close(fd), ::unlink(shape_file);
+    return read();
+  }
+  ::close(fd);
+  std::fflush(nullptr);
+  const pid_t pid = ::fork();
+  if (pid < 0) {
+    ::close(pipe_fd[0]), ::close(pipe_fd[1]), ::unlink(shape_file);
+    return read();
+  }
+  if (pid == 0) {  // the child: read, write the shape, report
+    ::close(pipe_fd[0]);
+    if (!kSanitized) {  // AddressSanitizer reserves terabytes of address space: no RLIMIT_AS under it
+      rlimit memory{reader_memory(), reader_memory()};
+      ::setrlimit(RLIMIT_AS, &memory);
+    }
+    rlimit cpu{kReaderSeconds, kReaderSeconds + 5};
+    ::setrlimit(RLIMIT_CPU, &cpu);
+    int code = 0;
+    std::string message;
+    try {
+      TopoDS_Shape shape = read();
+      if (!BRepTools::Write(shape, shape_file)) code = 1, message = "cannot write the shape it read";
+    } catch (const InvalidInput& e) {
+      code = 2, message = e.what();
+    } catch (const Standard_OutOfMemory&) {
+      code = 3;
+    } catch (const Standard_Failure& e) {
+      code = 2, message = "'" + path + "': OpenCASCADE failed to read it: " + e.GetMessageString();
+    } catch (const std::bad_alloc&) {
+      code = 3;
+    } catch (const std::exception& e) {
+      code = 1, message = e.what();
+    } catch (...) {
+      code = 1, message = "unknown failure";
+    }
+    for (size_t done = 0; done < message.size();) {
+      ssize_t n = ::write(pipe_fd[1], message.data() + done, message.size() - done);
+      if (n <= 0) break;
+      done += size_t(n);
+    }
+    ::_exit(code);
+  }
+  ::close(pipe_fd[1]);
+  std::string message;
+  char buf[512];
+  for (ssize_t n; (n = ::read(pipe_fd[0], buf, sizeof buf)) > 0 || (n < 0 && errno == EINTR);)
+    if (n > 0) message.append(buf, size_t(n));
+  ::close(pipe_fd[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  struct Cleanup {
+    const char* file;
+    ~Cleanup() { ::unlink(file); }
+  } cleanup{shape_file};
+  const std::string what = "'" + path + "': ";
+  if (WIFSIGNALED(status)) {
+    const int sig = WTERMSIG(status);
+    if (sig == SIGXCPU || sig == SIGKILL)
+      throw InvalidInput(what + "reading it took more than " + std::to_string(kReaderSeconds) + " s of CPU time; the file is too large or damaged");
+    throw InvalidInput(what + "the " + kind + " reader (OpenCASCADE) " + (sig == SIGABRT ? "gave up" : "crashed") +
+                       " on it (signal " + std::to_string(sig) + "): the file is damaged, not a " + kind +
+                       " file, or too large for " + std::to_string(reader_memory() >> 20) + " MiB");
+  }
+  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+  if (code == 2) throw GeometryError(message);
+  if (code == 3)
+    throw InvalidInput(what + "reading it needs more than " + std::to_string(reader_memory() >> 20) + " MiB of memory; the file is too large or damaged");
+  if (code != 0) throw std::runtime_error(what + "reading it failed: " + message);
+  TopoDS_Shape shape;
+  BRep_Builder builder;
+  if (!BRepTools::Read(shape, shape_file, builder)) throw std::runtime_error(what + "the shape read could not be passed back");
+  return shape;
+}
+
 TopoDS_Shape read_shape(const std::string& path) {
   quiet_occt();
   std::error_code ec;
@@ -54,21 +171,29 @@ TopoDS_Shape read_shape(const std::string& path) {
   TopoDS_Shape shape;
   try {
     if (ext == ".step" || ext == ".stp") {
-      STEPControl_Controller::Init();
-      Interface_Static::SetCVal("xstep.cascade.unit", "M");
-      STEPControl_Reader reader;
-      if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
-        throw GeometryError("'" + path + "' is not a readable STEP file");
-      reader.TransferRoots();
-      shape = reader.OneShape();
+      shape = read_isolated(path, "STEP", [&] {
+        STEPControl_Controller::Init();
+        Interface_Static::SetCVal("xstep.cascade.unit", "M");
+        STEPControl_Reader reader;
+        if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
+          throw GeometryError("'" + path + "' is not a readable STEP file");
+        reader.TransferRoots();
+        TopoDS_Shape s = reader.OneShape();
+        if (s.IsNull()) throw GeometryError("'" + path + "' holds no shape");
+        return s;
+      });
     } else if (ext == ".igs" || ext == ".iges") {
-      IGESControl_Controller::Init();
-      Interface_Static::SetCVal("xstep.cascade.unit", "M");
-      IGESControl_Reader reader;
-      if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
-        throw GeometryError("'" + path + "' is not a readable IGES file");
-      reader.TransferRoots();
-      shape = reader.OneShape();
+      shape = read_isolated(path, "IGES", [&] {
+        IGESControl_Controller::Init();
+        Interface_Static::SetCVal("xstep.cascade.unit", "M");
+        IGESControl_Reader reader;
+        if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
+          throw GeometryError("'" + path + "' is not a readable IGES file");
+        reader.TransferRoots();
+        TopoDS_Shape s = reader.OneShape();
+        if (s.IsNull()) throw GeometryError("'" + path + "' holds no shape");
+        return s;
+      });
     } else if (ext == ".brep" || ext == ".brp") {
       BRep_Builder builder;
       if (!BRepTools::Read(shape, path.c_str(), builder))

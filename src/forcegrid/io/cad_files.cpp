@@ -20,6 +20,7 @@
 #include <BRepBuilderAPI_Transform.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
+#include <XSControl_Reader.hxx>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -161,6 +162,17 @@ TopoDS_Shape read_isolated(const std::string& path, const char* kind, const std:
   return shape;
 }
 
+//! A STEP or IGES file through its OpenCASCADE reader, in metres.
+TopoDS_Shape read_exchange_file(XSControl_Reader& reader, const std::string& path, const char* kind) {
+  Interface_Static::SetCVal("xstep.cascade.unit", "M");
+  if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
+    throw GeometryError("'" + path + "' is not a readable " + kind + " file");
+  reader.TransferRoots();
+  TopoDS_Shape s = reader.OneShape();
+  if (s.IsNull()) throw GeometryError("'" + path + "' holds no shape");
+  return s;
+}
+
 TopoDS_Shape read_shape(const std::string& path) {
   quiet_occt();
   std::error_code ec;
@@ -173,26 +185,14 @@ TopoDS_Shape read_shape(const std::string& path) {
     if (ext == ".step" || ext == ".stp") {
       shape = read_isolated(path, "STEP", [&] {
         STEPControl_Controller::Init();
-        Interface_Static::SetCVal("xstep.cascade.unit", "M");
         STEPControl_Reader reader;
-        if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
-          throw GeometryError("'" + path + "' is not a readable STEP file");
-        reader.TransferRoots();
-        TopoDS_Shape s = reader.OneShape();
-        if (s.IsNull()) throw GeometryError("'" + path + "' holds no shape");
-        return s;
+        return read_exchange_file(reader, path, "STEP");
       });
     } else if (ext == ".igs" || ext == ".iges") {
       shape = read_isolated(path, "IGES", [&] {
         IGESControl_Controller::Init();
-        Interface_Static::SetCVal("xstep.cascade.unit", "M");
         IGESControl_Reader reader;
-        if (reader.ReadFile(path.c_str()) != IFSelect_RetDone)
-          throw GeometryError("'" + path + "' is not a readable IGES file");
-        reader.TransferRoots();
-        TopoDS_Shape s = reader.OneShape();
-        if (s.IsNull()) throw GeometryError("'" + path + "' holds no shape");
-        return s;
+        return read_exchange_file(reader, path, "IGES");
       });
     } else if (ext == ".brep" || ext == ".brp") {
       BRep_Builder builder;

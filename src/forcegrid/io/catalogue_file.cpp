@@ -9,25 +9,10 @@
 #include "forcegrid/io/line_reader.h"
 
 namespace forcegrid {
-namespace {
-
-std::vector<std::string> cells_of(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cell;
-  std::istringstream s(line);
-  while (std::getline(s, cell, ',')) {
-    size_t a = cell.find_first_not_of(" \t"), b = cell.find_last_not_of(" \t");
-    out.push_back(a == std::string::npos ? "" : cell.substr(a, b - a + 1));
-  }
-  if (!line.empty() && line.back() == ',') out.push_back("");
-  return out;
-}
-
-}  // namespace
 
 std::vector<Section> read_catalogue(const std::string& path) {
   Lines lines(path);
-  std::vector<std::string> header = cells_of(lines.next_required("the header line"));
+  std::vector<std::string> header = csv_cells(lines.next_required("the header line"));
   std::map<std::string, size_t> col;
   for (size_t i = 0; i < header.size(); ++i) col.emplace(header[i], i);
   for (const char* need : {"type", "b_mm"})
@@ -37,7 +22,7 @@ std::vector<Section> read_catalogue(const std::string& path) {
   while (lines.next(line)) {
     if (line.find_first_not_of(" \t") == std::string::npos) continue;
     if (out.size() >= 100000) lines.fail("more than 100000 sections");
-    std::vector<std::string> cells = cells_of(line);
+    std::vector<std::string> cells = csv_cells(line);
     auto cell = [&](const char* key) -> std::string {
       auto it = col.find(key);
       return it != col.end() && it->second < cells.size() ? cells[it->second] : "";

@@ -9,25 +9,10 @@
 #include "forcegrid/io/line_reader.h"
 
 namespace forcegrid {
-namespace {
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> out;
-  std::string cell;
-  std::istringstream s(line);
-  while (std::getline(s, cell, ',')) {
-    size_t a = cell.find_first_not_of(" \t"), b = cell.find_last_not_of(" \t");
-    out.push_back(a == std::string::npos ? "" : cell.substr(a, b - a + 1));
-  }
-  if (!line.empty() && line.back() == ',') out.push_back("");
-  return out;
-}
-
-}  // namespace
 
 PrincipalDirections read_principal_directions(const std::string& path) {
   Lines lines(path);
-  std::vector<std::string> header = split(lines.next_required("the header line"));
+  std::vector<std::string> header = csv_cells(lines.next_required("the header line"));
   std::map<std::string, size_t> column;
   for (size_t i = 0; i < header.size(); ++i) column.emplace(header[i], i);
   const char* needed[] = {"x", "y", "z", "d1x", "d1y", "d1z", "d2x", "d2y", "d2z"};
@@ -44,7 +29,7 @@ PrincipalDirections read_principal_directions(const std::string& path) {
   while (lines.next(line)) {
     if (line.find_first_not_of(" \t") == std::string::npos) continue;
     if (f.xyz.size() >= kMaxRows) lines.fail("more than 50 million rows");
-    std::vector<std::string> cells = split(line);
+    std::vector<std::string> cells = csv_cells(line);
     double v[9];
     for (int k = 0; k < 9; ++k) {
       if (at[k] >= cells.size()) lines.fail(std::string("row has no value for '") + needed[k] + "'");

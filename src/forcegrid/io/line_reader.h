@@ -1,7 +1,9 @@
 #pragma once
 // Line-by-line reading of text files that names file and line in every error.
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 
 #include "forcegrid/core/errors.h"
 
@@ -33,5 +35,18 @@ class Lines {
   std::ifstream in_;
   long number_ = 0;
 };
+
+//! The comma-separated cells of a CSV line, blanks trimmed (no quoting: forcegrid's CSV files have none).
+inline std::vector<std::string> csv_cells(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cell;
+  std::istringstream s(line);
+  while (std::getline(s, cell, ',')) {
+    size_t a = cell.find_first_not_of(" \t"), b = cell.find_last_not_of(" \t");
+    out.push_back(a == std::string::npos ? "" : cell.substr(a, b - a + 1));
+  }
+  if (!line.empty() && line.back() == ',') out.push_back("");
+  return out;
+}
 
 }  // namespace forcegrid

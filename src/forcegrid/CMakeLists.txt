@@ -49,10 +49,11 @@ find_file(THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PAT
 find_file(THREE_ORBIT_JS OrbitControls.js PATHS /usr/share/javascript/three/examples/js/controls NO_DEFAULT_PATH REQUIRED)
 configure_file(report/assets.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp @ONLY)
 set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp PROPERTIES OBJECT_DEPENDS "${THREE_JS};${THREE_ORBIT_JS}")
+find_package(Threads REQUIRED)
 forcegrid_module(report
   SOURCES report/picture.cpp report/figures.cpp report/html_report.cpp ${CMAKE_CURRENT_BINARY_DIR}/report_assets.cpp
   DEPS forcegrid::core nlohmann_json::nlohmann_json
-  PRIVATE_DEPS PkgConfig::CAIRO)
+  PRIVATE_DEPS PkgConfig::CAIRO Threads::Threads)
 
 forcegrid_module(pipeline
   SOURCES pipeline/mesh_job.cpp pipeline/analyze_job.cpp pipeline/trace_job.cpp pipeline/grid_job.cpp pipeline/frame_job.cpp pipeline/compare_job.cpp pipeline/report_files.cpp

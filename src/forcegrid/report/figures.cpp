@@ -3,7 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <atomic>
+#include <exception>
+#include <functional>
 #include <map>
+#include <thread>
 
 #include "forcegrid/report/picture.h"
 
@@ -34,9 +38,12 @@ std::vector<Figure> write_figures(const FigureData& d, const std::string& dir) {
   const Grid& g = d.grid;
   const auto index = rod_index(g);
   auto rod_of = [&](int a, int b) { return index.at({std::min(a, b), std::max(a, b)}); };
-  auto save = [&](Picture& p, const std::string& file, const std::string& title) {
-    p.write_png((fs::path(dir) / file).string());
+  // Each picture is a job; they are drawn in parallel (cairo surfaces are independent) and listed
+  // in this order.
+  std::vector<std::function<void()>> jobs;
+  auto add = [&](const std::string& file, const std::string& title, std::function<void(const std::string&)> draw) {
     out.push_back({file, title});
+    jobs.push_back([draw, path = (fs::path(dir) / file).string()] { draw(path); });
   };
   auto tag_colour = [&](int a, int b) {
     RodTag t = g.rod_tags[rod_of(a, b)];
@@ -46,29 +53,30 @@ std::vector<Figure> write_figures(const FigureData& d, const std::string& dir) {
                                                      {"interior rod", kInterior}};
   for (View v : {View::plan(), View::elevation(), View::perspective()}) {
     v.title = "grid, " + v.title + " (" + std::to_string(g.rods.size()) + " rods)";
-    Picture p(W, H, v, g.xyz, true);
-    p.surface(g.xyz, g.triangles, {}, tag_colour, 1.2);
-    p.key(tags);
-    p.caption("rods by kind; panels shaded by their slope to the view");
     std::string name = v.elevation_deg == 90 ? "grid_plan.png" : v.elevation_deg == 0 ? "grid_elevation.png" : "grid_3d.png";
-    save(p, name, v.title);
+    add(name, v.title, [&, v](const std::string& path) {
+      Picture p(W, H, v, g.xyz, true);
+      p.surface(g.xyz, g.triangles, {}, tag_colour, 1.2);
+      p.key(tags);
+      p.caption("rods by kind; panels shaded by their slope to the view");
+      p.write_png(path);
+    });
   }
-  if (d.triangle_et.size() == g.triangles.size() && !g.triangles.empty()) {
-    ColourScale s{1.0, 1.3, false, "E(T), 1: ideal"};
-    Picture p(W, H, {-35, 30, "element quality E(T)"}, g.xyz, true);
-    p.surface(g.xyz, g.triangles, [&](size_t t) { return s.at(d.triangle_et[t]); }, {}, 1.0);
-    p.legend(s);
-    p.caption("seed 1, eq. (6); colour clipped at 1.3");
-    save(p, "quality_et.png", "element quality E(T)");
-  }
-  {
+  if (d.triangle_et.size() == g.triangles.size() && !g.triangles.empty())
+    add("quality_et.png", "element quality E(T)", [&](const std::string& path) {
+      ColourScale s{1.0, 1.3, false, "E(T), 1: ideal"};
+      Picture p(W, H, {-35, 30, "element quality E(T)"}, g.xyz, true);
+      p.surface(g.xyz, g.triangles, [&](size_t t) { return s.at(d.triangle_et[t]); }, {}, 1.0);
+      p.legend(s);
+      p.caption("seed 1, eq. (6); colour clipped at 1.3");
+      p.write_png(path);
+    });
+  add("rod_lengths.png", "rod lengths", [&](const std::string& path) {
     std::vector<double> lengths;
     for (const auto& r : g.rods) lengths.push_back((g.xyz[r[1]] - g.xyz[r[0]]).norm());
-    histogram_png(lengths, d.h_min, d.h_max, "rod length [m]", "rod lengths (target " + std::to_string(d.h).substr(0, 4) + " m)",
-                  (fs::path(dir) / "rod_lengths.png").string());
-    out.push_back({"rod_lengths.png", "rod lengths"});
-  }
-  if (!d.fe_force.empty()) {
+    histogram_png(lengths, d.h_min, d.h_max, "rod length [m]", "rod lengths (target " + std::to_string(d.h).substr(0, 4) + " m)", path);
+  });
+  if (!d.fe_force.empty()) add("trajectories.png", "trajectories over the principal-force field", [&](const std::string& path) {
     ColourScale s{0, *std::max_element(d.fe_force.begin(), d.fe_force.end()), false, "max(|N1|, |N2|) [kN/m]"};
     Picture p(W, H, {-35, 30, "principal stress trajectories over the membrane force"}, d.fe_xyz, true);
     p.surface(d.fe_xyz, d.fe_triangles, [&](size_t t) {
@@ -81,27 +89,27 @@ std::vector<Figure> write_figures(const FigureData& d, const std::string& dir) {
     p.segments(lines, std::vector<Rgb>(lines.size(), Rgb{0.05, 0.05, 0.05}), 2.5);
     p.legend(s);
     p.caption(std::to_string(d.trajectories.size()) + " trajectories (black) on the shell analysis");
-    save(p, "trajectories.png", "trajectories over the principal-force field");
-  }
-  if (d.rod_axial_kn.size() == g.rods.size() && !g.rods.empty()) {
+    p.write_png(path);
+  });
+  if (d.rod_axial_kn.size() == g.rods.size() && !g.rods.empty()) add("frame_axial.png", "rods by axial force", [&](const std::string& path) {
     auto [lo, hi] = std::minmax_element(d.rod_axial_kn.begin(), d.rod_axial_kn.end());
     ColourScale s{*lo, *hi, true, "N [kN], tension +"};
     Picture p(W, H, {-35, 30, "rods by axial force"}, g.xyz, true);
     p.surface(g.xyz, g.triangles, [](size_t) { return Rgb{0.95, 0.95, 0.95}; },
               [&](int a, int b) { return s.at(d.rod_axial_kn[rod_of(a, b)]); }, 2.0);
     p.legend(s);
-    save(p, "frame_axial.png", "rods by axial force");
-  }
-  if (d.rod_utilisation.size() == g.rods.size() && !g.rods.empty()) {
+    p.write_png(path);
+  });
+  if (d.rod_utilisation.size() == g.rods.size() && !g.rods.empty()) add("frame_utilisation.png", "rods by utilisation", [&](const std::string& path) {
     double top = std::max(1.0, *std::max_element(d.rod_utilisation.begin(), d.rod_utilisation.end()));
     ColourScale s{0, top, false, "utilisation u"};
     Picture p(W, H, {-35, 30, "rods by utilisation"}, g.xyz, true);
     p.surface(g.xyz, g.triangles, [](size_t) { return Rgb{0.95, 0.95, 0.95}; },
               [&](int a, int b) { return s.at(d.rod_utilisation[rod_of(a, b)]); }, 2.0);
     p.legend(s);
-    save(p, "frame_utilisation.png", "rods by utilisation");
-  }
-  if (d.rod_section.size() == g.rods.size() && !g.rods.empty()) {
+    p.write_png(path);
+  });
+  if (d.rod_section.size() == g.rods.size() && !g.rods.empty()) add("frame_sections.png", "rods by section", [&](const std::string& path) {
     // Sections in use, most used first, each its colour.
     std::map<int, int> used;
     for (int s : d.rod_section) ++used[s];
@@ -115,10 +123,27 @@ std::vector<Figure> write_figures(const FigureData& d, const std::string& dir) {
     }
     Picture p(W, H, {-35, 30, "rods by section"}, g.xyz, true);
     p.surface(g.xyz, g.triangles, [](size_t) { return Rgb{0.95, 0.95, 0.95}; },
-              [&](int a, int b) { return colour[d.rod_section[rod_of(a, b)]]; }, 2.0);
+              [&](int a, int b) { return colour.at(d.rod_section[rod_of(a, b)]); }, 2.0);
     p.key(key);
-    save(p, "frame_sections.png", "rods by section");
-  }
+    p.write_png(path);
+  });
+
+  // Draw: as many threads as cores (at most 4); the first failure is rethrown here.
+  const unsigned workers = std::clamp(std::thread::hardware_concurrency(), 1u, 4u);
+  std::atomic<size_t> next{0};
+  std::vector<std::exception_ptr> failure(jobs.size());
+  std::vector<std::thread> pool;
+  for (unsigned w = 0; w < workers; ++w)
+    pool.emplace_back([&] {
+      for (size_t j; (j = next++) < jobs.size();) try {
+          jobs[j]();
+        } catch (...) {
+          failure[j] = std::current_exception();
+        }
+    });
+  for (auto& t : pool) t.join();
+  for (auto& f : failure)
+    if (f) std::rethrow_exception(f);
   return out;
 }
 

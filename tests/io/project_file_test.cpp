@@ -82,6 +82,15 @@ TEST(ProjectFile, ErrorsNameFileLineAndKey) {
   EXPECT_THROW(read_project("/nonexistent/project.toml"), InvalidInput);
 }
 
+TEST(ProjectFile, IndexListsTakeWholeNumbersInRange) {
+  // Found by fuzzing (UBSan): `loops = [114, 1e20]` had toml++ convert 1e20 to an integer.
+  for (const char* list : {"[114, 1e20]", "[1.5]", "[-1]", "[3000000000]", "[\"a\"]"}) {
+    std::string e = error_of(std::string("[surface]\nsource = \"builtin:dome\"\n[[support]]\nloops = ") + list + "\n");
+    EXPECT_NE(e.find(":4:"), std::string::npos) << list << ": " << e;
+    EXPECT_NE(e.find("support.loops must be a list of whole numbers"), std::string::npos) << list << ": " << e;
+  }
+}
+
 TEST(ProjectFile, ReadsManualSeedsIn3DAndInUV) {
   Project p = read_project(write("seeds", "[surface]\nsource = \"builtin:dome\"\n[trajectories]\n"
                                            "family = \"both\"\nseeds = [[1.0, 2.0, 3.0]]\nseeds_uv = [[0.5, 0.7], [1, 1]]\n"));

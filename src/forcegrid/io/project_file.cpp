@@ -63,26 +63,29 @@ class Reader {
     const toml::array* a = n->as_array();
     if (!a) fail(n, where + "." + key + " must be a list of whole numbers");
     for (const auto& x : *a) {
-      auto i = x.value<int64_t>();
-      if (!x.is_integer() || !i || *i < 0) fail(n, where + "." + key + " must be a list of whole numbers from 0");
-      out.push_back(static_cast<int>(*i));
+      // is_integer first: toml++ converts a float to an integer without a range check.
+      if (!x.is_integer()) fail(n, where + "." + key + " must be a list of whole numbers from 0");
+      const int64_t i = *x.value<int64_t>();
+      if (i < 0 || i > 1000000) fail(n, where + "." + key + " must be a list of whole numbers from 0 to 1000000");
+      out.push_back(static_cast<int>(i));
     }
     return out;
   }
 
-  BoundarySelection selection(const toml::table& t, const std::string& where) const {
+  //! where: "file:line [[support]]" for the messages of the selection; name: "support" or "load" for its keys.
+  BoundarySelection selection(const toml::table& t, const std::string& where, const std::string& name) const {
     BoundarySelection s;
     s.describe = where;
     if (const toml::node* w = t.get("where")) {
-      if (!w->is_string()) fail(w, where + ".where must be a string such as \"z < 0.01\"");
+      if (!w->is_string()) fail(w, name + ".where must be a string such as \"z < 0.01\"");
       try {
         s.where = parse_predicate(*w->value<std::string>());
       } catch (const InvalidInput& e) {
         fail(w, e.what());
       }
     }
-    s.loops = ints(t, "loops", where);
-    s.edges = ints(t, "edges", where);
+    s.loops = ints(t, "loops", name);
+    s.edges = ints(t, "edges", name);
     // Name the keys that select, for "selects no boundary node" messages.
     std::string keys;
     if (const toml::node* w = t.get("where")) keys += "where = \"" + *w->value<std::string>() + "\"";
@@ -203,7 +206,7 @@ Project read_table(const toml::table& root, const std::string& path) {
     std::string where = path + ":" + std::to_string(s->source().begin.line) + " [[support]]";
     r.only(*s, "[[support]]", {"where", "loops", "edges", "type", "dofs"});
     SupportSpec spec;
-    spec.select = r.selection(*s, where);
+    spec.select = r.selection(*s, where, "support");
     spec.type = r.text(*s, "type", "fixed", "support");
     if (spec.type != "fixed" && spec.type != "pinned" && spec.type != "roller")
       r.fail(s->get("type"), "support.type must be fixed, pinned or roller");
@@ -236,7 +239,7 @@ Project read_table(const toml::table& root, const std::string& path) {
     spec.vector = r.vec3(*l, "vector", Vec3::Zero(), "load");
     spec.point = r.vec3(*l, "point", Vec3::Zero(), "load");
     spec.radial = r.number(*l, "radial", 0.0, "load");
-    spec.select = r.selection(*l, where);
+    spec.select = r.selection(*l, where, "load");
     if (spec.type == "point" && !l->get("point")) r.fail(l, "a point load needs point = [x, y, z]");
     if (spec.type == "line" && !spec.select.where && spec.select.loops.empty() && spec.select.edges.empty())
       r.fail(l, "a line load needs where, loops or edges");

@@ -66,11 +66,10 @@ std::vector<Piece> split_at_seams(const Face& face, const BoundaryLocator& locat
   std::array<double, 2> c = cell(uv[0]);
   add(shifted(uv[0], c));
   int crossings = 0;
-  Vec2 offset = Vec2::Zero();  // a closed curve winding round the seam ends one period away
   for (size_t j = 1; j < n; ++j) {
-    const Vec2 a = (j - 1 < uv.size() ? uv[j - 1] : uv.back());
-    Vec2 b = j < uv.size() ? uv[j] : uv[0] + offset;
-    if (j == uv.size()) {  // closing chord: continue across the seam like any other
+    const Vec2 a = uv[j - 1];
+    Vec2 b = j < uv.size() ? uv[j] : uv[0];
+    if (j == uv.size()) {  // the closing chord of a closed curve: continue across the seam like any other
       for (int d = 0; d < 2; ++d)
         if (period[d] > 0) {
           while (b[d] - a[d] > 0.5 * period[d]) b[d] -= period[d];

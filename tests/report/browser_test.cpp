@@ -13,7 +13,6 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <sstream>
 
 namespace {
@@ -50,8 +49,11 @@ double ink(const fs::path& png) {
 }
 
 std::string attribute(const std::string& dom, const std::string& name) {
-  std::smatch m;
-  return std::regex_search(dom, m, std::regex(name + "=\"([^\"]*)\"")) ? m[1].str() : "";
+  const std::string key = name + "=\"";
+  size_t at = dom.find(key);
+  if (at == std::string::npos) return "";
+  at += key.size();
+  return dom.substr(at, dom.find('"', at) - at);
 }
 
 struct DomeRun {

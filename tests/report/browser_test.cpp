@@ -53,7 +53,9 @@ std::string attribute(const std::string& dom, const std::string& name) {
   size_t at = dom.find(key);
   if (at == std::string::npos) return "";
   at += key.size();
-  return dom.substr(at, dom.find('"', at) - at);
+  const size_t end = dom.find('"', at);
+  if (end == std::string::npos) return "";
+  return std::string(dom.begin() + static_cast<std::ptrdiff_t>(at), dom.begin() + static_cast<std::ptrdiff_t>(end));
 }
 
 struct DomeRun {

@@ -103,7 +103,8 @@ TEST(Report, TheViewerDrawsEveryRodAndTogglesALayer) {
   ASSERT_FALSE(dom.empty()) << "chromium printed nothing";
   EXPECT_EQ(attribute(dom, "data-drawn"), "yes") << "the viewer did not draw";
   EXPECT_EQ(attribute(dom, "data-rods"), std::to_string(r.report["grid"]["rods"].get<int>()));
-  EXPECT_GT(std::stod("0" + attribute(dom, "data-nonblank")), 0.05) << "the canvas is blank";
+  const std::string nonblank = attribute(dom, "data-nonblank");
+  EXPECT_GT(nonblank.empty() ? 0.0 : std::stod(nonblank), 0.05) << "the canvas is blank";
   const std::string visible = attribute(dom, "data-visible");
   EXPECT_EQ(visible.find("trajectories"), std::string::npos) << visible;
   EXPECT_NE(visible.find("rods"), std::string::npos) << visible;

@@ -146,16 +146,26 @@ TEST(Cli, BadInputExitsTwoWithOneLineAndLeavesNothing) {
   }
 }
 
-TEST(Cli, ACadFileThatCrashesOpenCascadeIsOneClearLine) {
-  // Found by fuzzing: a damaged STEP file on which OpenCASCADE 7.6's reader segfaults
-  // (StepGeom_CartesianPoint::NbCoordinates). The reader runs in a child process.
-  const std::string file = std::string(FORCEGRID_SOURCE_DIR) + "/tests/data/fuzz/step_reader_segv.step";
+TEST(Cli, FilesThatCrashedReadersAreOneClearLine) {
+  // Found by fuzzing: damaged STEP and IGES files on which OpenCASCADE 7.6's readers segfault
+  // (StepGeom_CartesianPoint::NbCoordinates, StepToTopoDS_TranslateVertex::Init,
+  // IGESGeom_BSplineSurface::Init); the readers run in a child process. And a project file whose
+  // index list held 1e20 (undefined behaviour in the TOML library's conversion).
+  const std::string data = std::string(FORCEGRID_SOURCE_DIR) + "/tests/data/fuzz/";
   fs::path out = fresh("crash");
-  Result r = run("mesh " + file + " --out " + out.string());
-  EXPECT_EQ(r.code, 2) << r.err;
-  EXPECT_EQ(lines(r.err), 1) << r.err;
-  EXPECT_NE(r.err.find("the STEP reader (OpenCASCADE) crashed on it"), std::string::npos) << r.err;
-  EXPECT_FALSE(fs::exists(out));
+  const std::vector<BadCase> cases = {
+      {"mesh " + data + "step_reader_segv.step", "the STEP reader (OpenCASCADE) crashed on it"},
+      {"mesh " + data + "step_translate_vertex_segv.step", "the STEP reader (OpenCASCADE) crashed on it"},
+      {"mesh " + data + "iges_bspline_surface_segv.igs", "the IGES reader (OpenCASCADE) crashed on it"},
+      {"grid " + data + "project_float_index.toml", "support.loops must be a list of whole numbers"},
+  };
+  for (const auto& c : cases) {
+    Result r = run(c.args + " --out " + out.string());
+    EXPECT_EQ(r.code, 2) << c.args << "\n" << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
 }
 
 TEST(Cli, ACadFileTooLargeForTheMemoryBoundIsOneClearLine) {

@@ -122,6 +122,7 @@ TopoDS_Shape read_isolated(const std::string& path, const char* kind, const std:
     } catch (...) {
       code = 1, message = "unknown failure";
     }
+    message = "done " + std::to_string(code) + "\n" + message;  // a child that dies never writes this
     for (size_t done = 0; done < message.size();) {
       ssize_t n = ::write(pipe_fd[1], message.data() + done, message.size() - done);
       if (n <= 0) break;
@@ -143,15 +144,21 @@ TopoDS_Shape read_isolated(const std::string& path, const char* kind, const std:
     ~Cleanup() { ::unlink(file); }
   } cleanup{shape_file};
   const std::string what = "'" + path + "': ";
-  if (WIFSIGNALED(status)) {
-    const int sig = WTERMSIG(status);
+  // The child reports "done CODE" before it exits; without it, it died in the reader (a signal, or
+  // a sanitizer's exit), whatever its status says.
+  const bool reported = message.rfind("done ", 0) == 0 && message.find('\n') != std::string::npos;
+  const int reported_code = reported ? std::atoi(message.c_str() + 5) : -1;
+  if (reported) message.erase(0, message.find('\n') + 1);
+  if (WIFSIGNALED(status) || !reported) {
+    const int sig = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
     if (sig == SIGXCPU || sig == SIGKILL)
       throw InvalidInput(what + "reading it took more than " + std::to_string(kReaderSeconds) + " s of CPU time; the file is too large or damaged");
+    const std::string how = sig ? "signal " + std::to_string(sig) : "exit " + std::to_string(WEXITSTATUS(status));
     throw InvalidInput(what + "the " + kind + " reader (OpenCASCADE) " + (sig == SIGABRT ? "gave up" : "crashed") +
-                       " on it (signal " + std::to_string(sig) + "): the file is damaged, not a " + kind +
-                       " file, or too large for " + std::to_string(reader_memory() >> 20) + " MiB");
+                       " on it (" + how + "): the file is damaged, not a " + kind + " file, or too large for " +
+                       std::to_string(reader_memory() >> 20) + " MiB");
   }
-  const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 1;
+  const int code = reported_code;
   if (code == 2) throw GeometryError(message);
   if (code == 3)
     throw InvalidInput(what + "reading it needs more than " + std::to_string(reader_memory() >> 20) + " MiB of memory; the file is too large or damaged");

@@ -22,6 +22,7 @@
 #include <TopoDS.hxx>
 #include <XSControl_Reader.hxx>
 #include <sys/resource.h>
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -98,6 +99,9 @@ TopoDS_Shape read_isolated(const std::string& path, const char* kind, const std:
   }
   if (pid == 0) {  // the child: read, write the shape, report
     ::close(pipe_fd[0]);
+    // Nothing from the child reaches the user's terminal (OpenCASCADE's or a sanitizer's output):
+    // the parent says what happened in one line.
+    if (int null = ::open("/dev/null", O_WRONLY); null >= 0) ::dup2(null, STDERR_FILENO), ::dup2(null, STDOUT_FILENO);
     if (!kSanitized) {  // AddressSanitizer reserves terabytes of address space: no RLIMIT_AS under it
       rlimit memory{reader_memory(), reader_memory()};
       ::setrlimit(RLIMIT_AS, &memory);
@@ -154,8 +158,7 @@ TopoDS_Shape read_isolated(const std::string& path, const char* kind, const std:
     if (sig == SIGXCPU || sig == SIGKILL)
       throw InvalidInput(what + "reading it took more than " + std::to_string(kReaderSeconds) + " s of CPU time; the file is too large or damaged");
     const std::string how = sig ? "signal " + std::to_string(sig) : "exit " + std::to_string(WEXITSTATUS(status));
-    throw InvalidInput(what + "the " + kind + " reader (OpenCASCADE) " + (sig == SIGABRT ? "gave up" : "crashed") +
-                       " on it (" + how + "): the file is damaged, not a " + kind + " file, or too large for " +
+    throw InvalidInput(what + "the " + kind + " reader (OpenCASCADE) crashed on it (" + how + "): the file is damaged, not a " + kind + " file, or too large for " +
                        std::to_string(reader_memory() >> 20) + " MiB");
   }
   const int code = reported_code;

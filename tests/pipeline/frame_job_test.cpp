@@ -29,7 +29,7 @@ DomeFrame dome_frame(const std::string& transfer) {
   mo.size = d.p.grid;
   Progress quiet;
   d.mesh = mesh_surface(d.face, mo, quiet);
-  d.run = frame_project(d.p, d.face, d.mesh.grid, d.mesh.node_loop, d.mesh.node_edges);
+  d.run = frame_project(d.p, d.mesh.grid, d.mesh.node_loop, d.mesh.node_edges);
   return d;
 }
 

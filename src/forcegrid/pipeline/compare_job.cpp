@@ -40,7 +40,7 @@ FrameRun run_frame_job(const Project& p, const std::string& grid_path, const std
   check_size(face, p.grid);
   ForeignGrid g = read_foreign_grid(grid_path, face, p.grid);
   StagedOutput out(out_dir);
-  FrameRun r = frame_project(p, face, g.grid, g.node_loop, g.node_edges);
+  FrameRun r = frame_project(p, g.grid, g.node_loop, g.node_edges);
   write_frame_files(g.grid, r, out);
   nlohmann::json report;
   report["surface"] = surface_section(face);
@@ -64,8 +64,8 @@ nlohmann::json run_compare_job(const Project& p, const std::string& other_path, 
   GridRun own = grid_project(p, face, progress);
   const SurfaceMesh& mesh = own.guided.mesh;
   progress.begin("frame analysis and sizing");
-  FrameRun ours = frame_project(p, face, mesh.grid, mesh.node_loop, mesh.node_edges);
-  FrameRun theirs = frame_project(p, face, other.grid, other.node_loop, other.node_edges);
+  FrameRun ours = frame_project(p, mesh.grid, mesh.node_loop, mesh.node_edges);
+  FrameRun theirs = frame_project(p, other.grid, other.node_loop, other.node_edges);
   progress.end();
 
   write_grid_files(mesh.grid, out);

@@ -108,9 +108,8 @@ void boundary_tags(const Face& face, const Grid& grid, double tol, std::vector<i
   }
 }
 
-FrameRun frame_project(const Project& p, const Face& face, const Grid& grid, const std::vector<int>& node_loop,
+FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int>& node_loop,
                        const std::vector<std::array<int, 2>>& node_edges) {
-  (void)face;
   const auto t0 = std::chrono::steady_clock::now();
   const FrameSpec& spec = p.frame;
   FrameRun r;

@@ -43,7 +43,7 @@ struct FrameRun {
 };
 
 //! Analyses and sizes grid (on face) under the project's supports and loads.
-FrameRun frame_project(const Project& p, const Face& face, const Grid& grid, const std::vector<int>& node_loop,
+FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int>& node_loop,
                        const std::vector<std::array<int, 2>>& node_edges);
 
 //! The section "60x180x6" [mm] as an RHS; InvalidInput naming the text otherwise.

@@ -6,7 +6,6 @@
 #include "forcegrid/io/frame_writers.h"
 #include "forcegrid/io/output_dir.h"
 #include "forcegrid/io/report_json.h"
-#include "forcegrid/io/trajectory_writers.h"
 #include "forcegrid/pipeline/mesh_job.h"
 #include "forcegrid/pipeline/report_files.h"
 
@@ -103,12 +102,8 @@ GridRun run_grid_job(const Project& p, const std::filesystem::path& out_dir, Pro
   t0 = Clock::now();
   nlohmann::json report;
   report["surface"] = surface_section(face);
-  write_analysis_files(r.trace.analysis, out, report);
-  write_trajectories_csv(face, r.trace.curves, out.path("trajectories.csv"));
-  write_trajectories_obj(r.trace.curves, out.path("trajectories.obj"));
-  write_trajectories_vtu(r.trace.curves, out.path("trajectories.vtu"));
+  write_trace_files(face, r.trace, out, report);
   write_grid_files(r.guided.mesh.grid, out);
-  report["trajectories"] = r.trace.report;
   report["grid"] = r.report["grid"];
   if (r.frame) {
     write_frame_files(r.guided.mesh.grid, *r.frame, out);
@@ -117,7 +112,6 @@ GridRun run_grid_job(const Project& p, const std::filesystem::path& out_dir, Pro
   }
   nlohmann::json& timings = report["timings"];
   timings["load_s"] = load_s;
-  timings["trace_s"] = r.trace.report["trace_s"];
   timings.update(r.report["timings"]);
   timings["write_s"] = seconds_since(t0);
   t0 = Clock::now();

@@ -70,6 +70,15 @@ TraceRun trace_project(const Project& p, const Face& face, Progress& progress) {
   return r;
 }
 
+void write_trace_files(const Face& face, const TraceRun& r, const StagedOutput& out, nlohmann::json& report) {
+  write_analysis_files(r.analysis, out, report);
+  write_trajectories_csv(face, r.curves, out.path("trajectories.csv"));
+  write_trajectories_obj(r.curves, out.path("trajectories.obj"));
+  write_trajectories_vtu(r.curves, out.path("trajectories.vtu"));
+  report["trajectories"] = r.report;
+  report["timings"]["trace_s"] = r.report["trace_s"];
+}
+
 TraceRun run_trace_job(const Project& p, const std::filesystem::path& out_dir, Progress& progress) {
   Face face = load_surface(p.surface);
   check_size(face, p.grid);
@@ -77,12 +86,7 @@ TraceRun run_trace_job(const Project& p, const std::filesystem::path& out_dir, P
   TraceRun r = trace_project(p, face, progress);
   nlohmann::json report;
   report["surface"] = surface_section(face);
-  write_analysis_files(r.analysis, out, report);
-  write_trajectories_csv(face, r.curves, out.path("trajectories.csv"));
-  write_trajectories_obj(r.curves, out.path("trajectories.obj"));
-  write_trajectories_vtu(r.curves, out.path("trajectories.vtu"));
-  report["trajectories"] = r.report;
-  report["timings"]["trace_s"] = r.report["trace_s"];
+  write_trace_files(face, r, out, report);
   write_json(report, out.path("report.json"));
   out.commit();
   return r;

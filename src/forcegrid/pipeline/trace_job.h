@@ -15,6 +15,10 @@ struct TraceRun {
 };
 
 TraceRun trace_project(const Project& p, const Face& face, Progress& progress);
+//! Writes the analysis files and trajectories.csv/.obj/.vtu; fills report's "fem", "trajectories"
+//! and their "timings".
+void write_trace_files(const Face& face, const TraceRun& run, const StagedOutput& out, nlohmann::json& report);
+
 TraceRun run_trace_job(const Project& p, const std::filesystem::path& out, Progress& progress);
 
 }  // namespace forcegrid

@@ -32,6 +32,10 @@ forcegrid_test(property_tests SOURCES meshing/random_faces_test.cpp support/rand
   LIBS forcegrid::meshing forcegrid::geometry ${FORCEGRID_OCCT_LIBS})
 target_include_directories(property_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_compile_options(property_tests PRIVATE -Wno-array-bounds)
+forcegrid_test(pipeline_property_tests SOURCES pipeline/random_pipeline_test.cpp support/random_faces.cpp
+  LIBS forcegrid::pipeline forcegrid::geometry ${FORCEGRID_OCCT_LIBS})
+target_include_directories(pipeline_property_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+target_compile_options(pipeline_property_tests PRIVATE -Wno-array-bounds)
 
 forcegrid_test(fem_tests SOURCES fem/shell_element_test.cpp fem/benchmarks_test.cpp LIBS forcegrid::fem)
 forcegrid_test(pipeline_tests SOURCES pipeline/analyze_test.cpp pipeline/calculix_test.cpp pipeline/trace_job_test.cpp pipeline/grid_job_test.cpp pipeline/frame_job_test.cpp

@@ -1,0 +1,85 @@
+// Property test of the whole pipeline on a subset of the generated faces (issue 8): shell analysis,
+// trajectories, trajectory-guided grid and the frame's analysis and sizing finish on each, the grid
+// keeps every invariant, and the sized frame is in equilibrium with finite forces.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "forcegrid/pipeline/grid_job.h"
+#include "meshing/grid_invariants.h"
+#include "support/random_faces.h"
+
+namespace forcegrid {
+namespace {
+
+// Every 7th of the mesher's 200 faces (seeds 1, 8, ..., 162): 24 faces, 4 of each of the generator's
+// 6 kinds, in 2 shards.
+constexpr int kShards = 2, kFacesPerShard = 12, kStride = 7;
+
+//! A project a user would write for any face: fixed along every boundary loop, self-weight and snow.
+Project project_for(const Face& face, double h) {
+  Project p;
+  p.grid = {h, 0.75 * h, 1.5 * h, {}};
+  SupportSpec fixed;
+  for (size_t l = 0; l < face.loops().size(); ++l) fixed.select.loops.push_back(static_cast<int>(l));
+  fixed.select.describe = "every boundary loop";
+  p.supports.push_back(fixed);
+  LoadSpec dead, snow;
+  dead.name = "dead", dead.type = "self_weight", dead.value = 1.0;
+  snow.name = "snow", snow.type = "snow", snow.value = 0.8;
+  p.loads = {dead, snow};
+  // Four trajectories across the face's size or so, not hundreds on a small face.
+  const Box3 box = face.bounding_box();
+  p.trajectory_spacing = std::max(8 * h, (box.max - box.min).norm() / 4);
+  return p;
+}
+
+class RandomPipeline : public ::testing::TestWithParam<int> {};
+
+TEST_P(RandomPipeline, FinishesWithAValidGridAndAFrameInEquilibrium) {
+  int failures = 0;
+  for (int k = 0; k < kFacesPerShard; ++k) {
+    const std::uint64_t seed = 1 + kStride * (GetParam() * kFacesPerShard + k);
+    testing::RandomFace rf = testing::random_face(seed);
+    // Rods twice the mesher test's length: grids of a few thousand rods, as a roof has.
+    const double h = 2 * rf.size;
+    const Project p = project_for(rf.face, h);
+    Progress quiet;
+    try {
+      GridRun r = grid_project(p, rf.face, quiet);
+      const SurfaceMesh& mesh = r.guided.mesh;
+      auto problems = testing::check_grid(rf.face, mesh.grid, h);
+      FrameRun f = frame_project(p, mesh.grid, mesh.node_loop, mesh.node_edges);
+      if (!(std::isfinite(f.sized.max_utilisation) && std::isfinite(f.sized.compliance_knm) &&
+            f.sized.compliance_knm > 0))
+        problems.push_back("frame figures not finite and positive: compliance " +
+                           std::to_string(f.sized.compliance_knm) + ", utilisation " +
+                           std::to_string(f.sized.max_utilisation));
+      if (f.model.members.size() != mesh.grid.rods.size() || f.sizing.utilisation.size() != mesh.grid.rods.size())
+        problems.push_back("not every rod is a sized member");
+      // Reactions balance the panels' loads and the steel's weight.
+      Vec3 applied = Vec3::Zero(), reactions = Vec3::Zero();
+      for (int i = 0; i < f.model.node_count(); ++i) {
+        applied += f.model.load.segment<3>(6 * i);
+        reactions += f.sizing.solution.reactions.segment<3>(6 * i);
+      }
+      for (const auto& m : f.model.members) applied += m.load * (f.model.xyz[m.b] - f.model.xyz[m.a]).norm();
+      if (!((reactions + applied).norm() <= 1e-8 * applied.norm()))
+        problems.push_back("reactions do not balance the loads: " + std::to_string((reactions + applied).norm()) + " kN");
+      std::printf("[ value    ] %s, rods %.3g m: %zu rods, %zu chains, %zu FE nodes, lambda_cr %.3g\n",
+                  rf.description.c_str(), h, mesh.grid.rods.size(),
+                  r.guided.curve_nodes.size(), r.trace.analysis.model.xyz.size(), f.buckling.factor);
+      for (const auto& problem : problems) ADD_FAILURE() << rf.description << ": " << problem;
+      failures += !problems.empty();
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << rf.description << ": threw " << e.what();
+      ++failures;
+    }
+  }
+  EXPECT_EQ(failures, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shards, RandomPipeline, ::testing::Range(0, kShards));
+
+}  // namespace
+}  // namespace forcegrid

@@ -181,6 +181,41 @@ TEST(Cli, ACadFileTooLargeForTheMemoryBoundIsOneClearLine) {
   EXPECT_NE(r.err.find("40 MiB"), std::string::npos) << r.err;
 }
 
+TEST(Cli, StepFilesWithAbsurdCountsAreOneClearLine) {
+  // A few MB of valid STEP syntax that OpenCASCADE cannot read in bounded time or stack: one list
+  // of 200 000 references to the same point (the reader takes minutes: bounded by CPU time, set to
+  // 3 s here), and one entity nested a million lists deep (the reader overflows its stack).
+  fs::path dir = fresh("absurd");
+  fs::create_directories(dir);
+  ASSERT_EQ(run("export-surface builtin:hypar " + (dir / "hypar.step").string()).code, 0);
+  const std::string step = slurp(dir / "hypar.step");
+  const size_t net = step.find("(#32,#33)"), point = step.find("#35 = CARTESIAN_POINT");
+  ASSERT_NE(net, std::string::npos);
+  ASSERT_NE(point, std::string::npos);
+  std::string refs = "(#32";
+  for (int i = 0; i < 200000; ++i) refs += ",#32";
+  std::string wide = step;
+  wide.replace(net, 9, refs + ")");
+  const int depth = 1000000;
+  std::string deep = step;
+  deep.insert(point, "#999 = CARTESIAN_POINT(''," + std::string(depth, '(') + "0." + std::string(depth, ')') + ");\n");
+  struct Absurd {
+    const char* name;
+    const std::string& text;
+    const char* expected;
+  };
+  for (const Absurd& a : {Absurd{"wide.step", wide, "took more than 3 s of CPU time"},
+                          Absurd{"deep.step", deep, "the STEP reader (OpenCASCADE) crashed on it"}}) {
+    std::ofstream(dir / a.name) << a.text;
+    fs::path out = dir / "out";
+    Result r = run("mesh " + (dir / a.name).string() + " --out " + out.string(), "FORCEGRID_READER_SECONDS=3");
+    EXPECT_EQ(r.code, 2) << a.name << "\n" << r.err;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(a.expected), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
+}
+
 TEST(Cli, AnalyzeWritesTheStressFieldAndReport) {
   fs::path out = fresh("analyze");
   Result r = run("analyze " + std::string(FORCEGRID_SOURCE_DIR) + "/examples/dome.toml --out " + out.string());

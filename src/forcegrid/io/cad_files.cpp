@@ -67,7 +67,11 @@ constexpr bool kSanitized = false;
 constexpr bool kSanitized = false;
 #endif
 
-constexpr rlim_t kReaderSeconds = 600;  //!< CPU time a STEP or IGES file may take to read
+//! CPU time a STEP or IGES file may take to read: 600 s (FORCEGRID_READER_SECONDS sets it, for tests).
+rlim_t reader_seconds() {
+  if (const char* s = std::getenv("FORCEGRID_READER_SECONDS"); s && std::atol(s) > 0) return rlim_t(std::atol(s));
+  return 600;
+}
 
 //! Memory a STEP or IGES file may take to read: half the machine, at most 16 GiB
 //! (FORCEGRID_READER_MEMORY_MB sets it, for tests).
@@ -106,7 +110,7 @@ TopoDS_Shape read_isolated(const std::string& path, const char* kind, const std:
       rlimit memory{reader_memory(), reader_memory()};
       ::setrlimit(RLIMIT_AS, &memory);
     }
-    rlimit cpu{kReaderSeconds, kReaderSeconds + 5};
+    rlimit cpu{reader_seconds(), reader_seconds() + 5};
     ::setrlimit(RLIMIT_CPU, &cpu);
     int code = 0;
     std::string message;
@@ -156,7 +160,7 @@ TopoDS_Shape read_isolated(const std::string& path, const char* kind, const std:
   if (WIFSIGNALED(status) || !reported) {
     const int sig = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
     if (sig == SIGXCPU || sig == SIGKILL)
-      throw InvalidInput(what + "reading it took more than " + std::to_string(kReaderSeconds) + " s of CPU time; the file is too large or damaged");
+      throw InvalidInput(what + "reading it took more than " + std::to_string(reader_seconds()) + " s of CPU time; the file is too large or damaged");
     const std::string how = sig ? "signal " + std::to_string(sig) : "exit " + std::to_string(WEXITSTATUS(status));
     throw InvalidInput(what + "the " + kind + " reader (OpenCASCADE) crashed on it (" + how + "): the file is damaged, not a " + kind + " file, or too large for " +
                        std::to_string(reader_memory() >> 20) + " MiB");

@@ -38,7 +38,7 @@ target_include_directories(pipeline_property_tests SYSTEM PRIVATE ${OpenCASCADE_
 target_compile_options(pipeline_property_tests PRIVATE -Wno-array-bounds)
 
 forcegrid_test(fem_tests SOURCES fem/shell_element_test.cpp fem/benchmarks_test.cpp LIBS forcegrid::fem)
-forcegrid_test(pipeline_tests SOURCES pipeline/analyze_test.cpp pipeline/calculix_test.cpp pipeline/trace_job_test.cpp pipeline/grid_job_test.cpp pipeline/frame_job_test.cpp
+forcegrid_test(pipeline_tests SOURCES pipeline/analyze_test.cpp pipeline/calculix_test.cpp pipeline/trace_job_test.cpp pipeline/grid_job_test.cpp pipeline/frame_job_test.cpp pipeline/quadgrid_job_test.cpp
   LIBS forcegrid::pipeline)
 target_compile_definitions(pipeline_tests PRIVATE FORCEGRID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 forcegrid_test(trajectories_tests SOURCES trajectories/trace_test.cpp LIBS forcegrid::trajectories forcegrid::fem)
@@ -48,3 +48,5 @@ forcegrid_test(report_tests SOURCES report/browser_test.cpp LIBS nlohmann_json::
 target_compile_definitions(report_tests PRIVATE FORCEGRID_BIN="$<TARGET_FILE:forcegrid>"
                                                FORCEGRID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(report_tests forcegrid)
+forcegrid_test(quadgrid_tests SOURCES quadgrid/quadgrid_test.cpp LIBS forcegrid::quadgrid forcegrid::io)
+target_include_directories(quadgrid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

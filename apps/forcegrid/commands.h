@@ -21,6 +21,7 @@ void add_grid(CLI::App& app, Common& common);
 void add_run(CLI::App& app, Common& common);
 void add_frame(CLI::App& app, Common& common);
 void add_compare(CLI::App& app, Common& common);
+void add_quadgrid(CLI::App& app, Common& common);
 
 //! PROJECT and --out of the commands that run a project file.
 struct ProjectArgs {

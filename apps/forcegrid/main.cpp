@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
   cli::add_run(app, common);
   cli::add_frame(app, common);
   cli::add_compare(app, common);
+  cli::add_quadgrid(app, common);
   cli::add_quality(app, common);
   cli::add_surfaces(app, common);
   cli::add_export_surface(app, common);

@@ -15,6 +15,10 @@ forcegrid_module(meshing
           meshing/quality.cpp meshing/surface_mesher.cpp meshing/guided_mesher.cpp meshing/guide_layout.cpp meshing/alignment.cpp meshing/boundary_locator.cpp
   DEPS forcegrid::core forcegrid::geometry)
 
+forcegrid_module(quadgrid
+  SOURCES quadgrid/discrete_surface.cpp quadgrid/flatten.cpp quadgrid/lattice.cpp quadgrid/quad_quality.cpp quadgrid/quadgrid.cpp
+  DEPS forcegrid::core forcegrid::geometry forcegrid::meshing)
+
 forcegrid_module(fem
   SOURCES fem/shell_element.cpp fem/shell_model.cpp fem/loads.cpp fem/stress_recovery.cpp
   DEPS forcegrid::core
@@ -56,5 +60,5 @@ forcegrid_module(report
   PRIVATE_DEPS PkgConfig::CAIRO Threads::Threads)
 
 forcegrid_module(pipeline
-  SOURCES pipeline/mesh_job.cpp pipeline/analyze_job.cpp pipeline/trace_job.cpp pipeline/grid_job.cpp pipeline/frame_job.cpp pipeline/compare_job.cpp pipeline/report_files.cpp
-  DEPS forcegrid::core forcegrid::geometry forcegrid::meshing forcegrid::io forcegrid::report)
+  SOURCES pipeline/mesh_job.cpp pipeline/analyze_job.cpp pipeline/trace_job.cpp pipeline/grid_job.cpp pipeline/frame_job.cpp pipeline/compare_job.cpp pipeline/report_files.cpp pipeline/quadgrid_job.cpp
+  DEPS forcegrid::core forcegrid::geometry forcegrid::meshing forcegrid::io forcegrid::report forcegrid::quadgrid)

@@ -216,6 +216,46 @@ TEST(Cli, StepFilesWithAbsurdCountsAreOneClearLine) {
   }
 }
 
+TEST(Cli, QuadgridWritesQuadFacesTheComparisonAndTheFrame) {
+  fs::path out = fresh("quadgrid");
+  Result r = run("quadgrid " + std::string(FORCEGRID_SOURCE_DIR) + "/examples/canopy_quadgrid.toml --frame --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"grid.obj", "grid.vtu", "grid.msh", "grid.dxf", "nodes.csv", "members.csv", "frame.vtu", "report.json"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
+  const auto j = nlohmann::json::parse(slurp(out / "report.json"));
+  const auto& q = j["quadgrid"];
+  for (const char* k : {"nodes", "rods", "quads", "other_cells", "shape_index_mean_deg", "shape_index_max_deg",
+                        "rod_length_deviation", "planarity", "distortion"}) {
+    EXPECT_TRUE(q["grid"].contains(k)) << k;
+    EXPECT_TRUE(q["unflattened"].contains(k)) << k;
+  }
+  const double s = q["grid"]["shape_index_mean_deg"], s_uv = q["unflattened"]["shape_index_mean_deg"];
+  EXPECT_NEAR(q["reduction_percent"]["shape_index_mean"].get<double>(), 100 * (s_uv - s) / s_uv, 1e-9);
+  // OBJ faces are quadrilaterals (and a few boundary polygons); the frame has a member per rod.
+  std::istringstream obj(slurp(out / "grid.obj"));
+  int quads = 0;
+  for (std::string line; std::getline(obj, line);)
+    if (line.rfind("f ", 0) == 0 && std::count(line.begin(), line.end(), ' ') == 4) ++quads;
+  EXPECT_EQ(quads, q["grid"]["quads"].get<int>());
+  EXPECT_EQ(j["frame"]["members"].get<int>(), q["grid"]["rods"].get<int>());
+  // The same project again: the same bytes.
+  fs::path again = fresh("quadgrid_again");
+  ASSERT_EQ(run("quadgrid " + std::string(FORCEGRID_SOURCE_DIR) + "/examples/canopy_quadgrid.toml --frame --out " + again.string()).code, 0);
+  for (const char* f : {"grid.obj", "members.csv"}) EXPECT_EQ(slurp(out / f), slurp(again / f)) << f;
+}
+
+TEST(Cli, QuadgridNamesABadKey) {
+  fs::path dir = fresh("quadgrid_bad");
+  fs::create_directories(dir);
+  std::ofstream(dir / "p.toml") << "[surface]\nsource = \"builtin:plate\"\n[quadgrid]\nflattening = \"flat\"\n";
+  Result r = run("quadgrid " + (dir / "p.toml").string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.code, 2) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_NE(r.err.find("p.toml:4"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("quadgrid.flattening"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
 TEST(Cli, AnalyzeWritesTheStressFieldAndReport) {
   fs::path out = fresh("analyze");
   Result r = run("analyze " + std::string(FORCEGRID_SOURCE_DIR) + "/examples/dome.toml --out " + out.string());

@@ -20,7 +20,8 @@ inline double point_segment_distance(const Vec3& p, const Vec3& a, const Vec3& b
   return (p - (a + t * ab)).norm();
 }
 
-inline std::vector<std::string> check_grid(const Face& face, const Grid& g, double h) {
+//! uv_orientation false: triangles are not checked in (u,v) (the caller checks its panels there).
+inline std::vector<std::string> check_grid(const Face& face, const Grid& g, double h, bool uv_orientation = true) {
   std::vector<std::string> problems;
   auto fail = [&](const std::string& s) {
     if (problems.size() < 20) problems.push_back(s);
@@ -43,7 +44,7 @@ inline std::vector<std::string> check_grid(const Face& face, const Grid& g, doub
           while (uv[k][d] - uv[0][d] < -0.5 * period[d]) uv[k][d] += period[d];
         }
     }
-    if (!singular[tri[0]] && !singular[tri[1]] && !singular[tri[2]]) {
+    if (uv_orientation && !singular[tri[0]] && !singular[tri[1]] && !singular[tri[2]]) {
       double o = (uv[1] - uv[0]).x() * (uv[2] - uv[0]).y() - (uv[1] - uv[0]).y() * (uv[2] - uv[0]).x();
       if (!(o > 0)) fail("triangle " + std::to_string(t) + " is not positive in (u,v)");
     }

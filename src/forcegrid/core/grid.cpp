@@ -1,7 +1,9 @@
 #include "forcegrid/core/grid.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
+#include <numeric>
 
 namespace forcegrid {
 
@@ -14,19 +16,77 @@ std::string_view to_string(RodTag tag) {
   return "interior";
 }
 
+std::vector<std::array<int, 2>> panel_edges(const Grid& grid) {
+  std::vector<std::array<int, 2>> edges;
+  edges.reserve(grid.triangles.size() * 3 + grid.polygons.size() * 4);
+  for (const auto& t : grid.triangles)
+    for (int k = 0; k < 3; ++k) edges.push_back({t[k], t[(k + 1) % 3]});
+  for (const auto& p : grid.polygons)
+    for (size_t k = 0; k < p.size(); ++k) edges.push_back({p[k], p[(k + 1) % p.size()]});
+  return edges;
+}
+
+namespace {
+
+//! Ear clipping of one polygon in the plane of its Newell normal: the triangles of a simple
+//! polygon, convex or not (a fan from the first corner where no ear is found).
+void clip_ears(const Grid& grid, const std::vector<int>& p, std::vector<std::array<int, 3>>& out) {
+  Vec3 normal = Vec3::Zero();
+  for (size_t k = 0; k < p.size(); ++k) normal += grid.xyz[p[k]].cross(grid.xyz[p[(k + 1) % p.size()]]);
+  if (normal.norm() == 0) normal = Vec3::UnitZ();
+  normal.normalize();
+  const Vec3 x = (std::abs(normal.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(normal).normalized();
+  const Vec3 y = normal.cross(x);
+  std::vector<Vec2> q;
+  for (int v : p) q.emplace_back(grid.xyz[v].dot(x), grid.xyz[v].dot(y));
+  auto cross = [](const Vec2& a, const Vec2& b, const Vec2& c) { return (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x(); };
+  std::vector<int> left(p.size());
+  std::iota(left.begin(), left.end(), 0);
+  // Each step cuts off the ear with the largest smallest angle, so that corners on a straight side
+  // (a node where a seam or another line meets it) go early and no sliver is left at the end.
+  auto smallest_angle = [&](const Vec2& a, const Vec2& b, const Vec2& c) {
+    auto angle = [](const Vec2& u, const Vec2& v) { return std::atan2(std::abs(u.x() * v.y() - u.y() * v.x()), u.dot(v)); };
+    return std::min({angle(b - a, c - a), angle(a - b, c - b), angle(a - c, b - c)});
+  };
+  while (left.size() > 3) {
+    const size_t n = left.size();
+    long best = -1;
+    double best_angle = -1;
+    for (size_t k = 0; k < n; ++k) {
+      const int a = left[(k + n - 1) % n], b = left[k], c = left[(k + 1) % n];
+      if (cross(q[a], q[b], q[c]) <= 0) continue;  // reflex or straight: not an ear
+      bool empty = true;
+      for (int o : left)
+        if (o != a && o != b && o != c && cross(q[a], q[b], q[o]) > 0 && cross(q[b], q[c], q[o]) > 0 &&
+            cross(q[c], q[a], q[o]) > 0)
+          empty = false;
+      const double angle = smallest_angle(q[a], q[b], q[c]);
+      if (empty && angle > best_angle) best_angle = angle, best = static_cast<long>(k);
+    }
+    if (best < 0) break;
+    const size_t k = static_cast<size_t>(best);
+    out.push_back({p[left[(k + n - 1) % n]], p[left[k]], p[left[(k + 1) % n]]});
+    left.erase(left.begin() + best);
+  }
+  for (size_t k = 1; k + 1 < left.size(); ++k) out.push_back({p[left[0]], p[left[k]], p[left[k + 1]]});
+}
+
+}  // namespace
+
+std::vector<std::array<int, 3>> panel_triangles(const Grid& grid) {
+  std::vector<std::array<int, 3>> out = grid.triangles;
+  for (const auto& p : grid.polygons) clip_ears(grid, p, out);
+  return out;
+}
+
 void rebuild_rods(Grid& grid) {
   std::map<std::array<int, 2>, RodTag> previous;
   for (size_t i = 0; i < grid.rods.size(); ++i)
     if (i < grid.rod_tags.size() && grid.rod_tags[i] == RodTag::trajectory)
       previous[grid.rods[i]] = RodTag::trajectory;
 
-  std::vector<std::array<int, 3>> edges;  // a, b, triangle count
-  edges.reserve(grid.triangles.size() * 3);
-  for (const auto& t : grid.triangles)
-    for (int k = 0; k < 3; ++k) {
-      int a = t[k], b = t[(k + 1) % 3];
-      edges.push_back({std::min(a, b), std::max(a, b), 1});
-    }
+  std::vector<std::array<int, 3>> edges;  // a, b, panel count
+  for (auto [a, b] : panel_edges(grid)) edges.push_back({std::min(a, b), std::max(a, b), 1});
   std::sort(edges.begin(), edges.end());
   grid.rods.clear();
   grid.rod_tags.clear();
@@ -52,13 +112,9 @@ std::vector<int> node_valence(const Grid& grid) {
 }
 
 std::vector<std::uint8_t> boundary_nodes(const Grid& grid) {
-  std::vector<std::array<int, 2>> edges;
-  edges.reserve(grid.triangles.size() * 3);
-  for (const auto& t : grid.triangles)
-    for (int k = 0; k < 3; ++k) {
-      int a = t[k], b = t[(k + 1) % 3];
-      edges.push_back({std::min(a, b), std::max(a, b)});
-    }
+  std::vector<std::array<int, 2>> edges = panel_edges(grid);
+  for (auto& e : edges)
+    if (e[0] > e[1]) std::swap(e[0], e[1]);
   std::sort(edges.begin(), edges.end());
   std::vector<std::uint8_t> on_boundary(grid.xyz.size(), 0);
   for (size_t i = 0; i < edges.size();) {
@@ -72,7 +128,7 @@ std::vector<std::uint8_t> boundary_nodes(const Grid& grid) {
 
 double surface_area(const Grid& grid) {
   double area = 0.0;
-  for (const auto& t : grid.triangles)
+  for (const auto& t : panel_triangles(grid))
     area += 0.5 * (grid.xyz[t[1]] - grid.xyz[t[0]]).cross(grid.xyz[t[2]] - grid.xyz[t[0]]).norm();
   return area;
 }

@@ -1,6 +1,6 @@
 #pragma once
-// The grid data model that passes between stages: nodes on the surface, triangular panels and the
-// rods (unique edges) that frame them.
+// The grid data model that passes between stages: nodes on the surface, panels (triangles, and the
+// quadrilaterals and other polygons of quad grids) and the rods (unique edges) that frame them.
 #include <array>
 #include <cstdint>
 #include <string_view>
@@ -17,23 +17,30 @@ struct Grid {
   std::vector<Vec3> xyz;                     //!< #nodes positions in model space [m]
   std::vector<Vec2> uv;                      //!< #nodes surface parameters, or empty when unknown
   std::vector<std::array<int, 3>> triangles; //!< #triangles node indices, counter-clockwise in (u,v)
+  std::vector<std::vector<int>> polygons;    //!< panels with 4 or more corners (quad grids), same order
   std::vector<std::array<int, 2>> rods;      //!< #rods node indices, a < b, sorted
   std::vector<RodTag> rod_tags;              //!< #rods
 
   int node_count() const { return static_cast<int>(xyz.size()); }
 };
 
-//! Rebuilds rods from the triangles: every unique edge once, sorted; edges used by one triangle only
-//! are tagged boundary, the others interior. Keeps the tag of rods that were tagged trajectory before.
+//! Every panel edge (a, b) in panel order: the triangles' then the polygons'.
+std::vector<std::array<int, 2>> panel_edges(const Grid& grid);
+
+//! The triangles and each polygon cut into triangles (ear clipping): for loads, areas and checks.
+std::vector<std::array<int, 3>> panel_triangles(const Grid& grid);
+
+//! Rebuilds rods from the panels: every unique edge once, sorted; edges used by one panel only are
+//! tagged boundary, the others interior. Keeps the tag of rods that were tagged trajectory before.
 void rebuild_rods(Grid& grid);
 
 //! Number of rods meeting at each node: #nodes.
 std::vector<int> node_valence(const Grid& grid);
 
-//! Nodes lying on a boundary rod (an edge of exactly one triangle): #nodes flags.
+//! Nodes lying on a boundary rod (an edge of exactly one panel): #nodes flags.
 std::vector<std::uint8_t> boundary_nodes(const Grid& grid);
 
-//! Sum of the triangle areas in model space [m^2].
+//! Sum of the panel areas in model space [m^2].
 double surface_area(const Grid& grid);
 
 }  // namespace forcegrid

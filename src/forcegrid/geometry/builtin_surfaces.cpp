@@ -1,5 +1,6 @@
 #include "forcegrid/geometry/builtin_surfaces.h"
 
+#include <BRepAlgoAPI_Common.hxx>
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepBuilderAPI_MakeEdge.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
@@ -11,6 +12,7 @@
 #include <GeomAPI_PointsToBSplineSurface.hxx>
 #include <Geom_BSplineSurface.hxx>
 #include <Geom_BezierSurface.hxx>
+#include <Geom_CylindricalSurface.hxx>
 #include <Geom_SphericalSurface.hxx>
 #include <TColgp_Array2OfPnt.hxx>
 #include <TopExp_Explorer.hxx>
@@ -86,6 +88,35 @@ TopoDS_Face hypar() {
   return BRepBuilderAPI_MakeFace(s, kTol).Face();
 }
 
+// Saddle over a circular plan (as the Calgary Saddledome): the hyperbolic paraboloid
+// z = 8 (x^2 - y^2) / 20^2 over a 40 x 40 m square, cut by a vertical cylinder of radius 18 m: a
+// trimmed saddle whose edge is not an iso-line of its surface.
+TopoDS_Face saddle() {
+  TColgp_Array2OfPnt poles(1, 3, 1, 3);
+  for (int i = 1; i <= 3; ++i)
+    for (int j = 1; j <= 3; ++j) {
+      const double x = -20.0 + 20.0 * (i - 1), y = -20.0 + 20.0 * (j - 1);
+      // Quadratic Bezier control net of z = 8 (x^2 - y^2) / 400: the middle row/column at -z of the ends.
+      const double zx = i == 2 ? -8.0 : 8.0, zy = j == 2 ? -8.0 : 8.0;
+      poles.SetValue(i, j, gp_Pnt(x, y, zx - zy));
+    }
+  Handle(Geom_BezierSurface) s = new Geom_BezierSurface(poles);
+  TopoDS_Face face = BRepBuilderAPI_MakeFace(s, kTol).Face();
+  TopoDS_Shape cylinder =
+      BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, -30), gp_Dir(0, 0, 1)), 18.0, 60.0).Shape();
+  BRepAlgoAPI_Common common(face, cylinder);
+  if (!common.IsDone()) throw MeshingError("built-in saddle: boolean common failed");
+  return largest_face(common.Shape());
+}
+
+// Barrel vault: half a cylinder of radius 10 m, 30 m long, springing from z = 0 (developable:
+// it flattens without distortion into a 31.42 x 30 m rectangle).
+TopoDS_Face vault() {
+  Handle(Geom_CylindricalSurface) s =
+      new Geom_CylindricalSurface(gp_Ax3(gp_Pnt(0, 0, 0), gp_Dir(0, 1, 0), gp_Dir(-1, 0, 0)), 10.0);
+  return BRepBuilderAPI_MakeFace(s, 0.0, M_PI, 0.0, 30.0, kTol).Face();
+}
+
 // Planar square 20 x 20 m in z = 0.
 TopoDS_Face plate() {
   return BRepBuilderAPI_MakeFace(gp_Pln(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), 0, 20, 0, 20).Face();
@@ -104,6 +135,8 @@ const std::vector<Builtin>& registry() {
       {{"canopy-hole", "doubly curved B-spline canopy 40x30 m with a 10 m opening (hole)"},
        canopy_hole},
       {{"hypar", "hyperbolic paraboloid 30x30 m, corners +-5 m (saddle)"}, hypar},
+      {{"saddle", "hyperbolic paraboloid over a circle of radius 18 m, rise +-6.5 m (trimmed saddle)"}, saddle},
+      {{"vault", "barrel vault: half cylinder R 10 m, 30 m long (developable)"}, vault},
       {{"plate", "planar square 20x20 m (planar)"}, plate},
   };
   return all;

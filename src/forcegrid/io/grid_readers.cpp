@@ -30,13 +30,16 @@ long parse_count(std::istringstream& s, Lines& lines, const char* what) {
   return n;
 }
 
-//! Keeps the nodes the triangles use, in order of first appearance index, and renumbers.
-Grid compact(std::vector<Vec3> xyz, std::vector<std::array<int, 3>> triangles) {
+//! Keeps the nodes the panels use, in order of first appearance index, and renumbers.
+Grid compact(std::vector<Vec3> xyz, std::vector<std::array<int, 3>> triangles,
+             std::vector<std::vector<int>> polygons = {}) {
   std::vector<int> index(xyz.size(), -1);
   Grid g;
   std::vector<int> used(xyz.size(), 0);
   for (const auto& t : triangles)
     for (int v : t) used[v] = 1;
+  for (const auto& p : polygons)
+    for (int v : p) used[v] = 1;
   for (size_t i = 0; i < xyz.size(); ++i)
     if (used[i]) {
       index[i] = g.node_count();
@@ -46,6 +49,10 @@ Grid compact(std::vector<Vec3> xyz, std::vector<std::array<int, 3>> triangles) {
     for (int& v : t) v = index[v];
     g.triangles.push_back(t);
   }
+  for (auto& p : polygons) {
+    for (int& v : p) v = index[v];
+    g.polygons.push_back(std::move(p));
+  }
   rebuild_rods(g);
   return g;
 }
@@ -54,6 +61,7 @@ Grid read_obj(const std::string& path) {
   Lines lines(path);
   std::vector<Vec3> xyz;
   std::vector<std::array<int, 3>> tris;
+  std::vector<std::vector<int>> polygons;
   std::vector<std::array<int, 2>> rods;
   std::string line;
   auto index = [&](const std::string& token) {
@@ -85,11 +93,11 @@ Grid read_obj(const std::string& path) {
       while (s >> token) ids.push_back(index(token));
       if (key == "f") {
         if (ids.size() < 3) lines.fail("a face needs at least 3 vertices");
-        for (size_t k = 1; k + 1 < ids.size(); ++k) {
-          std::array<int, 3> t{ids[0], ids[k], ids[k + 1]};
-          if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) lines.fail("a face repeats a vertex");
-          tris.push_back(t);
-        }
+        std::vector<int> sorted = ids;
+        std::sort(sorted.begin(), sorted.end());
+        if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) lines.fail("a face repeats a vertex");
+        if (ids.size() == 3) tris.push_back({ids[0], ids[1], ids[2]});
+        else polygons.push_back(std::move(ids));
       } else {
         if (ids.size() < 2) lines.fail("a line needs at least 2 vertices");
         for (size_t k = 0; k + 1 < ids.size(); ++k)
@@ -97,7 +105,7 @@ Grid read_obj(const std::string& path) {
       }
     }
   }
-  if (!tris.empty()) return compact(std::move(xyz), std::move(tris));
+  if (!tris.empty() || !polygons.empty()) return compact(std::move(xyz), std::move(tris), std::move(polygons));
   if (rods.empty()) throw InvalidInput(path + ": no faces or lines: not a grid");
   Grid g;
   g.xyz = std::move(xyz);
@@ -115,6 +123,7 @@ Grid read_msh(const std::string& path) {
   std::unordered_map<long, int> node_index;
   std::vector<Vec3> xyz;
   std::vector<std::array<int, 3>> tris;
+  std::vector<std::vector<int>> polygons;
   auto node_of = [&](long tag) {
     auto it = node_index.find(tag);
     if (it == node_index.end()) lines.fail("element refers to unknown node " + std::to_string(tag));
@@ -176,6 +185,14 @@ Grid read_msh(const std::string& path) {
         if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) lines.fail("a triangle repeats a node");
         tris.push_back(t);
       };
+      auto add_quad = [&](std::istringstream& s) {
+        std::vector<int> q(4);
+        for (int& v : q) v = node_of(parse<long>(s, lines, "node tag"));
+        std::vector<int> sorted = q;
+        std::sort(sorted.begin(), sorted.end());
+        if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) lines.fail("a quadrangle repeats a node");
+        polygons.push_back(std::move(q));
+      };
       if (version < 3) {
         long n = parse_count(head, lines, "element count");
         for (long i = 0; i < n; ++i) {
@@ -186,6 +203,7 @@ Grid read_msh(const std::string& path) {
           if (ntags < 0 || ntags > 64) lines.fail("tag count out of range");
           for (int k = 0; k < ntags; ++k) parse<long>(s, lines, "tag");
           if (type == 2) add_triangle(s);
+          if (type == 3) add_quad(s);
         }
       } else {
         long blocks = parse_count(head, lines, "block count");
@@ -199,13 +217,14 @@ Grid read_msh(const std::string& path) {
             std::istringstream s(lines.next_required("an element"));
             parse<long>(s, lines, "element tag");
             if (type == 2) add_triangle(s);
+            if (type == 3) add_quad(s);
           }
         }
       }
     }
   }
-  if (tris.empty()) throw InvalidInput(path + ": no triangles: not a triangular grid");
-  return compact(std::move(xyz), std::move(tris));
+  if (tris.empty() && polygons.empty()) throw InvalidInput(path + ": no triangles or quadrangles: not a grid");
+  return compact(std::move(xyz), std::move(tris), std::move(polygons));
 }
 
 }  // namespace

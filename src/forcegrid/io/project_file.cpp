@@ -146,7 +146,7 @@ Project read_table(const toml::table& root, const std::string& path) {
   Project p;
   p.path = path;
   r.only(root, "the project", {"surface", "grid", "material", "support", "load", "combination",
-                               "trajectories", "frame", "output", "fem"});
+                               "trajectories", "frame", "quadgrid", "output", "fem"});
 
   const toml::table* surface = table(root, "surface", r);
   if (!surface) throw InvalidInput(path + ": missing [surface] with source = \"file.step#1\" or \"builtin:NAME\"");
@@ -311,6 +311,59 @@ Project read_table(const toml::table& root, const std::string& path) {
       fs.self_weight = *w->value<bool>();
     }
     fs.reference_section = r.text(*f, "reference_section", fs.reference_section, "frame");
+  }
+  if (const toml::table* q = table(root, "quadgrid", r)) {
+    r.only(*q, "[quadgrid]", {"spacing", "spacing_across", "cell", "flattening", "lattice", "fit_spacing",
+                              "triangulate", "guide_lines", "guide_lines_uv"});
+    QuadGridSpec& qs = p.quadgrid;
+    for (auto [key, value] : {std::pair{"spacing", &qs.spacing}, {"spacing_across", &qs.spacing_across}, {"cell", &qs.cell}}) {
+      *value = r.number(*q, key, 0.0, "quadgrid");
+      if (q->get(key) && !(*value > 0)) r.fail(q->get(key), std::string("quadgrid.") + key + " must be a positive length [m]");
+    }
+    qs.flattening = r.text(*q, "flattening", qs.flattening, "quadgrid");
+    if (qs.flattening != "rigid" && qs.flattening != "area" && qs.flattening != "conformal")
+      r.fail(q->get("flattening"), "quadgrid.flattening must be rigid, area or conformal");
+    qs.lattice = r.text(*q, "lattice", qs.lattice, "quadgrid");
+    if (qs.lattice != "rectangular" && qs.lattice != "offset")
+      r.fail(q->get("lattice"), "quadgrid.lattice must be rectangular or offset");
+    for (auto [key, value] : {std::pair{"fit_spacing", &qs.fit_spacing}, {"triangulate", &qs.triangulate}})
+      if (const toml::node* b = q->get(key)) {
+        if (!b->is_boolean()) r.fail(b, std::string("quadgrid.") + key + " must be true or false");
+        *value = *b->value<bool>();
+      }
+    // guide_lines = [[[x, y, z], ...], [[x, y, z], ...]], guide_lines_uv = [[[u, v], ...], [...]]
+    auto lines = [&](const char* key, size_t dim, const char* form, auto add) {
+      const toml::node* n = q->get(key);
+      if (!n) return;
+      const std::string what = std::string("quadgrid.") + key + " must be two polylines of at least two " + form + " points";
+      const toml::array* a = n->as_array();
+      if (!a || a->size() != 2) r.fail(n, what);
+      for (size_t line = 0; line < 2; ++line) {
+        const toml::array* pts = (*a)[line].as_array();
+        if (!pts || pts->size() < 2) r.fail(n, what);
+        for (const auto& e : *pts) {
+          const toml::array* c = e.as_array();
+          if (!c || c->size() != dim) r.fail(n, what);
+          Vec3 v = Vec3::Zero();
+          for (size_t i = 0; i < dim; ++i) {
+            auto d = (*c)[i].value<double>();
+            if (!d || !std::isfinite(*d)) r.fail(n, what);
+            v(i) = *d;
+          }
+          add(line, v);
+        }
+      }
+    };
+    lines("guide_lines", 3, "[x, y, z]", [&](size_t line, const Vec3& v) {
+      qs.guide_lines.resize(2);
+      qs.guide_lines[line].push_back(v);
+    });
+    lines("guide_lines_uv", 2, "[u, v]", [&](size_t line, const Vec3& v) {
+      qs.guide_lines_uv.resize(2);
+      qs.guide_lines_uv[line].emplace_back(v.x(), v.y());
+    });
+    if (!qs.guide_lines.empty() && !qs.guide_lines_uv.empty())
+      r.fail(q->get("guide_lines"), "quadgrid: give guide_lines or guide_lines_uv, not both");
   }
   if (const toml::table* o = table(root, "output", r)) {
     r.only(*o, "[output]", {"dir"});

@@ -50,6 +50,21 @@ struct FrameSpec {
   std::string reference_section = "60x180x6";  //!< uniform RHS b x h x t [mm] of the comparison
 };
 
+//! The [quadgrid] table: the quadrilateral grid of seed 2 (docs/quadgrid.md).
+struct QuadGridSpec {
+  double spacing = 0;             //!< s [m]; 0: the grid's h
+  double spacing_across = 0;      //!< s2 [m]; 0: s
+  double cell = 0;                //!< cells of the discrete surface [m]; 0: s / 3
+  std::string flattening = "rigid";    //!< rigid | area | conformal
+  std::string lattice = "rectangular"; //!< rectangular | offset
+  bool fit_spacing = true;
+  bool triangulate = false;
+  //! Two guide lines, as (u,v) polylines (`guide_lines_uv`) or 3D polylines (`guide_lines`); none:
+  //! the middle iso-lines.
+  std::vector<std::vector<Vec2>> guide_lines_uv;
+  std::vector<std::vector<Vec3>> guide_lines;
+};
+
 struct Project {
   std::string path;                 //!< the file itself
   std::string surface;              //!< surface spec, relative paths resolved against the file
@@ -67,6 +82,7 @@ struct Project {
   std::vector<Vec3> trajectory_seeds;     //!< manual seeds [m] (`seeds`); none: automatic
   std::vector<Vec2> trajectory_seeds_uv;  //!< manual seeds in (u,v) (`seeds_uv`)
   FrameSpec frame;
+  QuadGridSpec quadgrid;
   std::string output_dir = "out";
 };
 

@@ -28,7 +28,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 //! consistently oriented (another tool's) still gets its normals.
 std::vector<Vec3> node_normals(const Grid& g) {
   std::vector<Vec3> n(g.xyz.size(), Vec3::Zero());
-  for (const auto& t : g.triangles) {
+  for (const auto& t : panel_triangles(g)) {
     Vec3 a = (g.xyz[t[1]] - g.xyz[t[0]]).cross(g.xyz[t[2]] - g.xyz[t[0]]);
     for (int k : t) n[k] += n[k].dot(a) < 0 ? Vec3(-a) : a;
   }
@@ -168,17 +168,27 @@ FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int
     std::vector<Vec3> nodal(m.node_count(), Vec3::Zero());
     if (l.type == "self_weight" || l.type == "snow" || l.type == "wind") {
       const AreaLoad type = l.type == "self_weight" ? AreaLoad::self_weight : l.type == "snow" ? AreaLoad::snow : AreaLoad::wind;
-      std::vector<Vec3> per_triangle = triangle_forces(grid.xyz, grid.triangles, type, l.value, l.direction);
+      // Polygon panels (quad grids) carry their load as fans of triangles.
+      const std::vector<std::array<int, 3>> fans = panel_triangles(grid);
+      std::vector<Vec3> per_triangle = triangle_forces(grid.xyz, fans, type, l.value, l.direction);
       if (spec.load_transfer == "nodes") {
-        nodal = lump_to_nodes(grid.triangles, per_triangle, grid.xyz.size());
-      } else {  // a third of each panel's load along each of its rods, uniform
-        for (size_t t = 0; t < grid.triangles.size(); ++t)
-          for (int k = 0; k < 3; ++k) {
-            int a = grid.triangles[t][k], b = grid.triangles[t][(k + 1) % 3];
+        nodal = lump_to_nodes(fans, per_triangle, grid.xyz.size());
+      } else {  // an equal share of each panel's load along each of its n rods, uniform
+        std::vector<std::vector<int>> panels;
+        for (const auto& t : grid.triangles) panels.push_back({t[0], t[1], t[2]});
+        for (const auto& q : grid.polygons) panels.push_back(q);
+        std::vector<Vec3> per_panel(panels.size(), Vec3::Zero());
+        for (size_t t = 0, panel = 0; panel < panels.size(); ++panel)
+          for (size_t k = 2; k < panels[panel].size(); ++k) per_panel[panel] += per_triangle[t++];
+        for (size_t q = 0; q < panels.size(); ++q) {
+          const auto& pn = panels[q];
+          for (size_t k = 0; k < pn.size(); ++k) {
+            int a = pn[k], b = pn[(k + 1) % pn.size()];
             int e = member_of.at({std::min(a, b), std::max(a, b)});
             const double L = (grid.xyz[b] - grid.xyz[a]).norm();
-            member_load[e] += factor * per_triangle[t] / (3.0 * L);
+            member_load[e] += factor * per_panel[q] / (double(pn.size()) * L);
           }
+        }
         Vec3 total = Vec3::Zero();
         for (const auto& f : per_triangle) total += f;
         cases.push_back({{"name", l.name}, {"type", l.type}, {"factor", factor}, {"resultant_kn", {total.x(), total.y(), total.z()}}});

@@ -1,4 +1,5 @@
 #include "forcegrid/pipeline/mesh_job.h"
+#include "forcegrid/pipeline/quadgrid_job.h"
 
 #include <chrono>
 
@@ -65,6 +66,7 @@ nlohmann::json quality_report(const std::string& grid_path, const QualityOptions
   nlohmann::json j;
   j["grid"] = grid_section(measure_quality(grid, options), options);
   j["grid"]["source"] = grid_path;
+  if (!grid.polygons.empty()) j["quad"] = quad_quality_section(measure_quad_quality(grid));
   if (!field_path.empty()) {
     AlignmentStats a = measure_alignment(grid, read_principal_directions(field_path));
     j["grid"]["aligned_share_10deg"] = a.aligned_share_10deg;

@@ -1,0 +1,52 @@
+// forcegrid quadgrid PROJECT.toml: the quadrilateral grid of seed 2 (flattening and guide lines),
+// compared with the same lattice laid out directly in (u,v); --frame goes on to the frame sizing.
+#include <cstdio>
+#include <memory>
+
+#include "commands.h"
+#include "forcegrid/io/project_file.h"
+#include "forcegrid/pipeline/quadgrid_job.h"
+
+namespace forcegrid::cli {
+
+void add_quadgrid(CLI::App& app, Common& common) {
+  auto* cmd = app.add_subcommand("quadgrid", "quadrilateral grid by surface flattening and guide lines ([quadgrid] table)");
+  auto a = std::make_shared<ProjectArgs>();
+  auto frame = std::make_shared<bool>(false);
+  a->add(*cmd);
+  cmd->add_flag("--frame", *frame, "also analyse and size the quad grid as a steel frame");
+  cmd->callback([a, frame, &common] {
+    Project p = read_project(a->project);
+    std::string out = a->out_dir(p.output_dir);
+    Progress progress(common.progress_enabled());
+    QuadGridRun r = run_quadgrid_job(p, out, progress, *frame);
+    if (common.quiet) return;
+    const auto& q = r.report["quadgrid"];
+    auto line = [](const char* what, const nlohmann::json& g) {
+      std::printf("%s: %d nodes, %d rods, %d quads, %d other cells; corners off 90 deg by %.2f (max %.1f), "
+                  "rods %.3f m +- %.1f%%, planarity %.5f; flattening changes areas by %.2f%%, angles by %.2f deg\n",
+                  what, g["nodes"].get<int>(), g["rods"].get<int>(), g["quads"].get<int>(), g["other_cells"].get<int>(),
+                  g["shape_index_mean_deg"].get<double>(), g["shape_index_max_deg"].get<double>(),
+                  g["rod_length_mean_m"].get<double>(), 100 * g["rod_length_deviation"].get<double>(),
+                  g["planarity"].get<double>(), 100 * g["distortion"]["area_mean"].get<double>(),
+                  g["distortion"]["angle_mean_deg"].get<double>());
+    };
+    line("quad grid", q["grid"]);
+    line("same lattice in (u,v)", q["unflattened"]);
+    std::printf("flattening reduces the shape index by %.1f%% and the rod-length deviation by %.1f%%\n",
+                q["reduction_percent"]["shape_index_mean"].get<double>(),
+                q["reduction_percent"]["rod_length_deviation"].get<double>());
+    if (r.frame) {
+      const auto& f = r.report["frame"];
+      std::printf("frame: %d members, steel %.0f kg (%.0f kg above the lightest section), max utilisation %.2f, "
+                  "%d failing, buckling factor %s\n",
+                  f["members"].get<int>(), f["steel_kg"].get<double>(), f["steel_above_floor_kg"].get<double>(),
+                  f["max_utilisation"].get<double>(), f["failing_members"].get<int>(),
+                  f["buckling_factor"].is_null() ? "none" : std::to_string(f["buckling_factor"].get<double>()).c_str());
+    }
+    std::printf("outputs in %s/ (grid.obj with quadrilateral faces, grid.vtu, grid.msh, grid.dxf, nodes.csv, members.csv, report.json)\n",
+                out.c_str());
+  });
+}
+
+}  // namespace forcegrid::cli

@@ -1,0 +1,129 @@
+#include "forcegrid/pipeline/quadgrid_job.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "forcegrid/core/errors.h"
+#include "forcegrid/io/cad_files.h"
+#include "forcegrid/io/output_dir.h"
+#include "forcegrid/io/report_json.h"
+#include "forcegrid/meshing/surface_mesher.h"
+#include "forcegrid/pipeline/grid_job.h"
+#include "forcegrid/pipeline/mesh_job.h"
+
+namespace forcegrid {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+nlohmann::json figures(const QuadGrid& q) {
+  const FlatteningDistortion& d = q.distortion;
+  nlohmann::json j = quad_quality_section(q.quality);
+  j["spacing_m"] = {q.spacing.x(), q.spacing.y()};
+  j["distortion"] = {{"area_mean", d.area_mean}, {"area_max", d.area_max}, {"angle_mean_deg", d.angle_mean_deg},
+                     {"angle_max_deg", d.angle_max_deg}, {"flipped_triangles", d.flipped}};
+  return j;
+}
+
+//! Reduction of a figure from the unflattened grid to the flattened one [%] (positive: better).
+double reduction(double flattened, double unflattened) {
+  return unflattened > 0 ? 100.0 * (unflattened - flattened) / unflattened : 0.0;
+}
+
+}  // namespace
+
+nlohmann::json quad_quality_section(const QuadQuality& m) {
+  return {{"nodes", m.nodes}, {"rods", m.rods}, {"quads", m.quads}, {"other_cells", m.other_cells},
+          {"shape_index_mean_deg", m.shape_index_mean_deg}, {"shape_index_max_deg", m.shape_index_max_deg},
+          {"rod_length_mean_m", m.rod_length_mean}, {"rod_length_deviation", m.rod_length_deviation},
+          {"planarity", m.planarity}};
+}
+
+QuadGridOptions quadgrid_options(const Project& p, const Face& face, const DiscreteSurface& s) {
+  const QuadGridSpec& q = p.quadgrid;
+  QuadGridOptions o;
+  o.spacing = q.spacing > 0 ? q.spacing : p.grid.h;
+  o.spacing_across = q.spacing_across > 0 ? q.spacing_across : o.spacing;
+  o.flattening = parse_flattening(q.flattening);
+  o.offset_lines = q.lattice == "offset";
+  o.fit_spacing = q.fit_spacing;
+  o.triangulate = q.triangulate;
+  if (!q.guide_lines_uv.empty()) o.guides_uv = {q.guide_lines_uv[0], q.guide_lines_uv[1]};
+  for (size_t line = 0; line < q.guide_lines.size(); ++line)
+    for (const Vec3& x : q.guide_lines[line]) {
+      int nearest = 0;
+      for (int v = 1; v < s.vertex_count(); ++v)
+        if ((s.xyz[v] - x).squaredNorm() < (s.xyz[nearest] - x).squaredNorm()) nearest = v;
+      o.guides_uv[line].push_back(face.project(x, face.wrap(s.uv[nearest])));
+    }
+  return o;
+}
+
+QuadGridRun quadgrid_project(const Project& p, const Face& face, Progress& progress) {
+  QuadGridRun r;
+  const double s = p.quadgrid.spacing > 0 ? p.quadgrid.spacing : p.grid.h;
+  const double cell = p.quadgrid.cell > 0 ? p.quadgrid.cell : s / 3.0;
+  check_size(face, {s, s, s, {}});
+  check_size(face, {cell, cell, cell, {}});
+  auto t0 = Clock::now();
+  progress.begin("discrete surface");
+  DiscreteSurface surface = discrete_surface(face, cell, progress);
+  progress.end();
+  const double surface_s = seconds_since(t0);
+  QuadGridOptions o = quadgrid_options(p, face, surface);
+  progress.begin("flattening and lattice");
+  r.flattened = make_quad_grid(face, surface, o);
+  o.flatten = false;
+  r.unflattened = make_quad_grid(face, surface, o);
+  progress.end();
+  if (r.flattened.grid.polygons.empty() && r.flattened.grid.triangles.empty())
+    throw MeshingError("the lattice left no cell on the surface: spacing " + std::to_string(s) + " m is too large for it");
+
+  nlohmann::json& q = r.report;
+  q["method"] = "flattening_guide_lines";
+  q["flattening"] = p.quadgrid.flattening;
+  q["lattice"] = p.quadgrid.lattice;
+  q["guide_lines"] = !p.quadgrid.guide_lines.empty() ? "3d" : !p.quadgrid.guide_lines_uv.empty() ? "uv" : "middle_iso_lines";
+  q["cell_m"] = cell;
+  q["discrete_surface"] = {{"vertices", surface.vertex_count()}, {"triangles", surface.triangles.size()}};
+  q["triangulated"] = p.quadgrid.triangulate;
+  q["grid"] = figures(r.flattened);
+  q["unflattened"] = figures(r.unflattened);
+  q["reduction_percent"] = {
+      {"shape_index_mean", reduction(r.flattened.quality.shape_index_mean_deg, r.unflattened.quality.shape_index_mean_deg)},
+      {"rod_length_deviation", reduction(r.flattened.quality.rod_length_deviation, r.unflattened.quality.rod_length_deviation)},
+      {"planarity_excess", reduction(r.flattened.quality.planarity - 1, r.unflattened.quality.planarity - 1)}};
+  q["timings"] = {{"discrete_surface_s", surface_s}, {"flatten_s", r.flattened.flatten_s}, {"lattice_s", r.flattened.lattice_s}};
+  return r;
+}
+
+QuadGridRun run_quadgrid_job(const Project& p, const std::filesystem::path& out_dir, Progress& progress, bool with_frame) {
+  const auto t_start = Clock::now();
+  Face face = load_surface(p.surface);
+  check_size(face, p.grid);
+  StagedOutput out(out_dir);
+  QuadGridRun r = quadgrid_project(p, face, progress);
+  const Grid& grid = r.flattened.grid;
+  nlohmann::json report;
+  report["surface"] = surface_section(face);
+  report["quadgrid"] = r.report;
+  if (with_frame) {
+    progress.begin("frame analysis and sizing");
+    std::vector<int> node_loop;
+    std::vector<std::array<int, 2>> node_edges;
+    boundary_tags(face, grid, 0.01 * std::min(r.flattened.spacing.x(), r.flattened.spacing.y()), node_loop, node_edges);
+    r.frame = frame_project(p, grid, node_loop, node_edges);
+    progress.end();
+    report["frame"] = r.frame->report;
+  }
+  write_grid_files(grid, out);
+  if (r.frame) write_frame_files(grid, *r.frame, out);
+  report["timings"] = {{"total_s", seconds_since(t_start)}};
+  write_json(report, out.path("report.json"));
+  out.commit();
+  r.report = std::move(report);
+  return r;
+}
+
+}  // namespace forcegrid

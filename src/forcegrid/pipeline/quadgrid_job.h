@@ -1,0 +1,36 @@
+#pragma once
+// The quadrilateral grid of one project (issue 6, seed 2): the discrete surface, flattened, the
+// lattice from the guide lines, mapped back; the same lattice laid out directly in (u,v) for
+// comparison; optionally the frame analysis and sizing on the quad grid. Behind `forcegrid quadgrid`.
+#include <filesystem>
+#include <optional>
+
+#include <nlohmann/json.hpp>
+
+#include "forcegrid/io/project_file.h"
+#include "forcegrid/pipeline/frame_job.h"
+#include "forcegrid/quadgrid/quadgrid.h"
+
+namespace forcegrid {
+
+struct QuadGridRun {
+  QuadGrid flattened;    //!< the grid
+  QuadGrid unflattened;  //!< the same lattice in (u,v), for the comparison
+  std::optional<FrameRun> frame;
+  nlohmann::json report;  //!< the "quadgrid" section
+};
+
+//! The quad-grid figures of report.json (quadgrid.grid, and `forcegrid quality` of a grid with quads).
+nlohmann::json quad_quality_section(const QuadQuality& q);
+
+//! The options of the project's [quadgrid] table, guide lines carried to (u,v) on the discrete surface.
+QuadGridOptions quadgrid_options(const Project& p, const Face& face, const DiscreteSurface& surface);
+
+//! Both grids and the "quadgrid" report section.
+QuadGridRun quadgrid_project(const Project& p, const Face& face, Progress& progress);
+
+//! Writes the grid outputs (grid.obj with quadrilateral faces, grid.vtu, nodes.csv, members.csv,
+//! grid.dxf, grid.msh) and report.json into out, all or nothing; with_frame, the frame too.
+QuadGridRun run_quadgrid_job(const Project& p, const std::filesystem::path& out, Progress& progress, bool with_frame);
+
+}  // namespace forcegrid

@@ -1,0 +1,144 @@
+#include "forcegrid/quadgrid/discrete_surface.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "forcegrid/meshing/surface_mesher.h"
+
+namespace forcegrid {
+
+DiscreteSurface discrete_surface(const Face& face, double cell, Progress& progress) {
+  MeshOptions o;
+  o.size = {cell, 0.6 * cell, 1.6 * cell, {}};
+  o.optimize_rounds = 2;
+  SurfaceMesh mesh = mesh_surface(face, o, progress);
+  const Grid& g = mesh.grid;
+  const Vec2 periods = face.periods();
+
+  // Each triangle takes the periodic images of its corners that keep it compact; a node gets one
+  // copy per image it is used with (two along a seam). Poles stay one vertex: flattening works on
+  // the 3D triangles only.
+  DiscreteSurface s;
+  std::vector<char> pole(g.xyz.size(), 0);
+  for (size_t i = 0; i < g.xyz.size(); ++i)
+    for (int ei : mesh.node_edges[i])
+      for (const auto& loop : face.loops())
+        for (const auto& be : loop.edges)
+          if (ei >= 0 && be.edge_index == ei && be.degenerate) pole[i] = 1;
+  std::map<std::array<int, 3>, int> copy;  // (node, shift in u, shift in v) -> vertex
+  for (const auto& t : g.triangles) {
+    std::array<Vec2, 3> uv{g.uv[t[0]], g.uv[t[1]], g.uv[t[2]]};
+    std::array<std::array<int, 2>, 3> shift{};
+    for (int d = 0; d < 2; ++d) {
+      const double period = periods[d];
+      if (period <= 0) continue;
+      // Into [lo, lo + period) first, so that the cut runs along the seam and nothing else moves.
+      const double base = face.uv_min()[d];
+      for (int k = 0; k < 3; ++k) {
+        double w = std::fmod(uv[k][d] - base, period);
+        if (w < 0) w += period;
+        if (period - w < 1e-12 * period) w = 0;
+        uv[k][d] = base + w;
+      }
+      double lo = 1e300, hi = -1e300;
+      for (int k = 0; k < 3; ++k)
+        if (!pole[t[k]]) lo = std::min(lo, uv[k][d]), hi = std::max(hi, uv[k][d]);
+      if (hi - lo <= 0.5 * period) continue;
+      for (int k = 0; k < 3; ++k)
+        if (!pole[t[k]] && uv[k][d] < 0.5 * (lo + hi)) uv[k][d] += period, shift[k][d] = 1;
+    }
+    std::array<int, 3> tri;
+    for (int k = 0; k < 3; ++k) {
+      auto [it, fresh] = copy.emplace(std::array<int, 3>{t[k], shift[k][0], shift[k][1]}, s.vertex_count());
+      if (fresh) {
+        s.xyz.push_back(g.xyz[t[k]]);
+        s.uv.push_back(uv[k]);
+        s.node.push_back(t[k]);
+        const auto& e = mesh.node_edges[t[k]];
+        // Real boundary: the node lies on a face edge that is neither a seam nor a pole.
+        bool real = false;
+        int edges = 0;
+        for (int ei : e) {
+          if (ei < 0) continue;
+          ++edges;
+          for (const auto& loop : face.loops())
+            for (const auto& be : loop.edges)
+              if (be.edge_index == ei && !be.seam && !be.degenerate) real = true;
+        }
+        s.on_boundary.push_back(real);
+        s.corner.push_back(edges >= 2 && e[0] != e[1]);
+      }
+      tri[k] = it->second;
+    }
+    s.triangles.push_back(tri);
+  }
+
+  // Boundary loops of the cut surface: directed edges without a twin, chained.
+  std::map<std::pair<int, int>, int> directed;
+  for (const auto& t : s.triangles)
+    for (int k = 0; k < 3; ++k) directed[{t[k], t[(k + 1) % 3]}] = 1;
+  std::map<int, int> next;
+  for (const auto& [e, _] : directed)
+    if (!directed.count({e.second, e.first})) next[e.first] = e.second;
+  std::vector<char> used(s.xyz.size(), 0);
+  for (const auto& [start, _] : next) {
+    if (used[start]) continue;
+    std::vector<int> loop;
+    for (int v = start; !used[v]; v = next.at(v)) {
+      used[v] = 1;
+      loop.push_back(v);
+      if (!next.count(v)) break;
+    }
+    s.loops.push_back(std::move(loop));
+  }
+  return s;
+}
+
+SurfaceLocator::SurfaceLocator(const DiscreteSurface& surface, const Vec2& periods) : s_(surface), periods_(periods) {
+  Vec2 hi = Vec2::Constant(-1e300);
+  lo_ = Vec2::Constant(1e300);
+  for (const Vec2& p : s_.uv) lo_ = lo_.cwiseMin(p), hi = hi.cwiseMax(p);
+  const double n = std::sqrt(std::max<size_t>(1, s_.triangles.size()));
+  nx_ = ny_ = std::max(1, static_cast<int>(n));
+  cell_ = ((hi - lo_) / double(nx_)).cwiseMax(Vec2::Constant(1e-12));
+  buckets_.resize(size_t(nx_) * ny_);
+  for (size_t t = 0; t < s_.triangles.size(); ++t) {
+    Vec2 a = Vec2::Constant(1e300), b = Vec2::Constant(-1e300);
+    for (int v : s_.triangles[t]) a = a.cwiseMin(s_.uv[v]), b = b.cwiseMax(s_.uv[v]);
+    const int i0 = std::clamp(int((a.x() - lo_.x()) / cell_.x()), 0, nx_ - 1), i1 = std::clamp(int((b.x() - lo_.x()) / cell_.x()), 0, nx_ - 1);
+    const int j0 = std::clamp(int((a.y() - lo_.y()) / cell_.y()), 0, ny_ - 1), j1 = std::clamp(int((b.y() - lo_.y()) / cell_.y()), 0, ny_ - 1);
+    for (int i = i0; i <= i1; ++i)
+      for (int j = j0; j <= j1; ++j) buckets_[size_t(i) * ny_ + j].push_back(static_cast<int>(t));
+  }
+}
+
+int SurfaceLocator::locate_once(const Vec2& uv, Vec3& bary) const {
+  const double fx = (uv.x() - lo_.x()) / cell_.x(), fy = (uv.y() - lo_.y()) / cell_.y();
+  if (!(fx >= 0 && fy >= 0 && fx <= nx_ && fy <= ny_)) return -1;
+  const int i = std::min(int(fx), nx_ - 1), j = std::min(int(fy), ny_ - 1);
+  int best = -1;
+  double best_min = -1e300;
+  for (int t : buckets_[size_t(i) * ny_ + j]) {
+    const auto& tri = s_.triangles[t];
+    const Vec2 &a = s_.uv[tri[0]], &b = s_.uv[tri[1]], &c = s_.uv[tri[2]];
+    const double area = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+    if (area == 0) continue;
+    auto cross = [](const Vec2& p, const Vec2& q, const Vec2& r) { return (q - p).x() * (r - p).y() - (q - p).y() * (r - p).x(); };
+    Vec3 w(cross(uv, b, c) / area, cross(a, uv, c) / area, cross(a, b, uv) / area);
+    if (w.minCoeff() > best_min) best_min = w.minCoeff(), best = t, bary = w;
+  }
+  return best_min >= -1e-9 ? best : -1;
+}
+
+int SurfaceLocator::locate(const Vec2& uv, Vec3& bary) const {
+  for (int su : {0, -1, 1})
+    for (int sv : {0, -1, 1}) {
+      if ((su && periods_.x() <= 0) || (sv && periods_.y() <= 0)) continue;
+      const int t = locate_once(uv + Vec2(su * periods_.x(), sv * periods_.y()), bary);
+      if (t >= 0) return t;
+    }
+  return -1;
+}
+
+}  // namespace forcegrid

@@ -1,0 +1,582 @@
+#include "forcegrid/quadgrid/lattice.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+
+namespace forcegrid {
+namespace {
+
+using Edge = std::array<int, 2>;
+Edge key(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
+
+double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+struct UnionFind {
+  std::vector<int> parent;
+  int find(int a) { return parent[a] == a ? a : parent[a] = find(parent[a]); }
+  void join(int into, int from) { parent[find(from)] = find(into); }
+};
+
+//! One place along the cut surface's boundary where the lattice has a node.
+struct BoundaryEntry {
+  int loop, node;
+  double pos;  //!< edge index in the loop plus the fraction along it
+  bool seam;
+};
+
+class Builder {
+ public:
+  Builder(const DiscreteSurface& s, const std::vector<Vec2>& xy, const LatticeOptions& o) : s_(s), xy_(xy), o_(o) {
+    s_min_ = std::min(o.s1, o.s2);
+    for (size_t t = 0; t < s_.triangles.size(); ++t)
+      for (int k = 0; k < 3; ++k) {
+        auto& sides = edge_triangles_.try_emplace(key(s_.triangles[t][k], s_.triangles[t][(k + 1) % 3]), Edge{-1, -1}).first->second;
+        (sides[0] < 0 ? sides[0] : sides[1]) = static_cast<int>(t);
+      }
+    for (size_t l = 0; l < s_.loops.size(); ++l) {
+      const auto& loop = s_.loops[l];
+      for (size_t k = 0; k < loop.size(); ++k) {
+        const int a = loop[k], b = loop[(k + 1) % loop.size()];
+        boundary_edge_[key(a, b)] = {static_cast<int>(l), static_cast<int>(k)};
+        by_nodes_[{s_.node[a], s_.node[b]}] = {static_cast<int>(l), static_cast<int>(k)};
+      }
+    }
+  }
+
+  Lattice build(const std::array<std::vector<Vec2>, 2>& guides) {
+    for (int f = 0; f < 2; ++f) {
+      field_[f].resize(s_.vertex_count());
+      const double spacing = f == 0 ? o_.s1 : o_.s2;
+      for (int v = 0; v < s_.vertex_count(); ++v) {
+        double value = signed_distance(guides[f], xy_[v]) / spacing;
+        // A line through a vertex (a boundary the lattice lines up with) passes just beside it.
+        if (std::abs(value - std::round(value)) < 1e-7) value = std::round(value) + 1e-7;
+        field_[f][v] = value;
+      }
+    }
+    keep_lines_off_the_boundary();
+    count_folds();
+    for (int f = 0; f < 2; ++f) trace_family(f);
+    boundary_rods();
+    return finish();
+  }
+
+ private:
+  const DiscreteSurface& s_;
+  const std::vector<Vec2>& xy_;
+  LatticeOptions o_;
+  double s_min_ = 1;
+  std::map<Edge, Edge> edge_triangles_;
+  std::map<Edge, std::array<int, 2>> boundary_edge_;  // edge -> (loop, position)
+  std::map<std::pair<int, int>, std::array<int, 2>> by_nodes_;  // directed mesh-node pair -> (loop, position)
+  std::array<std::vector<double>, 2> field_;
+  std::vector<SurfacePoint> nodes_;
+  std::map<std::array<long, 2>, std::vector<int>> lattice_nodes_;  // (i, j) -> nodes
+  struct Rod {
+    int a, b;
+    Vec2 dir_a, dir_b;  // plane directions leaving a and leaving b
+  };
+  std::vector<Rod> rods_;
+  std::vector<BoundaryEntry> entries_;
+  std::vector<std::pair<int, int>> inside_left_;  // boundary half-edges with the surface on their left
+  int folded_ = 0;
+
+  Vec3 position(const SurfacePoint& p) const {
+    return p.w[0] * s_.xyz[p.v[0]] + p.w[1] * s_.xyz[p.v[1]] + p.w[2] * s_.xyz[p.v[2]];
+  }
+  Vec2 plane(const SurfacePoint& p) const { return p.w[0] * xy_[p.v[0]] + p.w[1] * xy_[p.v[1]] + p.w[2] * xy_[p.v[2]]; }
+  double value(int f, const SurfacePoint& p) const {
+    return p.w[0] * field_[f][p.v[0]] + p.w[1] * field_[f][p.v[1]] + p.w[2] * field_[f][p.v[2]];
+  }
+  int add_node(const SurfacePoint& p) {
+    nodes_.push_back(p);
+    return static_cast<int>(nodes_.size()) - 1;
+  }
+
+  //! A line that would run along the boundary within 2 % of a spacing weaves in and out of it (the
+  //! flattened boundary is straight only to within the flattening's accuracy, and a guide line's end
+  //! is found to within a triangle): such a line is left to the boundary itself, by moving the
+  //! boundary vertices along it to its inner side. Only where the boundary runs along the line (a
+  //! vertex and both its neighbours on the loop near it), not where a line crosses the boundary.
+  void keep_lines_off_the_boundary() {
+    constexpr double kNear = 0.02;
+    std::vector<std::vector<int>> neighbours(s_.vertex_count());
+    for (const auto& [e, _] : edge_triangles_) neighbours[e[0]].push_back(e[1]), neighbours[e[1]].push_back(e[0]);
+    std::vector<char> on_loop(s_.vertex_count(), 0);
+    for (const auto& loop : s_.loops)
+      for (int v : loop) on_loop[v] = 1;
+    for (int f = 0; f < 2; ++f) {
+      std::vector<double> moved = field_[f];
+      for (const auto& loop : s_.loops) {
+        const size_t n = loop.size();
+        for (size_t k = 0; k < n; ++k) {
+          const int v = loop[k];
+          const double c = std::round(field_[f][v]);
+          auto near = [&](int w) { return std::abs(field_[f][w] - c) < kNear; };
+          if (!near(v) || !near(loop[(k + n - 1) % n]) || !near(loop[(k + 1) % n])) continue;
+          double sum = 0;
+          for (int w : neighbours[v])
+            if (!on_loop[w]) sum += field_[f][w] - c;
+          if (sum != 0) moved[v] = c + (sum > 0 ? kNear : -kNear);
+        }
+      }
+      field_[f] = std::move(moved);
+    }
+  }
+
+  void count_folds() {
+    for (const auto& t : s_.triangles) {
+      const Vec2 a(field_[0][t[0]], field_[1][t[0]]), b(field_[0][t[1]], field_[1][t[1]]), c(field_[0][t[2]], field_[1][t[2]]);
+      const double plane_area = cross2(xy_[t[1]] - xy_[t[0]], xy_[t[2]] - xy_[t[0]]);
+      const double phi_area = cross2(b - a, c - a);
+      // Where the two families run parallel the image of the triangle is (nearly) flat.
+      folded_ += std::abs(phi_area) < 1e-3 * std::abs(plane_area) / (o_.s1 * o_.s2);
+    }
+  }
+
+  //! The point where field f crosses level c on edge (a, b).
+  SurfacePoint on_edge(int f, double c, int a, int b) const {
+    if (a > b) std::swap(a, b);
+    const double fa = field_[f][a], fb = field_[f][b];
+    const double t = std::clamp((c - fa) / (fb - fa), 0.0, 1.0);
+    SurfacePoint p;
+    p.v = {a, b, a};
+    p.w = Vec3(1 - t, t, 0);
+    return p;
+  }
+
+  //! The two edges of triangle t that level c of field f crosses.
+  std::array<Edge, 2> crossed_edges(int f, double c, int t) const {
+    std::array<Edge, 2> out{};
+    int n = 0;
+    const auto& tri = s_.triangles[t];
+    for (int k = 0; k < 3 && n < 2; ++k) {
+      const int a = tri[k], b = tri[(k + 1) % 3];
+      if ((field_[f][a] >= c) != (field_[f][b] >= c)) out[n++] = key(a, b);
+    }
+    return out;
+  }
+
+  int other_triangle(const Edge& e, int t) const {
+    const Edge& sides = edge_triangles_.at(e);
+    return sides[0] == t ? sides[1] : sides[0];
+  }
+
+  //! Registers the lattice node (i, j) at p, or returns the one already there.
+  int lattice_node(long i, long j, const SurfacePoint& p) {
+    auto& list = lattice_nodes_[{i, j}];
+    const Vec3 x = position(p);
+    for (int n : list)
+      if ((position(nodes_[n]) - x).norm() < 0.25 * s_min_) return n;
+    list.push_back(add_node(p));
+    return list.back();
+  }
+
+  void trace_family(int f) {
+    const int g = 1 - f;
+    std::map<long, std::vector<int>> by_level;
+    for (size_t t = 0; t < s_.triangles.size(); ++t) {
+      const auto& tri = s_.triangles[t];
+      const double lo = std::min({field_[f][tri[0]], field_[f][tri[1]], field_[f][tri[2]]});
+      const double hi = std::max({field_[f][tri[0]], field_[f][tri[1]], field_[f][tri[2]]});
+      for (long c = static_cast<long>(std::floor(lo)) + 1; c <= static_cast<long>(std::floor(hi)); ++c)
+        by_level[c].push_back(static_cast<int>(t));
+    }
+    for (const auto& [c, triangles] : by_level) {
+      std::map<int, char> visited;
+      for (int t : triangles) visited[t] = 0;
+      // Open lines start on the boundary; what is left are closed lines.
+      for (int pass = 0; pass < 2; ++pass)
+        for (int t : triangles) {
+          if (visited[t]) continue;
+          const auto edges = crossed_edges(f, double(c), t);
+          int start = -1;
+          for (int k = 0; k < 2; ++k)
+            if (other_triangle(edges[k], t) < 0) start = k;
+          if (pass == 0 && start < 0) continue;
+          walk(f, g, c, t, edges[std::max(start, 0)], start >= 0, visited);
+        }
+    }
+  }
+
+  void walk(int f, int g, long c, int t, Edge entry, bool open, std::map<int, char>& visited) {
+    std::vector<SurfacePoint> points{on_edge(f, double(c), entry[0], entry[1])};
+    std::vector<int> tri_of;  // triangle of each segment
+    bool closed = false;
+    while (true) {
+      visited[t] = 1;
+      const auto edges = crossed_edges(f, double(c), t);
+      const Edge exit = edges[0] == entry ? edges[1] : edges[0];
+      points.push_back(on_edge(f, double(c), exit[0], exit[1]));
+      tri_of.push_back(t);
+      const int next = other_triangle(exit, t);
+      if (next < 0) break;
+      auto it = visited.find(next);
+      if (it == visited.end()) break;  // cannot happen: the level crosses the neighbour
+      if (it->second) {
+        closed = !open;
+        break;
+      }
+      t = next, entry = exit;
+    }
+    // Events along the line: its ends on the boundary and the nodes where the other field is whole.
+    struct Event {
+      int node;
+      Vec2 forward;
+    };
+    std::vector<Event> events;
+    auto boundary_end = [&](const SurfacePoint& p, const Vec2& forward) {
+      const Edge e = key(p.v[0], p.v[1]);
+      auto it = boundary_edge_.find(e);
+      if (it == boundary_edge_.end()) return;
+      const auto [loop, k] = it->second;
+      const auto& lp = s_.loops[loop];
+      // Fraction along the loop's direction from lp[k] to lp[k+1].
+      const double t_along = lp[k] == p.v[0] ? p.w[1] : p.w[0];
+      SurfacePoint q = p;
+      q.kind = is_seam(loop, k) ? SurfacePoint::seam : SurfacePoint::boundary;
+      const int n = add_node(q);
+      entries_.push_back({loop, n, k + t_along, q.kind == SurfacePoint::seam});
+      events.push_back({n, forward});
+    };
+    const size_t m = points.size() - 1;
+    if (!closed) boundary_end(points[0], plane(points[1]) - plane(points[0]));
+    for (size_t k = 0; k < m; ++k) {
+      const double g0 = value(g, points[k]), g1 = value(g, points[k + 1]);
+      std::vector<long> whole;
+      if (g1 > g0)
+        for (long j = static_cast<long>(std::floor(g0)) + 1; j <= static_cast<long>(std::floor(g1)); ++j) whole.push_back(j);
+      else
+        for (long j = static_cast<long>(std::ceil(g0)) - 1; j >= static_cast<long>(std::ceil(g1)); --j) whole.push_back(j);
+      const Vec2 forward = plane(points[k + 1]) - plane(points[k]);
+      for (long j : whole) {
+        const double lambda = std::clamp((double(j) - g0) / (g1 - g0), 0.0, 1.0);
+        SurfacePoint p;
+        p.v = s_.triangles[tri_of[k]];
+        p.w = Vec3::Zero();
+        for (int e = 0; e < 2; ++e) {
+          const SurfacePoint& q = points[k + e];
+          const double share = e == 0 ? 1 - lambda : lambda;
+          for (int r = 0; r < 3; ++r)
+            for (int c3 = 0; c3 < 3; ++c3)
+              if (p.v[c3] == q.v[r]) {
+                p.w[c3] += share * q.w[r];
+                break;
+              }
+        }
+        const long i = f == 0 ? c : j, jj = f == 0 ? j : c;
+        events.push_back({lattice_node(i, jj, p), forward});
+      }
+    }
+    if (!closed) boundary_end(points[m], plane(points[m]) - plane(points[m - 1]));
+    const size_t n = events.size();
+    for (size_t k = 0; k + 1 < n + (closed ? 1 : 0); ++k) {
+      const Event &a = events[k], &b = events[(k + 1) % n];
+      if (a.node != b.node) rods_.push_back({a.node, b.node, a.forward, -b.forward});
+    }
+  }
+
+  bool is_seam(int loop, int k) const {
+    const auto& lp = s_.loops[loop];
+    const int a = lp[k], b = lp[(k + 1) % lp.size()];
+    return by_nodes_.count({s_.node[b], s_.node[a]}) > 0;
+  }
+
+  Vec2 loop_direction(int loop, int k) const {
+    const auto& lp = s_.loops[loop];
+    const int n = static_cast<int>(lp.size());
+    k = ((k % n) + n) % n;
+    return xy_[lp[(k + 1) % n]] - xy_[lp[k]];
+  }
+
+  Vec3 loop_point(int loop, double pos) const {
+    const auto& lp = s_.loops[loop];
+    const int n = static_cast<int>(lp.size());
+    const int k = std::min(static_cast<int>(std::floor(pos)), n - 1);
+    const double t = pos - k;
+    return (1 - t) * s_.xyz[lp[k]] + t * s_.xyz[lp[(k + 1) % n]];
+  }
+
+  SurfacePoint loop_surface_point(int loop, double pos, SurfacePoint::Kind kind) const {
+    const auto& lp = s_.loops[loop];
+    const int n = static_cast<int>(lp.size());
+    const int k = std::min(static_cast<int>(std::floor(pos)), n - 1);
+    SurfacePoint p;
+    p.v = {lp[k], lp[(k + 1) % n], lp[k]};
+    p.w = Vec3(1 - (pos - k), pos - k, 0);
+    p.kind = kind;
+    return p;
+  }
+
+  void boundary_rods() {
+    // Corners of the face, seam twins of every seam entry, and at least three nodes on any loop.
+    for (size_t l = 0; l < s_.loops.size(); ++l)
+      for (size_t k = 0; k < s_.loops[l].size(); ++k)
+        if (s_.corner[s_.loops[l][k]]) {
+          SurfacePoint p = loop_surface_point(int(l), double(k), SurfacePoint::corner);
+          entries_.push_back({int(l), add_node(p), double(k), false});
+        }
+    const size_t lattice_entries = entries_.size();
+    for (size_t e = 0; e < lattice_entries; ++e) {
+      if (!entries_[e].seam) continue;
+      const auto& lp = s_.loops[entries_[e].loop];
+      const int k = static_cast<int>(std::floor(entries_[e].pos));
+      const double t = entries_[e].pos - k;
+      const int a = lp[k], b = lp[(k + 1) % lp.size()];
+      const auto [l2, k2] = by_nodes_.at({s_.node[b], s_.node[a]});
+      const double pos2 = k2 + (1 - t);
+      entries_.push_back({l2, add_node(loop_surface_point(l2, pos2, SurfacePoint::seam)), pos2, true});
+    }
+    std::map<int, std::vector<BoundaryEntry>> per_loop;
+    for (const auto& e : entries_) per_loop[e.loop].push_back(e);
+    for (size_t l = 0; l < s_.loops.size(); ++l) {
+      auto& list = per_loop[int(l)];
+      if (list.size() < 3) {
+        for (int q = 0; q < 3; ++q) {
+          const double pos = (q + 0.5) * s_.loops[l].size() / 3.0;
+          list.push_back({int(l), add_node(loop_surface_point(int(l), pos, SurfacePoint::boundary)), pos, false});
+        }
+      }
+      std::sort(list.begin(), list.end(), [](const BoundaryEntry& a, const BoundaryEntry& b) { return a.pos < b.pos; });
+      // Neighbours closer than merge * s become one node (never on a seam: both sides must agree).
+      std::vector<BoundaryEntry> kept;
+      for (const auto& e : list) {
+        if (!kept.empty() && !e.seam && !kept.back().seam &&
+            (loop_point(int(l), e.pos) - loop_point(int(l), kept.back().pos)).norm() < o_.merge * s_min_) {
+          if (nodes_[e.node].kind == SurfacePoint::corner && nodes_[kept.back().node].kind != SurfacePoint::corner) {
+            merged_.push_back({e.node, kept.back().node});
+            kept.back() = e;
+          } else {
+            merged_.push_back({kept.back().node, e.node});
+          }
+          continue;
+        }
+        kept.push_back(e);
+      }
+      if (kept.size() > 3 && !kept.front().seam && !kept.back().seam &&
+          (loop_point(int(l), kept.front().pos) - loop_point(int(l), kept.back().pos)).norm() < o_.merge * s_min_) {
+        if (nodes_[kept.back().node].kind == SurfacePoint::corner && nodes_[kept.front().node].kind != SurfacePoint::corner) {
+          merged_.push_back({kept.back().node, kept.front().node});
+          kept.front() = kept.back();
+        } else {
+          merged_.push_back({kept.front().node, kept.back().node});
+        }
+        kept.pop_back();
+        std::sort(kept.begin(), kept.end(), [](const BoundaryEntry& a, const BoundaryEntry& b) { return a.pos < b.pos; });
+      }
+      // Long stretches without a line (the boundary running along the lattice) get nodes about s apart.
+      std::vector<BoundaryEntry> filled;
+      const int n = static_cast<int>(s_.loops[l].size());
+      for (size_t q = 0; q < kept.size(); ++q) {
+        const BoundaryEntry& a = kept[q];
+        const BoundaryEntry& b = kept[(q + 1) % kept.size()];
+        filled.push_back(a);
+        double end = b.pos <= a.pos ? b.pos + n : b.pos;
+        bool seam_between = a.seam || b.seam;
+        for (int k = static_cast<int>(std::floor(a.pos)); k < end && !seam_between; ++k) seam_between = is_seam(int(l), k % n);
+        if (seam_between) continue;
+        std::vector<double> arc{0};
+        std::vector<double> at{a.pos};
+        for (double p = std::floor(a.pos) + 1; p < end; p += 1) at.push_back(p);
+        at.push_back(end);
+        for (size_t r = 1; r < at.size(); ++r)
+          arc.push_back(arc.back() + (loop_point(int(l), std::fmod(at[r], n)) - loop_point(int(l), std::fmod(at[r - 1], n))).norm());
+        const int pieces = static_cast<int>(std::round(arc.back() / s_min_));
+        for (int piece = 1; piece < pieces && arc.back() > 1.5 * s_min_; ++piece) {
+          const double want = arc.back() * piece / pieces;
+          size_t r = 1;
+          while (r + 1 < arc.size() && arc[r] < want) ++r;
+          const double pos = at[r - 1] + (at[r] - at[r - 1]) * (want - arc[r - 1]) / std::max(1e-300, arc[r] - arc[r - 1]);
+          const double wrapped = std::fmod(pos, n);
+          filled.push_back({int(l), add_node(loop_surface_point(int(l), wrapped, SurfacePoint::boundary)), wrapped, false});
+        }
+      }
+      std::sort(filled.begin(), filled.end(), [](const BoundaryEntry& a, const BoundaryEntry& b) { return a.pos < b.pos; });
+      relax(int(l), filled);
+      for (size_t q = 0; q < filled.size(); ++q) {
+        const BoundaryEntry& a = filled[q];
+        const BoundaryEntry& b = filled[(q + 1) % filled.size()];
+        const int ka = static_cast<int>(std::floor(a.pos));
+        const double fb = b.pos - std::floor(b.pos);
+        const int kb = fb > 1e-12 ? static_cast<int>(std::floor(b.pos)) : static_cast<int>(std::floor(b.pos)) - 1;
+        rods_.push_back({a.node, b.node, loop_direction(int(l), ka), -loop_direction(int(l), kb)});
+        inside_left_.push_back({a.node, b.node});
+      }
+    }
+  }
+
+  std::vector<std::pair<int, int>> merged_;  // (kept, merged away)
+
+  //! Evens out the boundary rods: each free boundary node slides along the boundary toward the
+  //! middle of its neighbours (by arc length); corners and seam nodes stay.
+  void relax(int l, std::vector<BoundaryEntry>& list) {
+    const auto& lp = s_.loops[l];
+    const int n = static_cast<int>(lp.size());
+    std::vector<double> arc(n + 1, 0.0);
+    for (int k = 0; k < n; ++k) arc[k + 1] = arc[k] + (s_.xyz[lp[(k + 1) % n]] - s_.xyz[lp[k]]).norm();
+    const double total = arc[n];
+    auto to_arc = [&](double pos) {
+      const int k = std::min(static_cast<int>(std::floor(pos)), n - 1);
+      return arc[k] + (pos - k) * (arc[k + 1] - arc[k]);
+    };
+    auto to_pos = [&](double a) {
+      a = std::fmod(std::fmod(a, total) + total, total);
+      const int k = std::clamp(static_cast<int>(std::upper_bound(arc.begin(), arc.end(), a) - arc.begin()) - 1, 0, n - 1);
+      return k + (a - arc[k]) / std::max(1e-300, arc[k + 1] - arc[k]);
+    };
+    const size_t m = list.size();
+    if (m < 3 || total <= 0) return;
+    auto fixed = [&](const BoundaryEntry& e) {
+      const int k = std::min(static_cast<int>(std::floor(e.pos)), n - 1);
+      return e.seam || nodes_[e.node].kind == SurfacePoint::corner || is_seam(l, k) ||
+             is_seam(l, (k + n - 1) % n) || is_seam(l, (k + 1) % n);
+    };
+    std::vector<double> a(m);
+    for (size_t i = 0; i < m; ++i) a[i] = to_arc(list[i].pos);
+    for (int it = 0; it < o_.boundary_relaxation; ++it) {
+      std::vector<double> next = a;
+      for (size_t i = 0; i < m; ++i) {
+        if (fixed(list[i])) continue;
+        double before = a[(i + m - 1) % m], after = a[(i + 1) % m];
+        if (i == 0) before -= total;
+        if (i + 1 == m) after += total;
+        next[i] = a[i] + 0.5 * (0.5 * (before + after) - a[i]);
+      }
+      a = next;
+    }
+    for (size_t i = 0; i < m; ++i) {
+      if (fixed(list[i])) continue;
+      const double pos = to_pos(a[i]);
+      list[i].pos = pos;
+      const SurfacePoint::Kind kind = nodes_[list[i].node].kind;
+      nodes_[list[i].node] = loop_surface_point(l, pos, kind);
+    }
+  }
+
+  Lattice finish() {
+    UnionFind uf{std::vector<int>(nodes_.size())};
+    std::iota(uf.parent.begin(), uf.parent.end(), 0);
+    for (auto [keep, away] : merged_) uf.join(keep, away);
+    // A lattice node closer than merge * s to the boundary point its line ends at moves there.
+    auto on_edge_of_surface = [&](int n) { return nodes_[n].kind != SurfacePoint::inside; };
+    std::map<int, std::pair<double, int>> nearest;  // inside node -> (length, boundary node)
+    for (const Rod& r : rods_) {
+      const int a = uf.find(r.a), b = uf.find(r.b);
+      if (a == b || on_edge_of_surface(a) == on_edge_of_surface(b)) continue;
+      const int in = on_edge_of_surface(a) ? b : a, out = in == a ? b : a;
+      // Not onto a seam: its rods would cross the seam line (and it is no real edge).
+      if (nodes_[out].kind == SurfacePoint::seam) continue;
+      const double length = (position(nodes_[in]) - position(nodes_[out])).norm();
+      if (length < o_.merge * s_min_ && (!nearest.count(in) || length < nearest[in].first)) nearest[in] = {length, out};
+    }
+    for (const auto& [in, hit] : nearest) uf.join(hit.second, in);
+
+    // Rods between distinct nodes, once each; then nodes left with one rod go (with their rod).
+    std::map<Edge, size_t> seen;
+    std::vector<Rod> rods;
+    for (const Rod& r : rods_) {
+      Rod q{uf.find(r.a), uf.find(r.b), r.dir_a, r.dir_b};
+      if (q.a == q.b || seen.count(key(q.a, q.b))) continue;
+      seen[key(q.a, q.b)] = rods.size();
+      rods.push_back(q);
+    }
+    std::vector<char> alive(rods.size(), 1);
+    for (bool changed = true; changed;) {
+      changed = false;
+      std::vector<int> degree(nodes_.size(), 0);
+      for (size_t r = 0; r < rods.size(); ++r)
+        if (alive[r]) ++degree[rods[r].a], ++degree[rods[r].b];
+      for (size_t r = 0; r < rods.size(); ++r)
+        if (alive[r] && (degree[rods[r].a] < 2 || degree[rods[r].b] < 2)) alive[r] = 0, changed = true;
+    }
+
+    // Cells: faces of the planar graph, each on the left of its half-edges; the outside (and holes)
+    // are the faces with a boundary half-edge walked against the loop.
+    std::vector<std::vector<std::pair<double, int>>> out(nodes_.size());  // (angle, half-edge)
+    std::vector<std::array<int, 2>> half;
+    // Directions in the plane from the nodes where they now are (merges moved some).
+    for (size_t r = 0; r < rods.size(); ++r) {
+      if (!alive[r]) continue;
+      const Rod& q = rods[r];
+      const Vec2 d = plane(nodes_[q.b]) - plane(nodes_[q.a]);
+      out[q.a].push_back({std::atan2(d.y(), d.x()), static_cast<int>(half.size())});
+      half.push_back({q.a, q.b});
+      out[q.b].push_back({std::atan2(-d.y(), -d.x()), static_cast<int>(half.size())});
+      half.push_back({q.b, q.a});
+    }
+    std::vector<int> position_at(half.size());
+    for (auto& list : out) {
+      std::sort(list.begin(), list.end());
+      for (size_t k = 0; k < list.size(); ++k) position_at[list[k].second] = static_cast<int>(k);
+    }
+    std::map<std::pair<int, int>, char> against;
+    for (auto [a, b] : inside_left_) {
+      const int p = uf.find(a), q = uf.find(b);
+      if (p != q) against[{q, p}] = 1;
+    }
+    Lattice lattice;
+    std::vector<char> walked(half.size(), 0);
+    for (size_t h0 = 0; h0 < half.size(); ++h0) {
+      if (walked[h0]) continue;
+      std::vector<int> cell;
+      bool outside = false;
+      for (size_t h = h0; !walked[h];) {
+        walked[h] = 1;
+        cell.push_back(half[h][0]);
+        outside |= against.count({half[h][0], half[h][1]}) > 0;
+        // At the head, the half-edge just clockwise of the way back.
+        const int head = half[h][1];
+        const size_t back = h ^ 1;
+        const auto& list = out[head];
+        const int k = position_at[back];
+        h = static_cast<size_t>(list[(k + list.size() - 1) % list.size()].second);
+      }
+      if (!outside && cell.size() >= 3) lattice.cells.push_back(std::move(cell));
+    }
+
+    // Compact: the nodes that rods use, in order.
+    std::vector<int> index(nodes_.size(), -1);
+    for (size_t r = 0; r < rods.size(); ++r)
+      if (alive[r])
+        for (int v : {rods[r].a, rods[r].b})
+          if (index[v] < 0) index[v] = static_cast<int>(lattice.nodes.size()), lattice.nodes.push_back(nodes_[v]);
+    for (size_t r = 0; r < rods.size(); ++r)
+      if (alive[r]) lattice.rods.push_back(key(index[rods[r].a], index[rods[r].b]));
+    std::sort(lattice.rods.begin(), lattice.rods.end());
+    for (auto& cell : lattice.cells)
+      for (int& v : cell) v = index[v];
+    lattice.folded_triangles = folded_;
+    return lattice;
+  }
+};
+
+}  // namespace
+
+double signed_distance(const std::vector<Vec2>& polyline, const Vec2& p) {
+  if (polyline.size() < 2) return 0.0;
+  double best = 1e300, sign = 1.0;
+  const size_t n = polyline.size();
+  for (size_t k = 0; k + 1 < n; ++k) {
+    const Vec2 a = polyline[k], b = polyline[k + 1];
+    const Vec2 d = b - a;
+    const double len2 = d.squaredNorm();
+    if (len2 == 0) continue;
+    double t = (p - a).dot(d) / len2;
+    // The end segments go on as straight lines.
+    if (k > 0) t = std::max(t, 0.0);
+    if (k + 2 < n) t = std::min(t, 1.0);
+    const Vec2 q = a + t * d;
+    const double dist = (p - q).norm();
+    if (dist < best) best = dist, sign = cross2(d, p - q) >= 0 ? 1.0 : -1.0;
+  }
+  return sign * best;
+}
+
+Lattice lay_out_lattice(const DiscreteSurface& surface, const std::vector<Vec2>& xy,
+                        const std::array<std::vector<Vec2>, 2>& guides, const LatticeOptions& options) {
+  return Builder(surface, xy, options).build(guides);
+}
+
+}  // namespace forcegrid

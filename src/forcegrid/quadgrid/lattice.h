@@ -1,0 +1,42 @@
+#pragma once
+// The lattice of seed 2 laid out on a discrete surface that lies in a plane: grid lines advance
+// from two guide lines at spacings s1 and s2 (offset curves: level sets of the signed distance to
+// each guide line), meet in the nodes, and are trimmed at the boundary, where boundary rods run
+// between the points the lines reach. Along a seam, both sides get the nodes of both, so that the
+// grid closes when the sides are joined. The result is a planar graph on the cut surface with its
+// cells (quadrilaterals inside, other polygons at the boundary).
+#include <array>
+#include <vector>
+
+#include "forcegrid/quadgrid/discrete_surface.h"
+
+namespace forcegrid {
+
+//! Where a lattice node lies on the discrete surface: weights of up to three vertices.
+struct SurfacePoint {
+  std::array<int, 3> v{0, 0, 0};
+  Vec3 w{1, 0, 0};
+  enum Kind : std::uint8_t { inside, boundary, seam, corner } kind = inside;
+};
+
+struct Lattice {
+  std::vector<SurfacePoint> nodes;
+  std::vector<std::array<int, 2>> rods;    //!< a < b
+  std::vector<std::vector<int>> cells;     //!< counter-clockwise in the plane
+  int folded_triangles = 0;                //!< triangles where the two line families run parallel or fold
+};
+
+struct LatticeOptions {
+  double s1 = 1.0, s2 = 1.0;  //!< spacing of the lines offset from guide 1, from guide 2 [plane units]
+  int boundary_relaxation = 0;   //!< rounds that even out the boundary rods (0: nodes where the lines end)
+  double merge = 0.5;         //!< boundary points closer than merge * min(s1, s2) become one node
+};
+
+//! Lays the lattice out. xy: the surface's vertices in the plane; guides: two polylines in it.
+Lattice lay_out_lattice(const DiscreteSurface& surface, const std::vector<Vec2>& xy,
+                        const std::array<std::vector<Vec2>, 2>& guides, const LatticeOptions& options);
+
+//! Signed distance in the plane from p to polyline (extended at both ends along its end segments).
+double signed_distance(const std::vector<Vec2>& polyline, const Vec2& p);
+
+}  // namespace forcegrid

@@ -1,0 +1,17 @@
+#pragma once
+// Measures of a quadrilateral grid (seed 2 and docs/quadgrid.md): shape index (how far the quads'
+// corners are from right angles), rod-length deviation, panel planarity, and the counts.
+#include "forcegrid/core/grid.h"
+
+namespace forcegrid {
+
+struct QuadQuality {
+  int nodes = 0, rods = 0, quads = 0, other_cells = 0;  //!< other: triangles and polygons that are not quads
+  double shape_index_mean_deg = 0, shape_index_max_deg = 0;  //!< mean, max over quad corners of |angle - 90|
+  double rod_length_mean = 0, rod_length_deviation = 0;     //!< mean [m], std / mean
+  double planarity = 1;  //!< 1 + mean over quads of (mean corner distance to the best-fit plane) / (half perimeter)
+};
+
+QuadQuality measure_quad_quality(const Grid& grid);
+
+}  // namespace forcegrid

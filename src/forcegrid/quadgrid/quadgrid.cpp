@@ -1,0 +1,228 @@
+#include "forcegrid/quadgrid/quadgrid.h"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <chrono>
+#include <numeric>
+
+#include "forcegrid/core/errors.h"
+#include "forcegrid/meshing/boundary_locator.h"
+
+namespace forcegrid {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+//! A (u,v) polyline carried into the plane: densified, each point located on the discrete surface;
+//! points off the surface (a hole, a trimmed corner) are left out and the line joins across. Where
+//! it leaves or enters the surface, the crossing is found by bisection, so the line reaches the
+//! boundary.
+std::vector<Vec2> guide_in_plane(const std::vector<Vec2>& uv, const SurfaceLocator& locate,
+                                 const DiscreteSurface& s, const std::vector<Vec2>& xy) {
+  auto plane = [&](const Vec2& p, Vec2& out) {
+    Vec3 w;
+    const int t = locate.locate(p, w);
+    if (t < 0) return false;
+    const auto& tri = s.triangles[t];
+    out = w[0] * xy[tri[0]] + w[1] * xy[tri[1]] + w[2] * xy[tri[2]];
+    return true;
+  };
+  std::vector<Vec2> out;
+  constexpr int kSteps = 200;
+  bool have_previous = false, previous_inside = false;
+  Vec2 previous_uv = Vec2::Zero(), q = Vec2::Zero();
+  for (size_t k = 0; k + 1 < uv.size(); ++k)
+    for (int i = 0; i <= kSteps; ++i) {
+      if (i == kSteps && k + 2 < uv.size()) continue;
+      const Vec2 p = uv[k] + (uv[k + 1] - uv[k]) * (double(i) / kSteps);
+      const bool inside = plane(p, q);
+      if (have_previous && inside != previous_inside) {  // the boundary lies between: bisect to it
+        Vec2 in = inside ? p : previous_uv, off = inside ? previous_uv : p, at;
+        for (int b = 0; b < 30; ++b) {
+          const Vec2 mid = 0.5 * (in + off);
+          (plane(mid, at) ? in : off) = mid;
+        }
+        if (plane(in, at) && (out.empty() || (out.back() - at).norm() > 0)) out.push_back(at);
+      }
+      if (inside && (out.empty() || (out.back() - q).norm() > 0)) out.push_back(q);
+      have_previous = true, previous_inside = inside, previous_uv = p;
+    }
+  return out;
+}
+
+//! Nodes closer than tol [m] become one (the two sides of a seam): old -> new index.
+std::vector<int> merge_close(std::vector<Vec3>& xyz, double tol) {
+  const int n = static_cast<int>(xyz.size());
+  std::vector<int> order(n), rep(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::iota(rep.begin(), rep.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return xyz[a].x() != xyz[b].x() ? xyz[a].x() < xyz[b].x() : a < b; });
+  for (int i = 0; i < n; ++i) {
+    const int a = order[i];
+    if (rep[a] != a) continue;
+    for (int j = i + 1; j < n && xyz[order[j]].x() - xyz[a].x() <= tol; ++j)
+      if (rep[order[j]] == order[j] && (xyz[order[j]] - xyz[a]).norm() <= tol) rep[order[j]] = a;
+  }
+  std::vector<int> index(n, -1);
+  std::vector<Vec3> kept;
+  for (int i = 0; i < n; ++i)
+    if (rep[i] == i) index[i] = static_cast<int>(kept.size()), kept.push_back(xyz[i]);
+  for (int i = 0; i < n; ++i) index[i] = index[rep[i]];
+  xyz = std::move(kept);
+  return index;
+}
+
+//! The straight guides of the rectangular lattice: guide 1's mean direction (principal axis of its
+//! points) and its perpendicular, through the place where the two guide lines come closest. With
+//! fit, each spacing is changed (by less than half a cell over a guide line's length) so that a
+//! whole number of cells spans the guide line across it, from one of its ends.
+std::array<std::vector<Vec2>, 2> straight_guides(const std::array<std::vector<Vec2>, 2>& g, bool fit, double& s1,
+                                                 double& s2) {
+  double best = 1e300;
+  Vec2 origin = g[0].front();
+  for (const Vec2& a : g[0])
+    for (const Vec2& b : g[1])
+      if ((a - b).squaredNorm() < best) best = (a - b).squaredNorm(), origin = 0.5 * (a + b);
+  Vec2 mean = Vec2::Zero();
+  for (const Vec2& a : g[0]) mean += a / double(g[0].size());
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (const Vec2& a : g[0]) cov += (a - mean) * (a - mean).transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
+  Vec2 d = eig.eigenvectors().col(1);
+  if ((g[0].back() - g[0].front()).dot(d) < 0) d = -d;  // along the guide as given
+  const Vec2 n(-d.y(), d.x());
+  double reach = 0;
+  for (const auto& line : g)
+    for (const Vec2& a : line) reach = std::max(reach, (a - origin).norm());
+  reach = 10 * reach + 1;
+  Vec2 o1 = origin, o2 = origin;  // points the two lines pass through
+  if (fit) {
+    // Lines along guide 1 are spaced across it, along guide 2, and the other way round.
+    auto extent = [&](const std::vector<Vec2>& line, const Vec2& axis, double& lo, double& hi) {
+      lo = 1e300, hi = -1e300;
+      for (const Vec2& a : line) lo = std::min(lo, (a - origin).dot(axis)), hi = std::max(hi, (a - origin).dot(axis));
+    };
+    double lo, hi;
+    extent(g[1], n, lo, hi);
+    s1 = (hi - lo) / std::max(1.0, std::round((hi - lo) / s1));
+    o1 = origin + lo * n;
+    extent(g[0], d, lo, hi);
+    s2 = (hi - lo) / std::max(1.0, std::round((hi - lo) / s2));
+    o2 = origin + lo * d;
+  }
+  return {std::vector<Vec2>{o1 - reach * d, o1 + reach * d}, std::vector<Vec2>{o2 - reach * n, o2 + reach * n}};
+}
+
+}  // namespace
+
+std::array<std::vector<Vec2>, 2> middle_iso_lines(const Face& face) {
+  const Vec2 lo = face.uv_min(), hi = face.uv_max(), mid = 0.5 * (lo + hi);
+  return {std::vector<Vec2>{Vec2(mid.x(), lo.y()), Vec2(mid.x(), hi.y())},
+          std::vector<Vec2>{Vec2(lo.x(), mid.y()), Vec2(hi.x(), mid.y())}};
+}
+
+std::vector<Vec2> scaled_parameters(const DiscreteSurface& s) {
+  double su = 0, sv = 0, total = 0;
+  for (const auto& t : s.triangles) {
+    Eigen::Matrix<double, 3, 2> dx;
+    Eigen::Matrix2d du;
+    dx << s.xyz[t[1]] - s.xyz[t[0]], s.xyz[t[2]] - s.xyz[t[0]];
+    du << s.uv[t[1]] - s.uv[t[0]], s.uv[t[2]] - s.uv[t[0]];
+    if (std::abs(du.determinant()) < 1e-300) continue;
+    const Eigen::Matrix<double, 3, 2> J = dx * du.inverse();
+    const double area = 0.5 * dx.col(0).cross(dx.col(1)).norm();
+    su += area * J.col(0).norm(), sv += area * J.col(1).norm(), total += area;
+  }
+  if (total <= 0) throw GeometryError("the surface's parameters have no extent");
+  std::vector<Vec2> xy;
+  for (const Vec2& p : s.uv) xy.emplace_back(p.x() * su / total, p.y() * sv / total);
+  return xy;
+}
+
+void triangulate_quads(Grid& g) {
+  for (const auto& p : g.polygons) {
+    if (p.size() == 4) {
+      const bool ac = (g.xyz[p[0]] - g.xyz[p[2]]).norm() <= (g.xyz[p[1]] - g.xyz[p[3]]).norm();
+      if (ac) g.triangles.push_back({p[0], p[1], p[2]}), g.triangles.push_back({p[0], p[2], p[3]});
+      else g.triangles.push_back({p[0], p[1], p[3]}), g.triangles.push_back({p[1], p[2], p[3]});
+    } else {
+      for (size_t k = 1; k + 1 < p.size(); ++k) g.triangles.push_back({p[0], p[int(k)], p[int(k) + 1]});
+    }
+  }
+  g.polygons.clear();
+  rebuild_rods(g);
+}
+
+QuadGrid make_quad_grid(const Face& face, const DiscreteSurface& s, const QuadGridOptions& o) {
+  QuadGrid r;
+  auto t0 = Clock::now();
+  std::vector<Vec2> xy;
+  if (o.flatten) {
+    FlatSurface flat = flatten(s, o.flattening, o.iterations);
+    xy = std::move(flat.xy);
+    r.distortion = flat.distortion;
+  } else {
+    xy = scaled_parameters(s);
+    r.distortion = measure_distortion(s, xy);
+  }
+  r.flatten_s = seconds_since(t0);
+  t0 = Clock::now();
+
+  SurfaceLocator locate(s, face.periods());
+  const auto uv_guides = o.guides_uv[0].empty() || o.guides_uv[1].empty() ? middle_iso_lines(face) : o.guides_uv;
+  std::array<std::vector<Vec2>, 2> guides;
+  for (int k = 0; k < 2; ++k) {
+    guides[k] = guide_in_plane(uv_guides[k], locate, s, xy);
+    if (guides[k].size() < 2) throw InvalidInput("guide line " + std::to_string(k + 1) + " does not cross the surface");
+  }
+  LatticeOptions lo;
+  lo.s1 = o.spacing;
+  lo.s2 = o.spacing_across > 0 ? o.spacing_across : o.spacing;
+  if (!o.offset_lines) guides = straight_guides(guides, o.fit_spacing, lo.s1, lo.s2);
+  r.spacing = {lo.s1, lo.s2};
+  Lattice lattice = lay_out_lattice(s, xy, guides, lo);
+  r.folded_triangles = lattice.folded_triangles;
+
+  // Map back: the point on the discrete surface, projected onto the face; boundary points onto the
+  // face's boundary curves, corners are the face's own.
+  BoundaryLocator boundary(face, 0.25 * std::min(lo.s1, lo.s2));
+  Grid& g = r.grid;
+  std::vector<Vec2> uv;
+  for (const SurfacePoint& p : lattice.nodes) {
+    const Vec3 x = p.w[0] * s.xyz[p.v[0]] + p.w[1] * s.xyz[p.v[1]] + p.w[2] * s.xyz[p.v[2]];
+    const Vec2 guess = p.w[0] * s.uv[p.v[0]] + p.w[1] * s.uv[p.v[1]] + p.w[2] * s.uv[p.v[2]];
+    const bool real_boundary = p.kind != SurfacePoint::inside && p.kind != SurfacePoint::seam &&
+                               s.on_boundary[p.v[0]] && s.on_boundary[p.v[1]];
+    if (p.kind == SurfacePoint::corner) {
+      g.xyz.push_back(s.xyz[p.v[0]]);
+      uv.push_back(face.wrap(s.uv[p.v[0]]));
+    } else if (real_boundary) {
+      BoundaryHit hit = boundary.nearest(x);
+      g.xyz.push_back(hit.loop >= 0 ? hit.xyz : x);
+      uv.push_back(hit.loop >= 0 ? hit.uv : face.wrap(guess));
+    } else {
+      const Vec2 q = face.project(x, face.wrap(guess));
+      g.xyz.push_back(face.point(q));
+      uv.push_back(q);
+    }
+  }
+  const std::vector<int> index = merge_close(g.xyz, 1e-4 * std::min(lo.s1, lo.s2));
+  g.uv.assign(g.xyz.size(), Vec2::Zero());
+  for (size_t i = 0; i < index.size(); ++i) g.uv[index[i]] = uv[i];
+  for (const auto& cell : lattice.cells) {
+    std::vector<int> c;
+    for (int v : cell)
+      if (c.empty() || c.back() != index[v]) c.push_back(index[v]);
+    while (c.size() > 1 && c.front() == c.back()) c.pop_back();
+    if (c.size() == 3) g.triangles.push_back({c[0], c[1], c[2]});
+    else if (c.size() > 3) g.polygons.push_back(std::move(c));
+  }
+  rebuild_rods(g);
+  r.quality = measure_quad_quality(g);
+  if (o.triangulate) triangulate_quads(g);
+  r.lattice_s = seconds_since(t0);
+  return r;
+}
+
+}  // namespace forcegrid

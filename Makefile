@@ -42,6 +42,7 @@ bench: deps
 	bench/compare_gmsh --forcegrid $(BIN)
 	bench/guided_grid --forcegrid $(BIN)
 	bench/compare_frame --forcegrid $(BIN)
+	bench/quad_grids --forcegrid $(BIN)
 	$(BUILD)/bench/bench_shell_solve
 
 clean:

@@ -393,8 +393,6 @@ class Builder {
           filled.push_back({int(l), add_node(loop_surface_point(int(l), wrapped, SurfacePoint::boundary)), wrapped, false});
         }
       }
-      std::sort(filled.begin(), filled.end(), [](const BoundaryEntry& a, const BoundaryEntry& b) { return a.pos < b.pos; });
-      relax(int(l), filled);
       for (size_t q = 0; q < filled.size(); ++q) {
         const BoundaryEntry& a = filled[q];
         const BoundaryEntry& b = filled[(q + 1) % filled.size()];
@@ -408,52 +406,6 @@ class Builder {
   }
 
   std::vector<std::pair<int, int>> merged_;  // (kept, merged away)
-
-  //! Evens out the boundary rods: each free boundary node slides along the boundary toward the
-  //! middle of its neighbours (by arc length); corners and seam nodes stay.
-  void relax(int l, std::vector<BoundaryEntry>& list) {
-    const auto& lp = s_.loops[l];
-    const int n = static_cast<int>(lp.size());
-    std::vector<double> arc(n + 1, 0.0);
-    for (int k = 0; k < n; ++k) arc[k + 1] = arc[k] + (s_.xyz[lp[(k + 1) % n]] - s_.xyz[lp[k]]).norm();
-    const double total = arc[n];
-    auto to_arc = [&](double pos) {
-      const int k = std::min(static_cast<int>(std::floor(pos)), n - 1);
-      return arc[k] + (pos - k) * (arc[k + 1] - arc[k]);
-    };
-    auto to_pos = [&](double a) {
-      a = std::fmod(std::fmod(a, total) + total, total);
-      const int k = std::clamp(static_cast<int>(std::upper_bound(arc.begin(), arc.end(), a) - arc.begin()) - 1, 0, n - 1);
-      return k + (a - arc[k]) / std::max(1e-300, arc[k + 1] - arc[k]);
-    };
-    const size_t m = list.size();
-    if (m < 3 || total <= 0) return;
-    auto fixed = [&](const BoundaryEntry& e) {
-      const int k = std::min(static_cast<int>(std::floor(e.pos)), n - 1);
-      return e.seam || nodes_[e.node].kind == SurfacePoint::corner || is_seam(l, k) ||
-             is_seam(l, (k + n - 1) % n) || is_seam(l, (k + 1) % n);
-    };
-    std::vector<double> a(m);
-    for (size_t i = 0; i < m; ++i) a[i] = to_arc(list[i].pos);
-    for (int it = 0; it < o_.boundary_relaxation; ++it) {
-      std::vector<double> next = a;
-      for (size_t i = 0; i < m; ++i) {
-        if (fixed(list[i])) continue;
-        double before = a[(i + m - 1) % m], after = a[(i + 1) % m];
-        if (i == 0) before -= total;
-        if (i + 1 == m) after += total;
-        next[i] = a[i] + 0.5 * (0.5 * (before + after) - a[i]);
-      }
-      a = next;
-    }
-    for (size_t i = 0; i < m; ++i) {
-      if (fixed(list[i])) continue;
-      const double pos = to_pos(a[i]);
-      list[i].pos = pos;
-      const SurfacePoint::Kind kind = nodes_[list[i].node].kind;
-      nodes_[list[i].node] = loop_surface_point(l, pos, kind);
-    }
-  }
 
   Lattice finish() {
     UnionFind uf{std::vector<int>(nodes_.size())};

@@ -20,8 +20,8 @@ inline double point_segment_distance(const Vec3& p, const Vec3& a, const Vec3& b
   return (p - (a + t * ab)).norm();
 }
 
-//! uv_orientation false: triangles are not checked in (u,v) (the caller checks its panels there).
-inline std::vector<std::string> check_grid(const Face& face, const Grid& g, double h, bool uv_orientation = true) {
+//! orientation false: the triangles' orientation is not checked (the caller checks its panels').
+inline std::vector<std::string> check_grid(const Face& face, const Grid& g, double h, bool orientation = true) {
   std::vector<std::string> problems;
   auto fail = [&](const std::string& s) {
     if (problems.size() < 20) problems.push_back(s);
@@ -44,7 +44,7 @@ inline std::vector<std::string> check_grid(const Face& face, const Grid& g, doub
           while (uv[k][d] - uv[0][d] < -0.5 * period[d]) uv[k][d] += period[d];
         }
     }
-    if (uv_orientation && !singular[tri[0]] && !singular[tri[1]] && !singular[tri[2]]) {
+    if (orientation && !singular[tri[0]] && !singular[tri[1]] && !singular[tri[2]]) {
       double o = (uv[1] - uv[0]).x() * (uv[2] - uv[0]).y() - (uv[1] - uv[0]).y() * (uv[2] - uv[0]).x();
       if (!(o > 0)) fail("triangle " + std::to_string(t) + " is not positive in (u,v)");
     }
@@ -52,7 +52,7 @@ inline std::vector<std::string> check_grid(const Face& face, const Grid& g, doub
     Vec3 c = (g.xyz[tri[0]] + g.xyz[tri[1]] + g.xyz[tri[2]]) / 3.0;
     Vec2 guess = singular[tri[0]] ? g.uv[tri[1]] : g.uv[tri[0]];
     Vec3 s = face.normal(face.project(c, guess));
-    if (!(n.dot(s) > 0)) fail("triangle " + std::to_string(t) + " faces against the surface normal");
+    if (orientation && !(n.dot(s) > 0)) fail("triangle " + std::to_string(t) + " faces against the surface normal");
   }
 
   // Area: no overlap and no gap.

@@ -29,8 +29,9 @@ void print(const std::string& what, const QuadGrid& q) {
 }
 
 //! The invariants of the foundation issue: each panel positive in (u,v) (its signed area, periodic
-//! coordinates unwrapped) and facing with the surface normal; the rest on the panels cut into
-//! triangles (whose three corners may lie on one boundary iso-line, so not checked in (u,v) again).
+//! coordinates unwrapped) and facing with the surface normal (its Newell normal); the rest (area,
+//! manifold, boundary, Euler) on the panels cut into triangles, whose own orientation is not checked
+//! again (three corners of one panel on one boundary iso-line make a triangle flat in (u,v)).
 std::vector<std::string> check_quad_grid(const Face& face, const Grid& g, double s) {
   std::vector<std::string> problems;
   const Vec2 period = face.periods();
@@ -147,13 +148,11 @@ TEST(QuadGrid, AVaultIsCutIntoSquaresOnTheSurface) {
 
 TEST(QuadGrid, FlatteningBeatsTheLatticeInUV) {
   // Seed 2's comparison: the same lattice rules with and without the flattening.
-  // Known defect, docs/quadgrid.md: on a periodic face the cut along the seam is not yet closed up
-  // everywhere (the Sun Valley: one gap of 0.17 m where the seam meets the bottom ring on the
-  // flattened grid, thin open strips along the seam on the (u,v) one), so its grids are not checked
-  // against the invariants here.
+  // Known defect, docs/quadgrid.md: on the Sun Valley the comparison grid (the lattice in (u,v))
+  // leaves thin open strips along the seam, so it is not checked against the invariants there.
   struct Case {
     const char* face;
-    bool closed_seam;
+    bool check_uv_grid;
   };
   for (const Case& c : {Case{"sun-valley", false}, Case{"canopy-hole", true}, Case{"saddle", true}}) {
     Built b = build(c.face, 0.7);
@@ -167,10 +166,9 @@ TEST(QuadGrid, FlatteningBeatsTheLatticeInUV) {
     std::printf("[ value    ] %s: shape index -%.1f %%, rod-length deviation -%.1f %%\n", c.face,
                 100 * (1 - flat.quality.shape_index_mean_deg / uv.quality.shape_index_mean_deg),
                 100 * (1 - flat.quality.rod_length_deviation / uv.quality.rod_length_deviation));
-    if (c.closed_seam) {
-      for (const auto& problem : check_quad_grid(b.face, flat.grid, 2.0)) ADD_FAILURE() << c.face << ": " << problem;
+    for (const auto& problem : check_quad_grid(b.face, flat.grid, 2.0)) ADD_FAILURE() << c.face << ": " << problem;
+    if (c.check_uv_grid)
       for (const auto& problem : check_quad_grid(b.face, uv.grid, 2.0)) ADD_FAILURE() << c.face << " (u,v): " << problem;
-    }
     EXPECT_EQ(flat.distortion.flipped, 0) << c.face;
     EXPECT_GT(flat.quality.quads, 10 * flat.quality.other_cells) << c.face << ": mostly quads";
     EXPECT_LT(flat.quality.shape_index_mean_deg, uv.quality.shape_index_mean_deg) << c.face;

@@ -312,9 +312,11 @@ class Builder {
 
   void boundary_rods() {
     // Corners of the face, seam twins of every seam entry, and at least three nodes on any loop.
+    // (A corner is also where the loop passes from a seam to a real edge: the seam's ends.)
     for (size_t l = 0; l < s_.loops.size(); ++l)
       for (size_t k = 0; k < s_.loops[l].size(); ++k)
-        if (s_.corner[s_.loops[l][k]]) {
+        if (s_.corner[s_.loops[l][k]] ||
+            is_seam(int(l), int(k)) != is_seam(int(l), int((k + s_.loops[l].size() - 1) % s_.loops[l].size()))) {
           SurfacePoint p = loop_surface_point(int(l), double(k), SurfacePoint::corner);
           entries_.push_back({int(l), add_node(p), double(k), false});
         }
@@ -341,9 +343,10 @@ class Builder {
       }
       std::sort(list.begin(), list.end(), [](const BoundaryEntry& a, const BoundaryEntry& b) { return a.pos < b.pos; });
       // Neighbours closer than merge * s become one node (never on a seam: both sides must agree).
+      auto may_merge = [](const BoundaryEntry& a, const BoundaryEntry& b) { return !a.seam && !b.seam; };
       std::vector<BoundaryEntry> kept;
       for (const auto& e : list) {
-        if (!kept.empty() && !e.seam && !kept.back().seam &&
+        if (!kept.empty() && may_merge(e, kept.back()) &&
             (loop_point(int(l), e.pos) - loop_point(int(l), kept.back().pos)).norm() < o_.merge * s_min_) {
           if (nodes_[e.node].kind == SurfacePoint::corner && nodes_[kept.back().node].kind != SurfacePoint::corner) {
             merged_.push_back({e.node, kept.back().node});
@@ -355,7 +358,7 @@ class Builder {
         }
         kept.push_back(e);
       }
-      if (kept.size() > 3 && !kept.front().seam && !kept.back().seam &&
+      if (kept.size() > 3 && may_merge(kept.front(), kept.back()) &&
           (loop_point(int(l), kept.front().pos) - loop_point(int(l), kept.back().pos)).norm() < o_.merge * s_min_) {
         if (nodes_[kept.back().node].kind == SurfacePoint::corner && nodes_[kept.front().node].kind != SurfacePoint::corner) {
           merged_.push_back({kept.back().node, kept.front().node});

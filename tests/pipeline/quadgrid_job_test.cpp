@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "forcegrid/geometry/builtin_surfaces.h"
+#include "forcegrid/core/errors.h"
 #include "forcegrid/io/project_file.h"
 
 namespace forcegrid {
@@ -40,6 +41,47 @@ TEST(QuadGridJob, TheQuadGridIsSizedAsAFrameInEquilibrium) {
     std::printf("[ value    ] canopy quad grid%s: %zu members, steel %.0f kg, max utilisation %.2f, lambda_cr %.3f\n",
                 triangulate ? " (triangulated)" : "", f.model.members.size(), f.report["steel_kg"].get<double>(),
                 f.sized.max_utilisation, f.buckling.factor);
+  }
+}
+
+}  // namespace
+}  // namespace forcegrid
+
+namespace forcegrid {
+namespace {
+
+TEST(QuadGridJob, TrajectoriesCanBeTheGuideLines) {
+  Project p = read_project(std::string(FORCEGRID_SOURCE_DIR) + "/examples/canopy_quadgrid.toml");
+  p.quadgrid.guide_trajectories = true;
+  const Face face = builtin_surface("canopy-hole");
+  Progress quiet;
+  QuadGridRun r = quadgrid_project(p, face, quiet);
+  EXPECT_EQ(r.report["guide_lines"], "trajectories");
+  const QuadQuality& q = r.flattened.quality;
+  EXPECT_GT(q.quads, 5 * q.other_cells) << "mostly quads";
+  // The lattice is square to the first guide: its rods run along two perpendicular directions.
+  EXPECT_LT(q.shape_index_mean_deg, 5.0);
+  // The project's own iso-line grid is laid out differently.
+  p.quadgrid.guide_trajectories = false;
+  QuadGridRun iso = quadgrid_project(p, face, quiet);
+  EXPECT_NE(iso.flattened.grid.xyz.size(), r.flattened.grid.xyz.size());
+}
+
+TEST(QuadGridJob, ProjectKeysAreChecked) {
+  const std::string head = "[surface]\nsource = \"builtin:plate\"\n[quadgrid]\n";
+  for (const auto& [body, message] : std::vector<std::pair<std::string, std::string>>{
+           {"spacing = -1.0\n", "quadgrid.spacing must be a positive length"},
+           {"lattice = \"hex\"\n", "quadgrid.lattice must be rectangular or offset"},
+           {"guide_lines = \"stress\"\n", "quadgrid.guide_lines must be \"trajectories\""},
+           {"guide_lines_uv = [[[0.0, 0.0]], [[1.0, 1.0], [2.0, 2.0]]]\n", "two polylines of at least two"},
+           {"triangulate = 1\n", "quadgrid.triangulate must be true or false"}}) {
+    try {
+      parse_project(head + body, "q.toml");
+      ADD_FAILURE() << body << " was accepted";
+    } catch (const InvalidInput& e) {
+      EXPECT_NE(std::string(e.what()).find("q.toml:4"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(message), std::string::npos) << e.what();
+    }
   }
 }
 

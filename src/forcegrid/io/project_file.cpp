@@ -335,6 +335,12 @@ Project read_table(const toml::table& root, const std::string& path) {
     auto lines = [&](const char* key, size_t dim, const char* form, auto add) {
       const toml::node* n = q->get(key);
       if (!n) return;
+      if (std::string(key) == "guide_lines" && n->is_string()) {
+        if (n->value<std::string>() != "trajectories")
+          r.fail(n, "quadgrid.guide_lines must be \"trajectories\" or two polylines of [x, y, z] points");
+        qs.guide_trajectories = true;
+        return;
+      }
       const std::string what = std::string("quadgrid.") + key + " must be two polylines of at least two " + form + " points";
       const toml::array* a = n->as_array();
       if (!a || a->size() != 2) r.fail(n, what);

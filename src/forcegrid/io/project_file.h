@@ -59,10 +59,12 @@ struct QuadGridSpec {
   std::string lattice = "rectangular"; //!< rectangular | offset
   bool fit_spacing = true;
   bool triangulate = false;
-  //! Two guide lines, as (u,v) polylines (`guide_lines_uv`) or 3D polylines (`guide_lines`); none:
-  //! the middle iso-lines.
+  //! Two guide lines, as (u,v) polylines (`guide_lines_uv`) or 3D polylines (`guide_lines`), or
+  //! `guide_lines = "trajectories"`: the longest principal stress trajectory of each family of the
+  //! project's shell analysis; none: the middle iso-lines.
   std::vector<std::vector<Vec2>> guide_lines_uv;
   std::vector<std::vector<Vec3>> guide_lines;
+  bool guide_trajectories = false;
 };
 
 struct Project {

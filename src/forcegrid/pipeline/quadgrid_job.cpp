@@ -10,6 +10,7 @@
 #include "forcegrid/meshing/surface_mesher.h"
 #include "forcegrid/pipeline/grid_job.h"
 #include "forcegrid/pipeline/mesh_job.h"
+#include "forcegrid/pipeline/trace_job.h"
 
 namespace forcegrid {
 namespace {
@@ -72,6 +73,21 @@ QuadGridRun quadgrid_project(const Project& p, const Face& face, Progress& progr
   progress.end();
   const double surface_s = seconds_since(t0);
   QuadGridOptions o = quadgrid_options(p, face, surface);
+  if (p.quadgrid.guide_trajectories) {  // the longest trajectory of each family of the shell analysis
+    Project both = p;
+    both.trajectory_family = "both";
+    const TraceRun trace = trace_project(both, face, progress);
+    for (int k = 0; k < 2; ++k) {
+      const Family family = k == 0 ? Family::n1 : Family::n2;
+      const SurfaceCurve* longest = nullptr;
+      for (const SurfaceCurve& c : trace.curves)
+        if (c.family == family && c.uv.size() >= 2 && (!longest || c.length() > longest->length())) longest = &c;
+      if (!longest)
+        throw InvalidInput(p.path + ": quadgrid.guide_lines = \"trajectories\": the analysis gave no trajectory of family " +
+                           std::string(k == 0 ? "n1" : "n2"));
+      o.guides_uv[k] = longest->uv;
+    }
+  }
   progress.begin("flattening and lattice");
   r.flattened = make_quad_grid(face, surface, o);
   o.flatten = false;
@@ -84,7 +100,10 @@ QuadGridRun quadgrid_project(const Project& p, const Face& face, Progress& progr
   q["method"] = "flattening_guide_lines";
   q["flattening"] = p.quadgrid.flattening;
   q["lattice"] = p.quadgrid.lattice;
-  q["guide_lines"] = !p.quadgrid.guide_lines.empty() ? "3d" : !p.quadgrid.guide_lines_uv.empty() ? "uv" : "middle_iso_lines";
+  q["guide_lines"] = p.quadgrid.guide_trajectories    ? "trajectories"
+                     : !p.quadgrid.guide_lines.empty()    ? "3d"
+                     : !p.quadgrid.guide_lines_uv.empty() ? "uv"
+                                                          : "middle_iso_lines";
   q["cell_m"] = cell;
   q["discrete_surface"] = {{"vertices", surface.vertex_count()}, {"triangles", surface.triangles.size()}};
   q["triangulated"] = p.quadgrid.triangulate;

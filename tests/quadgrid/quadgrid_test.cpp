@@ -149,7 +149,7 @@ TEST(QuadGrid, AVaultIsCutIntoSquaresOnTheSurface) {
 TEST(QuadGrid, FlatteningBeatsTheLatticeInUV) {
   // Seed 2's comparison: the same lattice rules with and without the flattening.
   // Known defect, docs/quadgrid.md: on the Sun Valley the comparison grid (the lattice in (u,v))
-  // leaves thin open strips along the seam, so it is not checked against the invariants there.
+  // leaves one small gap where the seam meets the bottom ring, so it is not checked there.
   struct Case {
     const char* face;
     bool check_uv_grid;

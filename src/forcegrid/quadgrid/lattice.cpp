@@ -342,12 +342,15 @@ class Builder {
         }
       }
       std::sort(list.begin(), list.end(), [](const BoundaryEntry& a, const BoundaryEntry& b) { return a.pos < b.pos; });
-      // Neighbours closer than merge * s become one node (never on a seam: both sides must agree).
-      auto may_merge = [](const BoundaryEntry& a, const BoundaryEntry& b) { return !a.seam && !b.seam; };
+      // Neighbours closer than merge * s become one node; on a seam only those at the same point
+      // (a line ending at the seam's end), which both sides see alike, so that their nodes agree.
+      auto mergeable = [&](const BoundaryEntry& a, const BoundaryEntry& b) {
+        const double d = (loop_point(int(l), a.pos) - loop_point(int(l), b.pos)).norm();
+        return d < 1e-6 * s_min_ || (!a.seam && !b.seam && d < o_.merge * s_min_);
+      };
       std::vector<BoundaryEntry> kept;
       for (const auto& e : list) {
-        if (!kept.empty() && may_merge(e, kept.back()) &&
-            (loop_point(int(l), e.pos) - loop_point(int(l), kept.back().pos)).norm() < o_.merge * s_min_) {
+        if (!kept.empty() && mergeable(e, kept.back())) {
           if (nodes_[e.node].kind == SurfacePoint::corner && nodes_[kept.back().node].kind != SurfacePoint::corner) {
             merged_.push_back({e.node, kept.back().node});
             kept.back() = e;
@@ -358,8 +361,7 @@ class Builder {
         }
         kept.push_back(e);
       }
-      if (kept.size() > 3 && may_merge(kept.front(), kept.back()) &&
-          (loop_point(int(l), kept.front().pos) - loop_point(int(l), kept.back().pos)).norm() < o_.merge * s_min_) {
+      if (kept.size() > 3 && mergeable(kept.front(), kept.back())) {
         if (nodes_[kept.back().node].kind == SurfacePoint::corner && nodes_[kept.front().node].kind != SurfacePoint::corner) {
           merged_.push_back({kept.back().node, kept.front().node});
           kept.front() = kept.back();

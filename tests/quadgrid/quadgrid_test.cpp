@@ -155,7 +155,7 @@ TEST(QuadGrid, FlatteningBeatsTheLatticeInUV) {
     bool check_uv_grid;
   };
   for (const Case& c : {Case{"sun-valley", false}, Case{"canopy-hole", true}, Case{"saddle", true}}) {
-    Built b = build(c.face, 0.7);
+    Built b = build(c.face, 2.0 / 3.0);  // the project default: cells of s / 3
     QuadGridOptions o;
     o.spacing = 2.0;
     const QuadGrid flat = make_quad_grid(b.face, b.surface, o);

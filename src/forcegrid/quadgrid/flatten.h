@@ -26,7 +26,8 @@ struct FlatSurface {
   FlatteningDistortion distortion;
 };
 
-//! Flattens surface: conformal start, then iterations of the local/global method (none for conformal).
+//! Flattens surface: conformal start, then iterations of the local/global method (none for
+//! conformal), more (up to four times as many) while a triangle is turned over.
 FlatSurface flatten(const DiscreteSurface& surface, Flattening method, int iterations = 60);
 
 //! The distortion of a given layout xy of surface.

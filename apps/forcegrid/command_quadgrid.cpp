@@ -44,8 +44,8 @@ void add_quadgrid(CLI::App& app, Common& common) {
                   f["max_utilisation"].get<double>(), f["failing_members"].get<int>(),
                   f["buckling_factor"].is_null() ? "none" : std::to_string(f["buckling_factor"].get<double>()).c_str());
     }
-    std::printf("outputs in %s/ (grid.obj with quadrilateral faces, grid.vtu, grid.msh, grid.dxf, nodes.csv, members.csv, report.json)\n",
-                out.c_str());
+    std::printf("outputs in %s/ (grid.obj with %s faces, grid.vtu, grid.msh, grid.dxf, nodes.csv, members.csv%s, report.json)\n",
+                out.c_str(), q["triangulated"].get<bool>() ? "triangular" : "quadrilateral", r.frame ? ", frame.vtu" : "");
   });
 }
 

@@ -22,6 +22,7 @@ nlohmann::json figures(const QuadGrid& q) {
   const FlatteningDistortion& d = q.distortion;
   nlohmann::json j = quad_quality_section(q.quality);
   j["spacing_m"] = {q.spacing.x(), q.spacing.y()};
+  j["folded_triangles"] = q.folded_triangles;
   j["distortion"] = {{"area_mean", d.area_mean}, {"area_max", d.area_max}, {"angle_mean_deg", d.angle_mean_deg},
                      {"angle_max_deg", d.angle_max_deg}, {"flipped_triangles", d.flipped}};
   return j;

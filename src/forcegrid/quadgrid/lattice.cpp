@@ -76,7 +76,6 @@ class Builder {
   std::map<std::array<long, 2>, std::vector<int>> lattice_nodes_;  // (i, j) -> nodes
   struct Rod {
     int a, b;
-    Vec2 dir_a, dir_b;  // plane directions leaving a and leaving b
   };
   std::vector<Rod> rods_;
   std::vector<BoundaryEntry> entries_;
@@ -222,12 +221,8 @@ class Builder {
       t = next, entry = exit;
     }
     // Events along the line: its ends on the boundary and the nodes where the other field is whole.
-    struct Event {
-      int node;
-      Vec2 forward;
-    };
-    std::vector<Event> events;
-    auto boundary_end = [&](const SurfacePoint& p, const Vec2& forward) {
+    std::vector<int> events;  // nodes in order along the line
+    auto boundary_end = [&](const SurfacePoint& p) {
       const Edge e = key(p.v[0], p.v[1]);
       auto it = boundary_edge_.find(e);
       if (it == boundary_edge_.end()) return;
@@ -239,10 +234,10 @@ class Builder {
       q.kind = is_seam(loop, k) ? SurfacePoint::seam : SurfacePoint::boundary;
       const int n = add_node(q);
       entries_.push_back({loop, n, k + t_along, q.kind == SurfacePoint::seam});
-      events.push_back({n, forward});
+      events.push_back(n);
     };
     const size_t m = points.size() - 1;
-    if (!closed) boundary_end(points[0], plane(points[1]) - plane(points[0]));
+    if (!closed) boundary_end(points[0]);
     for (size_t k = 0; k < m; ++k) {
       const double g0 = value(g, points[k]), g1 = value(g, points[k + 1]);
       std::vector<long> whole;
@@ -250,7 +245,6 @@ class Builder {
         for (long j = static_cast<long>(std::floor(g0)) + 1; j <= static_cast<long>(std::floor(g1)); ++j) whole.push_back(j);
       else
         for (long j = static_cast<long>(std::ceil(g0)) - 1; j >= static_cast<long>(std::ceil(g1)); --j) whole.push_back(j);
-      const Vec2 forward = plane(points[k + 1]) - plane(points[k]);
       for (long j : whole) {
         const double lambda = std::clamp((double(j) - g0) / (g1 - g0), 0.0, 1.0);
         SurfacePoint p;
@@ -267,14 +261,14 @@ class Builder {
               }
         }
         const long i = f == 0 ? c : j, jj = f == 0 ? j : c;
-        events.push_back({lattice_node(i, jj, p), forward});
+        events.push_back(lattice_node(i, jj, p));
       }
     }
-    if (!closed) boundary_end(points[m], plane(points[m]) - plane(points[m - 1]));
+    if (!closed) boundary_end(points[m]);
     const size_t n = events.size();
     for (size_t k = 0; k + 1 < n + (closed ? 1 : 0); ++k) {
-      const Event &a = events[k], &b = events[(k + 1) % n];
-      if (a.node != b.node) rods_.push_back({a.node, b.node, a.forward, -b.forward});
+      const int a = events[k], b = events[(k + 1) % n];
+      if (a != b) rods_.push_back({a, b});
     }
   }
 
@@ -282,13 +276,6 @@ class Builder {
     const auto& lp = s_.loops[loop];
     const int a = lp[k], b = lp[(k + 1) % lp.size()];
     return by_nodes_.count({s_.node[b], s_.node[a]}) > 0;
-  }
-
-  Vec2 loop_direction(int loop, int k) const {
-    const auto& lp = s_.loops[loop];
-    const int n = static_cast<int>(lp.size());
-    k = ((k % n) + n) % n;
-    return xy_[lp[(k + 1) % n]] - xy_[lp[k]];
   }
 
   Vec3 loop_point(int loop, double pos) const {
@@ -401,10 +388,7 @@ class Builder {
       for (size_t q = 0; q < filled.size(); ++q) {
         const BoundaryEntry& a = filled[q];
         const BoundaryEntry& b = filled[(q + 1) % filled.size()];
-        const int ka = static_cast<int>(std::floor(a.pos));
-        const double fb = b.pos - std::floor(b.pos);
-        const int kb = fb > 1e-12 ? static_cast<int>(std::floor(b.pos)) : static_cast<int>(std::floor(b.pos)) - 1;
-        rods_.push_back({a.node, b.node, loop_direction(int(l), ka), -loop_direction(int(l), kb)});
+        rods_.push_back({a.node, b.node});
         inside_left_.push_back({a.node, b.node});
       }
     }
@@ -434,7 +418,7 @@ class Builder {
     std::map<Edge, size_t> seen;
     std::vector<Rod> rods;
     for (const Rod& r : rods_) {
-      Rod q{uf.find(r.a), uf.find(r.b), r.dir_a, r.dir_b};
+      Rod q{uf.find(r.a), uf.find(r.b)};
       if (q.a == q.b || seen.count(key(q.a, q.b))) continue;
       seen[key(q.a, q.b)] = rods.size();
       rods.push_back(q);

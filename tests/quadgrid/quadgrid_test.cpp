@@ -56,7 +56,10 @@ std::vector<std::string> check_quad_grid(const Face& face, const Grid& g, double
       area += a.x() * b.y() - a.y() * b.x();
     }
     if (!(area > 0)) problems.push_back("polygon " + std::to_string(i) + " is not positive in (u,v)");
-    if (!(newell.dot(face.normal(face.project(centre, g.uv[p[0]]))) > 0))
+    Vec2 guess = g.uv[p[0]];  // from a corner off a pole, where (u,v) is not unique
+    for (int v : p)
+      if (face.normal(g.uv[v]).squaredNorm() > 0) guess = g.uv[v];
+    if (!(newell.dot(face.normal(face.project(centre, guess))) > 0))
       problems.push_back("polygon " + std::to_string(i) + " faces against the surface normal");
   }
   Grid t = g;
@@ -174,6 +177,18 @@ TEST(QuadGrid, FlatteningBeatsTheLatticeInUV) {
     EXPECT_LT(flat.quality.shape_index_mean_deg, uv.quality.shape_index_mean_deg) << c.face;
     EXPECT_LT(flat.quality.rod_length_deviation, uv.quality.rod_length_deviation) << c.face;
   }
+}
+
+TEST(QuadGrid, ADomeWithAPoleAndASeamIsValid) {
+  // The pole stays one vertex of the discrete surface; the seam is cut and closed up again.
+  Built b = build("dome", 2.0 / 3.0);
+  QuadGridOptions o;
+  o.spacing = 2.0;
+  const QuadGrid q = make_quad_grid(b.face, b.surface, o);
+  print("dome", q);
+  for (const auto& problem : check_quad_grid(b.face, q.grid, 2.0)) ADD_FAILURE() << problem;
+  EXPECT_EQ(q.distortion.flipped, 0);
+  EXPECT_GT(q.quality.quads, 5 * q.quality.other_cells);
 }
 
 TEST(QuadGrid, TriangulationSplitsEachQuadAlongItsShorterDiagonal) {

@@ -50,3 +50,7 @@ target_compile_definitions(report_tests PRIVATE FORCEGRID_BIN="$<TARGET_FILE:for
 add_dependencies(report_tests forcegrid)
 forcegrid_test(quadgrid_tests SOURCES quadgrid/quadgrid_test.cpp LIBS forcegrid::quadgrid forcegrid::io)
 target_include_directories(quadgrid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+forcegrid_test(quadgrid_property_tests SOURCES quadgrid/random_quadgrid_test.cpp support/random_faces.cpp
+  LIBS forcegrid::quadgrid forcegrid::geometry ${FORCEGRID_OCCT_LIBS})
+target_include_directories(quadgrid_property_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+target_compile_options(quadgrid_property_tests PRIVATE -Wno-array-bounds)

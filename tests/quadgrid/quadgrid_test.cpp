@@ -15,6 +15,7 @@
 #include "forcegrid/io/grid_readers.h"
 #include "forcegrid/io/grid_writers.h"
 #include "meshing/grid_invariants.h"
+#include "quadgrid/quad_invariants.h"
 
 namespace forcegrid {
 namespace {
@@ -26,48 +27,6 @@ void print(const std::string& what, const QuadGrid& q) {
               what.c_str(), m.nodes, m.rods, m.quads, m.other_cells, m.shape_index_mean_deg, m.shape_index_max_deg,
               m.rod_length_deviation, m.planarity, q.distortion.area_mean, q.distortion.angle_mean_deg,
               q.distortion.flipped);
-}
-
-//! The invariants of the foundation issue: each panel positive in (u,v) (its signed area, periodic
-//! coordinates unwrapped) and facing with the surface normal (its Newell normal); the rest (area,
-//! manifold, boundary, Euler) on the panels cut into triangles, whose own orientation is not checked
-//! again (three corners of one panel on one boundary iso-line make a triangle flat in (u,v)).
-std::vector<std::string> check_quad_grid(const Face& face, const Grid& g, double s) {
-  std::vector<std::string> problems;
-  const Vec2 period = face.periods();
-  for (size_t i = 0; i < g.polygons.size(); ++i) {
-    const auto& p = g.polygons[i];
-    std::vector<Vec2> uv;
-    Vec3 newell = Vec3::Zero(), centre = Vec3::Zero();
-    for (size_t k = 0; k < p.size(); ++k) {
-      Vec2 q = g.uv[p[k]];
-      for (int d = 0; d < 2; ++d)
-        if (period[d] > 0 && !uv.empty()) {
-          while (q[d] - uv[0][d] > 0.5 * period[d]) q[d] -= period[d];
-          while (q[d] - uv[0][d] < -0.5 * period[d]) q[d] += period[d];
-        }
-      uv.push_back(q);
-      newell += g.xyz[p[k]].cross(g.xyz[p[(k + 1) % p.size()]]);
-      centre += g.xyz[p[k]] / double(p.size());
-    }
-    double area = 0;
-    for (size_t k = 0; k < uv.size(); ++k) {
-      const Vec2 &a = uv[k], &b = uv[(k + 1) % uv.size()];
-      area += a.x() * b.y() - a.y() * b.x();
-    }
-    if (!(area > 0)) problems.push_back("polygon " + std::to_string(i) + " is not positive in (u,v)");
-    Vec2 guess = g.uv[p[0]];  // from a corner off a pole, where (u,v) is not unique
-    for (int v : p)
-      if (face.normal(g.uv[v]).squaredNorm() > 0) guess = g.uv[v];
-    if (!(newell.dot(face.normal(face.project(centre, guess))) > 0))
-      problems.push_back("polygon " + std::to_string(i) + " faces against the surface normal");
-  }
-  Grid t = g;
-  t.triangles = panel_triangles(g);
-  t.polygons.clear();
-  rebuild_rods(t);
-  for (auto& p : testing::check_grid(face, t, s, false)) problems.push_back(std::move(p));
-  return problems;
 }
 
 struct Built {
@@ -134,7 +93,7 @@ TEST(QuadGrid, AVaultIsCutIntoSquaresOnTheSurface) {
   o.spacing = 2.0;
   QuadGrid q = make_quad_grid(b.face, b.surface, o);
   print("vault", q);
-  for (const auto& problem : check_quad_grid(b.face, q.grid, 2.0)) ADD_FAILURE() << problem;
+  for (const auto& problem : testing::check_quad_grid(b.face, q.grid, 2.0)) ADD_FAILURE() << problem;
   // Unrolled, 31.42 x 30 m in cells fitted to about 2 m: 16 across by 15 along; on the cylinder the
   // corners stay right angles. Rods: 256 chords 2 R sin(pi / 32) across, 255 of 2 m along; their
   // deviation follows from those two lengths.
@@ -169,9 +128,9 @@ TEST(QuadGrid, FlatteningBeatsTheLatticeInUV) {
     std::printf("[ value    ] %s: shape index -%.1f %%, rod-length deviation -%.1f %%\n", c.face,
                 100 * (1 - flat.quality.shape_index_mean_deg / uv.quality.shape_index_mean_deg),
                 100 * (1 - flat.quality.rod_length_deviation / uv.quality.rod_length_deviation));
-    for (const auto& problem : check_quad_grid(b.face, flat.grid, 2.0)) ADD_FAILURE() << c.face << ": " << problem;
+    for (const auto& problem : testing::check_quad_grid(b.face, flat.grid, 2.0)) ADD_FAILURE() << c.face << ": " << problem;
     if (c.check_uv_grid)
-      for (const auto& problem : check_quad_grid(b.face, uv.grid, 2.0)) ADD_FAILURE() << c.face << " (u,v): " << problem;
+      for (const auto& problem : testing::check_quad_grid(b.face, uv.grid, 2.0)) ADD_FAILURE() << c.face << " (u,v): " << problem;
     EXPECT_EQ(flat.distortion.flipped, 0) << c.face;
     EXPECT_GT(flat.quality.quads, 10 * flat.quality.other_cells) << c.face << ": mostly quads";
     EXPECT_LT(flat.quality.shape_index_mean_deg, uv.quality.shape_index_mean_deg) << c.face;
@@ -186,7 +145,7 @@ TEST(QuadGrid, ADomeWithAPoleAndASeamIsValid) {
   o.spacing = 2.0;
   const QuadGrid q = make_quad_grid(b.face, b.surface, o);
   print("dome", q);
-  for (const auto& problem : check_quad_grid(b.face, q.grid, 2.0)) ADD_FAILURE() << problem;
+  for (const auto& problem : testing::check_quad_grid(b.face, q.grid, 2.0)) ADD_FAILURE() << problem;
   EXPECT_EQ(q.distortion.flipped, 0);
   EXPECT_GT(q.quality.quads, 5 * q.quality.other_cells);
 }

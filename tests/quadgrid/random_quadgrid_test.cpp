@@ -1,5 +1,5 @@
 // Property test of the quad grid on the generated faces (issue 8's generator, issue 6's method):
-// every 7th face, 2 m-class spacing, must finish and keep the invariants.
+// every 7th face, rods twice the mesher test's length, must finish and keep the invariants.
 // Known defect (docs/quadgrid.md): on surfaces of revolution (with a pole, or a tube) 4 of the 10
 // generated here fail (gaps at the seam or the pole), so those are counted and printed, not asserted;
 // B-spline patches with and without holes, anisotropic patches and lofts are asserted.
@@ -16,7 +16,7 @@ TEST(RandomQuadGrids, FinishAndKeepTheInvariants) {
   int failures = 0, tried = 0, revolutions = 0, revolutions_failed = 0;
   for (std::uint64_t seed = 1; seed <= 200; seed += 7) {
     testing::RandomFace rf = testing::random_face(seed);
-    const double s = 2 * rf.size;
+    const double s = 2 * rf.size;  // as the pipeline property test: grids of a few hundred to thousands of rods
     Progress quiet;
     const bool revolution = rf.description.find("revolution") != std::string::npos;
     ++tried;

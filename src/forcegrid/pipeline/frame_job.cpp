@@ -163,20 +163,21 @@ FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int
   for (const auto& x : m.xyz) centroid += x;
   centroid /= std::max(1, m.node_count());
   nlohmann::json cases = nlohmann::json::array();
+  // Area loads act on the panels cut into triangles (a polygon of n corners gives n - 2 of them, in
+  // panel order), once for all load cases.
+  const std::vector<std::array<int, 3>> panel_parts = panel_triangles(grid);
+  std::vector<std::vector<int>> panels;
+  for (const auto& t : grid.triangles) panels.push_back({t[0], t[1], t[2]});
+  for (const auto& q : grid.polygons) panels.push_back(q);
   for (const LoadSpec& l : p.loads) {
     const double factor = load_factor(p, l);
     std::vector<Vec3> nodal(m.node_count(), Vec3::Zero());
     if (l.type == "self_weight" || l.type == "snow" || l.type == "wind") {
       const AreaLoad type = l.type == "self_weight" ? AreaLoad::self_weight : l.type == "snow" ? AreaLoad::snow : AreaLoad::wind;
-      // Polygon panels (quad grids) carry their load as fans of triangles.
-      const std::vector<std::array<int, 3>> fans = panel_triangles(grid);
-      std::vector<Vec3> per_triangle = triangle_forces(grid.xyz, fans, type, l.value, l.direction);
+      std::vector<Vec3> per_triangle = triangle_forces(grid.xyz, panel_parts, type, l.value, l.direction);
       if (spec.load_transfer == "nodes") {
-        nodal = lump_to_nodes(fans, per_triangle, grid.xyz.size());
+        nodal = lump_to_nodes(panel_parts, per_triangle, grid.xyz.size());
       } else {  // an equal share of each panel's load along each of its n rods, uniform
-        std::vector<std::vector<int>> panels;
-        for (const auto& t : grid.triangles) panels.push_back({t[0], t[1], t[2]});
-        for (const auto& q : grid.polygons) panels.push_back(q);
         std::vector<Vec3> per_panel(panels.size(), Vec3::Zero());
         for (size_t t = 0, panel = 0; panel < panels.size(); ++panel)
           for (size_t k = 2; k < panels[panel].size(); ++k) per_panel[panel] += per_triangle[t++];

@@ -20,12 +20,18 @@ DiscreteSurface discrete_surface(const Face& face, double cell, Progress& progre
   // copy per image it is used with (two along a seam). Poles stay one vertex: flattening works on
   // the 3D triangles only.
   DiscreteSurface s;
-  std::vector<char> pole(g.xyz.size(), 0);
+  std::map<int, const BoundaryEdge*> edge_of;  // face edge index -> the edge
+  for (const auto& loop : face.loops())
+    for (const auto& be : loop.edges) edge_of[be.edge_index] = &be;
+  // Whether a node lies on a pole (a degenerate edge) or on a real edge (neither seam nor pole).
+  std::vector<char> pole(g.xyz.size(), 0), real(g.xyz.size(), 0);
   for (size_t i = 0; i < g.xyz.size(); ++i)
-    for (int ei : mesh.node_edges[i])
-      for (const auto& loop : face.loops())
-        for (const auto& be : loop.edges)
-          if (ei >= 0 && be.edge_index == ei && be.degenerate) pole[i] = 1;
+    for (int ei : mesh.node_edges[i]) {
+      auto it = edge_of.find(ei);
+      if (it == edge_of.end()) continue;
+      pole[i] |= it->second->degenerate;
+      real[i] |= !it->second->seam && !it->second->degenerate;
+    }
   std::map<std::array<int, 3>, int> copy;  // (node, shift in u, shift in v) -> vertex
   for (const auto& t : g.triangles) {
     std::array<Vec2, 3> uv{g.uv[t[0]], g.uv[t[1]], g.uv[t[2]]};
@@ -56,18 +62,8 @@ DiscreteSurface discrete_surface(const Face& face, double cell, Progress& progre
         s.uv.push_back(uv[k]);
         s.node.push_back(t[k]);
         const auto& e = mesh.node_edges[t[k]];
-        // Real boundary: the node lies on a face edge that is neither a seam nor a pole.
-        bool real = false;
-        int edges = 0;
-        for (int ei : e) {
-          if (ei < 0) continue;
-          ++edges;
-          for (const auto& loop : face.loops())
-            for (const auto& be : loop.edges)
-              if (be.edge_index == ei && !be.seam && !be.degenerate) real = true;
-        }
-        s.on_boundary.push_back(real);
-        s.corner.push_back(edges >= 2 && e[0] != e[1]);
+        s.on_boundary.push_back(real[t[k]]);
+        s.corner.push_back(e[0] >= 0 && e[1] >= 0 && e[0] != e[1]);
       }
       tri[k] = it->second;
     }

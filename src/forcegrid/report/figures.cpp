@@ -91,23 +91,26 @@ std::vector<Figure> write_figures(const FigureData& d, const std::string& dir) {
     p.caption(std::to_string(d.trajectories.size()) + " trajectories (black) on the shell analysis");
     p.write_png(path);
   });
+  // The frame's pictures: the grid in 3D on a pale surface, each rod in the colour of its member.
+  auto frame_picture = [&](const std::string& path, const std::string& title, const std::function<Rgb(size_t)>& colour,
+                           const std::function<void(Picture&)>& legend) {
+    Picture p(W, H, {-35, 30, title}, g.xyz, true);
+    p.surface(g.xyz, g.triangles, [](size_t) { return Rgb{0.95, 0.95, 0.95}; },
+              [&](int a, int b) { return colour(rod_of(a, b)); }, 2.0);
+    legend(p);
+    p.write_png(path);
+  };
   if (d.rod_axial_kn.size() == g.rods.size() && !g.rods.empty()) add("frame_axial.png", "rods by axial force", [&](const std::string& path) {
     auto [lo, hi] = std::minmax_element(d.rod_axial_kn.begin(), d.rod_axial_kn.end());
     ColourScale s{*lo, *hi, true, "N [kN], tension +"};
-    Picture p(W, H, {-35, 30, "rods by axial force"}, g.xyz, true);
-    p.surface(g.xyz, g.triangles, [](size_t) { return Rgb{0.95, 0.95, 0.95}; },
-              [&](int a, int b) { return s.at(d.rod_axial_kn[rod_of(a, b)]); }, 2.0);
-    p.legend(s);
-    p.write_png(path);
+    frame_picture(path, "rods by axial force", [&](size_t r) { return s.at(d.rod_axial_kn[r]); },
+                  [&](Picture& p) { p.legend(s); });
   });
   if (d.rod_utilisation.size() == g.rods.size() && !g.rods.empty()) add("frame_utilisation.png", "rods by utilisation", [&](const std::string& path) {
     double top = std::max(1.0, *std::max_element(d.rod_utilisation.begin(), d.rod_utilisation.end()));
     ColourScale s{0, top, false, "utilisation u"};
-    Picture p(W, H, {-35, 30, "rods by utilisation"}, g.xyz, true);
-    p.surface(g.xyz, g.triangles, [](size_t) { return Rgb{0.95, 0.95, 0.95}; },
-              [&](int a, int b) { return s.at(d.rod_utilisation[rod_of(a, b)]); }, 2.0);
-    p.legend(s);
-    p.write_png(path);
+    frame_picture(path, "rods by utilisation", [&](size_t r) { return s.at(d.rod_utilisation[r]); },
+                  [&](Picture& p) { p.legend(s); });
   });
   if (d.rod_section.size() == g.rods.size() && !g.rods.empty()) add("frame_sections.png", "rods by section", [&](const std::string& path) {
     // Sections in use, most used first, each its colour.
@@ -121,11 +124,8 @@ std::vector<Figure> write_figures(const FigureData& d, const std::string& dir) {
       colour[by_use[k].first] = categorical(static_cast<int>(k));
       key.push_back({d.section_names.at(by_use[k].first) + " (" + std::to_string(by_use[k].second) + ")", colour[by_use[k].first]});
     }
-    Picture p(W, H, {-35, 30, "rods by section"}, g.xyz, true);
-    p.surface(g.xyz, g.triangles, [](size_t) { return Rgb{0.95, 0.95, 0.95}; },
-              [&](int a, int b) { return colour.at(d.rod_section[rod_of(a, b)]); }, 2.0);
-    p.key(key);
-    p.write_png(path);
+    frame_picture(path, "rods by section", [&](size_t r) { return colour.at(d.rod_section[r]); },
+                  [&](Picture& p) { p.key(key); });
   });
 
   // Draw: as many threads as cores (at most 4); the first failure is rethrown here.

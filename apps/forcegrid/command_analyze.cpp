@@ -14,7 +14,7 @@ void add_analyze(CLI::App& app, Common& common) {
   cmd->callback([a, &common] {
     Project p = read_project(a->project);
     std::string out = a->out_dir(p.output_dir);
-    Progress progress(common.progress_enabled());
+    Progress progress = common.progress();
     Analysis r = run_analyze_job(p, out, progress);
     if (!common.quiet)
       std::printf("shell: %d dofs, %zu elements; max displacement %.4g m; N1 max %.4g, N2 min %.4g kN/m; "

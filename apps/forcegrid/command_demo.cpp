@@ -17,7 +17,7 @@ void add_demo(CLI::App& app, Common& common) {
   cmd->add_option("--out", *out, "output folder")->capture_default_str();
   cmd->callback([out, &common] {
     Project p = parse_project(kDemoProject, "examples/sun_valley.toml (built in)");
-    Progress progress(common.progress_enabled());
+    Progress progress = common.progress();
     GridRun r = run_grid_job(p, *out, progress, true);
     if (!common.quiet) print_guided_summary(r, out->string());
   });

@@ -17,7 +17,8 @@ void add_frame(CLI::App& app, Common& common) {
   cmd->callback([a, grid, &common] {
     Project p = read_project(a->project);
     std::string out = a->out_dir(p.output_dir);
-    FrameRun r = run_frame_job(p, *grid, out);
+    Progress progress = common.progress();
+    FrameRun r = run_frame_job(p, *grid, out, progress);
     if (common.quiet) return;
     const auto& f = r.report;
     std::printf("frame: %d members, %d nodes, steel %.0f kg (%.0f kg above the lightest section), max utilisation %.2f, "
@@ -39,7 +40,7 @@ void add_compare(CLI::App& app, Common& common) {
   cmd->callback([a, other, &common] {
     Project p = read_project(a->project);
     std::string out = a->out_dir(p.output_dir);
-    Progress progress(common.progress_enabled());
+    Progress progress = common.progress();
     nlohmann::json r = run_compare_job(p, *other, out, progress);
     if (common.quiet) return;
     const auto& c = r["compare"];

@@ -45,7 +45,7 @@ void add_grid_command(CLI::App& app, Common& common, const char* name, const cha
   cmd->callback([a, &common, with_frame] {
     Project p = read_project(a->project);
     std::string out = a->out_dir(p.output_dir);
-    Progress progress(common.progress_enabled());
+    Progress progress = common.progress();
     GridRun r = run_grid_job(p, out, progress, with_frame);
     if (!common.quiet) print_guided_summary(r, out);
   });

@@ -34,7 +34,7 @@ void add_mesh(CLI::App& app, Common& common) {
     a->job.mesh.size.h_min = a->size.h_min;
     a->job.mesh.size.h_max = a->size.h_max;
     a->job.mesh.optimize = !a->no_optimize;
-    Progress progress(common.progress_enabled());
+    Progress progress = common.progress();
     MeshJobResult r = run_mesh_job(a->job, progress);
     if (!common.quiet) print_grid_summary(r, a->job.out.string());
   });

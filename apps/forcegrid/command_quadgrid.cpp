@@ -18,7 +18,7 @@ void add_quadgrid(CLI::App& app, Common& common) {
   cmd->callback([a, frame, &common] {
     Project p = read_project(a->project);
     std::string out = a->out_dir(p.output_dir);
-    Progress progress(common.progress_enabled());
+    Progress progress = common.progress();
     QuadGridRun r = run_quadgrid_job(p, out, progress, *frame);
     if (common.quiet) return;
     const auto& q = r.report["quadgrid"];

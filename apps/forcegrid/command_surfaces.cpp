@@ -7,17 +7,18 @@
 
 namespace forcegrid::cli {
 
-void add_surfaces(CLI::App& app, Common&) {
+void add_surfaces(CLI::App& app, Common& common) {
   auto* cmd = app.add_subcommand("surfaces", "list the faces of a STEP/IGES/BREP file (or the built-ins)");
   auto file = std::make_shared<std::string>();
   cmd->add_option("FILE", *file, "CAD file, or 'builtin' for the built-in surfaces")->required();
-  cmd->callback([file] {
+  cmd->callback([file, &common] {
     if (*file == "builtin") {
       for (const auto& b : builtin_surfaces())
         std::printf("builtin:%-12s %s\n", b.name.c_str(), b.description.c_str());
       return;
     }
-    auto faces = list_faces(*file);
+    Progress progress = common.progress();
+    auto faces = list_faces(*file, &progress);
     std::printf("%-5s %-10s %12s  %-44s %5s %5s  %s\n", "face", "surface", "area_m2", "bounding box [m]",
                 "loops", "edges", "notes");
     for (const auto& f : faces) {

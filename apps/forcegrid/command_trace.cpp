@@ -14,7 +14,7 @@ void add_trace(CLI::App& app, Common& common) {
   cmd->callback([a, &common] {
     Project p = read_project(a->project);
     std::string out = a->out_dir(p.output_dir);
-    Progress progress(common.progress_enabled());
+    Progress progress = common.progress();
     TraceRun r = run_trace_job(p, out, progress);
     if (!common.quiet)
       std::printf("trajectories: %zu curves (%d closed), %.0f m in all, spacing %.1f m mean (target %.1f)\n"

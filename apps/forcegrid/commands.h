@@ -2,12 +2,16 @@
 // One function per subcommand: each adds itself to the app and runs from its callback.
 #include <CLI/CLI.hpp>
 
+#include "forcegrid/core/progress.h"
+
 namespace forcegrid::cli {
 
 //! Options every command shares.
 struct Common {
   bool quiet = false;
-  bool progress_enabled() const;
+  //! Progress on stderr (an updating line on a terminal, plain lines otherwise; none with -q);
+  //! warnings on stderr always.
+  Progress progress() const;
 };
 
 void add_surfaces(CLI::App& app, Common& common);

@@ -9,7 +9,10 @@
 
 namespace forcegrid::cli {
 
-bool Common::progress_enabled() const { return !quiet && ::isatty(STDERR_FILENO); }
+Progress Common::progress() const {
+  using D = Progress::Display;
+  return Progress(quiet ? D::none : ::isatty(STDERR_FILENO) ? D::terminal : D::log, true);
+}
 
 void SizeFlags::add(CLI::App& cmd) {
   cmd.add_option("--size", h, "target rod length h [m]")->capture_default_str();

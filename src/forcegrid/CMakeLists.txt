@@ -61,4 +61,5 @@ forcegrid_module(report
 
 forcegrid_module(pipeline
   SOURCES pipeline/mesh_job.cpp pipeline/analyze_job.cpp pipeline/trace_job.cpp pipeline/grid_job.cpp pipeline/frame_job.cpp pipeline/compare_job.cpp pipeline/report_files.cpp pipeline/quadgrid_job.cpp
+          pipeline/node_selection.cpp pipeline/project_surface.cpp
   DEPS forcegrid::core forcegrid::geometry forcegrid::meshing forcegrid::io forcegrid::report forcegrid::quadgrid)

@@ -1,5 +1,6 @@
 #include "forcegrid/fem/stress_recovery.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace forcegrid {
@@ -12,7 +13,7 @@ Eigen::Matrix3d tensor(const ShellResultants& r) {
 }
 
 //! Principal values and directions of T in the plane normal to n.
-void principal(NodalStress& out, double tol) {
+void principal(NodalStress& out, double tol, double floor) {
   Vec3 n = out.normal.normalized();
   Vec3 t1 = (std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(n).normalized();
   Vec3 t2 = n.cross(t1);
@@ -26,22 +27,22 @@ void principal(NodalStress& out, double tol) {
   out.d1 = (v.x() * t1 + v.y() * t2).normalized();
   out.d2 = n.cross(out.d1);
   double scale = std::max(std::abs(out.N1), std::abs(out.N2));
-  out.isotropic = !(out.N1 - out.N2 > tol * scale);
+  out.isotropic = !(out.N1 - out.N2 > std::max(tol * scale, floor));
 }
 
 }  // namespace
 
-std::vector<NodalStress> element_principal(const ShellModel& m, const ShellSolution& s, double tol) {
+std::vector<NodalStress> element_principal(const ShellModel& m, const ShellSolution& s, double tol, double floor) {
   std::vector<NodalStress> out(m.triangles.size());
   for (size_t e = 0; e < m.triangles.size(); ++e) {
     out[e].N = tensor(s.elements[e]);
     out[e].normal = s.elements[e].frame.row(2);
-    principal(out[e], tol);
+    principal(out[e], tol, floor);
   }
   return out;
 }
 
-std::vector<NodalStress> nodal_stress(const ShellModel& m, const ShellSolution& s, double tol) {
+std::vector<NodalStress> nodal_stress(const ShellModel& m, const ShellSolution& s, double tol, double floor) {
   std::vector<NodalStress> out(m.node_count());
   std::vector<double> weight(m.node_count(), 0.0);
   for (auto& o : out) o.normal = Vec3::Zero();
@@ -59,7 +60,7 @@ std::vector<NodalStress> nodal_stress(const ShellModel& m, const ShellSolution& 
   for (int i = 0; i < m.node_count(); ++i) {
     if (weight[i] > 0) out[i].N /= weight[i];
     if (out[i].normal.norm() == 0) out[i].normal = Vec3::UnitZ();
-    principal(out[i], tol);
+    principal(out[i], tol, floor);
   }
   return out;
 }

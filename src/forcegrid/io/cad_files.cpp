@@ -67,10 +67,15 @@ constexpr bool kSanitized = false;
 constexpr bool kSanitized = false;
 #endif
 
-//! CPU time a STEP or IGES file may take to read: 600 s (FORCEGRID_READER_SECONDS sets it, for tests).
-rlim_t reader_seconds() {
+//! CPU time a CAD file may take to read (FORCEGRID_READER_SECONDS sets it, for tests): 600 s for
+//! STEP and IGES, whose translators can be slow on large models; for BREP, which is read in one
+//! linear pass, 10 s plus 2 s per MB (a damaged BREP file can send the reader into an endless loop).
+rlim_t reader_seconds(const std::string& path, const char* kind) {
   if (const char* s = std::getenv("FORCEGRID_READER_SECONDS"); s && std::atol(s) > 0) return rlim_t(std::atol(s));
-  return 600;
+  if (std::string(kind) != "BREP") return 600;
+  std::error_code ec;
+  const auto bytes = std::filesystem::file_size(path, ec);
+  return 10 + (ec ? 0 : rlim_t(2 * (bytes >> 20)));
 }
 
 //! Memory a STEP or IGES file may take to read: half the machine, at most 16 GiB
@@ -110,7 +115,7 @@ TopoDS_Shape read_isolated(const std::string& path, const char* kind, const std:
       rlimit memory{reader_memory(), reader_memory()};
       ::setrlimit(RLIMIT_AS, &memory);
     }
-    rlimit cpu{reader_seconds(), reader_seconds() + 5};
+    rlimit cpu{reader_seconds(path, kind), reader_seconds(path, kind) + 5};
     ::setrlimit(RLIMIT_CPU, &cpu);
     int code = 0;
     std::string message;
@@ -160,7 +165,7 @@ TopoDS_Shape read_isolated(const std::string& path, const char* kind, const std:
   if (WIFSIGNALED(status) || !reported) {
     const int sig = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
     if (sig == SIGXCPU || sig == SIGKILL)
-      throw InvalidInput(what + "reading it took more than " + std::to_string(reader_seconds()) + " s of CPU time; the file is too large or damaged");
+      throw InvalidInput(what + "reading it took more than " + std::to_string(reader_seconds(path, kind)) + " s of CPU time; the file is too large or damaged");
     const std::string how = sig ? "signal " + std::to_string(sig) : "exit " + std::to_string(WEXITSTATUS(status));
     throw InvalidInput(what + "the " + kind + " reader (OpenCASCADE) crashed on it (" + how + "): the file is damaged, not a " + kind + " file, or too large for " +
                        std::to_string(reader_memory() >> 20) + " MiB");
@@ -187,7 +192,22 @@ TopoDS_Shape read_exchange_file(XSControl_Reader& reader, const std::string& pat
   return s;
 }
 
-TopoDS_Shape read_shape(const std::string& path) {
+//! An IGES file in the fixed 80-column form ends with its terminate section ('T' in column 73). A
+//! file without it was cut short: OpenCASCADE reads what is there, a part of the model.
+bool iges_cut_short(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line, last;
+  bool fixed_form = true;
+  for (int n = 0; std::getline(in, line); ++n) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    if (n == 0 && (line.size() < 73 || line[72] != 'S')) fixed_form = false;
+    last = line;
+  }
+  return fixed_form && !(last.size() >= 73 && last[72] == 'T');
+}
+
+TopoDS_Shape read_shape(const std::string& path, Progress* progress) {
   quiet_occt();
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw InvalidInput("cannot read '" + path + "': no such file");
@@ -209,9 +229,15 @@ TopoDS_Shape read_shape(const std::string& path) {
         return read_exchange_file(reader, path, "IGES");
       });
     } else if (ext == ".brep" || ext == ".brp") {
-      BRep_Builder builder;
-      if (!BRepTools::Read(shape, path.c_str(), builder))
-        throw GeometryError("'" + path + "' is not a readable BREP file");
+      // In the child too: a BREP file cut short can send OpenCASCADE's reader into an endless loop,
+      // and it prints to stdout ("Not a TShape table").
+      shape = read_isolated(path, "BREP", [&] {
+        TopoDS_Shape read;
+        BRep_Builder builder;
+        if (!BRepTools::Read(read, path.c_str(), builder))
+          throw GeometryError("'" + path + "' is not a readable BREP file");
+        return read;
+      });
     } else {
       throw InvalidInput("'" + path + "': unknown surface file type '" + ext +
                          "' (use .step, .stp, .igs, .iges or .brep)");
@@ -220,6 +246,12 @@ TopoDS_Shape read_shape(const std::string& path) {
     throw GeometryError("'" + path + "': OpenCASCADE failed to read it: " + e.GetMessageString());
   }
   if (shape.IsNull()) throw GeometryError("'" + path + "' holds no shape");
+  if ((ext == ".igs" || ext == ".iges") && iges_cut_short(path) && progress) {
+    TopTools_IndexedMapOfShape faces;
+    TopExp::MapShapes(shape, TopAbs_FACE, faces);
+    progress->warn("'" + path + "' ends without the terminate section of an IGES file: it was cut short, and the " +
+                   std::to_string(faces.Extent()) + " face(s) read may be only a part of the model");
+  }
   return shape;
 }
 
@@ -249,8 +281,8 @@ std::string surface_type(const Face& face) {
 
 }  // namespace
 
-std::vector<FaceInfo> list_faces(const std::string& path) {
-  std::vector<TopoDS_Face> faces = faces_of(read_shape(path));
+std::vector<FaceInfo> list_faces(const std::string& path, Progress* progress) {
+  std::vector<TopoDS_Face> faces = faces_of(read_shape(path, progress));
   std::vector<FaceInfo> out;
   for (size_t i = 0; i < faces.size(); ++i) {
     Face f = make_face(faces[i], path + "#" + std::to_string(i + 1));
@@ -280,7 +312,7 @@ std::vector<FaceInfo> list_faces(const std::string& path) {
   return out;
 }
 
-Face load_surface(const std::string& spec) {
+Face load_surface(const std::string& spec, Progress* progress) {
   const std::string prefix = "builtin:";
   if (spec.rfind(prefix, 0) == 0) return builtin_surface(spec.substr(prefix.size()));
   std::string path = spec;
@@ -297,7 +329,7 @@ Face load_surface(const std::string& spec) {
     if (used != number.size() || number.empty() || index < 1)
       throw InvalidInput("'" + spec + "': face number after '#' must be a whole number from 1");
   }
-  std::vector<TopoDS_Face> faces = faces_of(read_shape(path));
+  std::vector<TopoDS_Face> faces = faces_of(read_shape(path, progress));
   if (faces.empty()) throw GeometryError("'" + path + "' holds no surface (no face)");
   if (index == 0) {
     if (faces.size() > 1)

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "forcegrid/core/progress.h"
 #include "forcegrid/geometry/face.h"
 
 namespace forcegrid {
@@ -28,11 +29,13 @@ struct FaceInfo {
 };
 
 //! Every face of a CAD file, in file order. Throws InvalidInput / GeometryError on a bad file.
-std::vector<FaceInfo> list_faces(const std::string& path);
+//! progress, if given, receives the warnings of reading (an IGES file cut short).
+std::vector<FaceInfo> list_faces(const std::string& path, Progress* progress = nullptr);
 
 //! A surface named as "builtin:NAME", "path.step#k", "path.stp", "path.igs", "path.iges" or
-//! "path.brep". Without #k the file must hold exactly one face.
-Face load_surface(const std::string& spec);
+//! "path.brep". Without #k the file must hold exactly one face. Every reader runs in a child
+//! process bounded in time and memory. progress, if given, receives the warnings of reading.
+Face load_surface(const std::string& spec, Progress* progress = nullptr);
 
 //! Writes face to path; the format follows the extension (.step/.stp, .igs/.iges, .brep).
 void export_surface(const Face& face, const std::string& path);

@@ -1,5 +1,6 @@
 #include "forcegrid/io/project_file.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 #include <sstream>
@@ -84,11 +85,37 @@ class Reader {
         fail(w, e.what());
       }
     }
+    s.key = name;
     s.loops = ints(t, "loops", name);
     s.edges = ints(t, "edges", name);
+    if (const toml::node* n = t.get("points")) {
+      const std::string what = name + ".points must be a list of [x, y, z] points";
+      const toml::array* a = n->as_array();
+      if (!a || a->empty()) fail(n, what);
+      for (const auto& e : *a) {
+        const toml::array* q = e.as_array();
+        if (!q || q->size() != 3) fail(n, what);
+        Vec3 v;
+        for (int i = 0; i < 3; ++i) {
+          auto d = (*q)[i].value<double>();
+          if (!d || !std::isfinite(*d)) fail(n, what);
+          v(i) = *d;
+        }
+        s.points.push_back(v);
+      }
+    }
+    if (const toml::node* n = t.get("nodes")) {
+      const auto v = n->value<std::string>();
+      if (!n->is_string() || (*v != "boundary" && *v != "all"))
+        fail(n, name + ".nodes must be \"boundary\" or \"all\" (the nodes where chooses among)");
+      s.all_nodes = *v == "all";
+      if (s.all_nodes && !s.where) fail(n, name + ".nodes = \"all\" needs where = \"...\" to choose among them");
+    }
     // Name the keys that select, for "selects no boundary node" messages.
     std::string keys;
     if (const toml::node* w = t.get("where")) keys += "where = \"" + *w->value<std::string>() + "\"";
+    if (s.all_nodes) keys += " over all nodes";
+    if (!s.points.empty()) keys += std::string(keys.empty() ? "" : ", ") + "points (" + std::to_string(s.points.size()) + ")";
     for (auto [key, list] : {std::pair{"loops", &s.loops}, {"edges", &s.edges}}) {
       if (list->empty()) continue;
       keys += std::string(keys.empty() ? "" : ", ") + key + " = [";
@@ -204,7 +231,7 @@ Project read_table(const toml::table& root, const std::string& path) {
   };
   for (const toml::table* s : array_of_tables("support")) {
     std::string where = path + ":" + std::to_string(s->source().begin.line) + " [[support]]";
-    r.only(*s, "[[support]]", {"where", "loops", "edges", "type", "dofs"});
+    r.only(*s, "[[support]]", {"where", "loops", "edges", "points", "nodes", "type", "dofs"});
     SupportSpec spec;
     spec.select = r.selection(*s, where, "support");
     spec.type = r.text(*s, "type", "fixed", "support");
@@ -220,11 +247,12 @@ Project read_table(const toml::table& root, const std::string& path) {
         spec.dofs.push_back(*name);
       }
     }
-    if (!spec.select.where && spec.select.loops.empty() && spec.select.edges.empty())
-      r.fail(s, "[[support]] needs where, loops or edges");
+    if (!spec.select.where && spec.select.loops.empty() && spec.select.edges.empty() && spec.select.points.empty())
+      r.fail(s, "[[support]] needs where, loops, edges or points");
     p.supports.push_back(spec);
   }
-  for (const toml::table* l : array_of_tables("load")) {
+  const std::vector<const toml::table*> load_tables = array_of_tables("load");
+  for (const toml::table* l : load_tables) {
     std::string where = path + ":" + std::to_string(l->source().begin.line) + " [[load]]";
     r.only(*l, "[[load]]", {"name", "type", "value", "direction", "vector", "point", "radial", "where", "loops", "edges"});
     LoadSpec spec;
@@ -245,11 +273,25 @@ Project read_table(const toml::table& root, const std::string& path) {
       r.fail(l, "a line load needs where, loops or edges");
     p.loads.push_back(spec);
   }
+  // Load names are what a combination refers to: each must be unique.
+  std::string names;
+  for (size_t i = 0; i < p.loads.size(); ++i) {
+    for (size_t j = 0; j < i; ++j)
+      if (p.loads[j].name == p.loads[i].name)
+        r.fail(load_tables[i], "load.name '" + p.loads[i].name + "' is used by two loads (the other: " +
+                                   p.loads[j].describe + "); a combination could not tell them apart");
+    names += (i ? ", " : "") + p.loads[i].name;
+  }
   if (const toml::table* c = table(root, "combination", r))
     for (const auto& [k, v] : *c) {
+      const std::string key(k.str());
       auto d = v.value<double>();
-      if (!d || !std::isfinite(*d)) r.fail(&v, "combination." + std::string(k.str()) + " must be a number");
-      p.combination[std::string(k.str())] = *d;
+      if (!d || !std::isfinite(*d)) r.fail(&v, "combination." + key + " must be a number");
+      const bool known = std::any_of(p.loads.begin(), p.loads.end(), [&](const LoadSpec& l) { return l.name == key; });
+      if (!known)
+        r.fail(&v, "combination." + key + " names no load (" +
+                       (p.loads.empty() ? std::string("the project defines none") : "the loads are: " + names) + ")");
+      p.combination[key] = *d;
     }
   if (const toml::table* t = table(root, "trajectories", r)) {
     r.only(*t, "[trajectories]", {"family", "spacing", "seeds", "seeds_uv"});
@@ -379,5 +421,23 @@ Project read_table(const toml::table& root, const std::string& path) {
 }
 
 }  // namespace
+
+}  // namespace forcegrid
+
+namespace forcegrid {
+
+double load_factor(const Project& p, const LoadSpec& l) {
+  if (p.combination.empty()) return 1.0;
+  auto it = p.combination.find(l.name);
+  return it == p.combination.end() ? 0.0 : it->second;
+}
+
+std::vector<std::string> loads_left_out(const Project& p) {
+  std::vector<std::string> out;
+  if (p.combination.empty()) return out;
+  for (const LoadSpec& l : p.loads)
+    if (!p.combination.count(l.name)) out.push_back(l.name);
+  return out;
+}
 
 }  // namespace forcegrid

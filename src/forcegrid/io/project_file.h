@@ -13,11 +13,15 @@
 
 namespace forcegrid {
 
-//! Boundary nodes chosen by a predicate, by boundary loop or by edge index (any that are given).
+//! Nodes chosen by any of: a predicate over the boundary nodes (or over all nodes, with all_nodes),
+//! boundary loop or edge index, or the node nearest to each of a list of points.
 struct BoundarySelection {
   std::optional<NodePredicate> where;
   std::vector<int> loops, edges;
-  std::string describe;  //!< "project.toml:12 [[support]]" for messages
+  std::vector<Vec3> points;  //!< [m] (supports only: `points = [[x, y, z], ...]`)
+  bool all_nodes = false;    //!< `nodes = "all"`: where chooses among every node, not only the boundary's
+  std::string key;           //!< "support" or "load": the table whose keys these are, for messages
+  std::string describe;      //!< "project.toml:12 [[support]] edges = [1, 3]" for messages
 };
 
 struct SupportSpec {
@@ -78,7 +82,9 @@ struct Project {
   ShellSection material;
   std::vector<SupportSpec> supports;
   std::vector<LoadSpec> loads;
-  std::map<std::string, double> combination;  //!< factor per load name (missing: 1)
+  //! Factor per load name; every key names a load. Empty: every load with factor 1; otherwise a load
+  //! it does not name has factor 0 (see loads_left_out).
+  std::map<std::string, double> combination;
   std::string trajectory_family = "dominant";
   double trajectory_spacing = 0;    //!< [m]; 0: 8 h
   std::vector<Vec3> trajectory_seeds;     //!< manual seeds [m] (`seeds`); none: automatic
@@ -89,6 +95,11 @@ struct Project {
 };
 
 Project read_project(const std::string& path);
+
+//! The factor of load l in the project's combination (see Project::combination).
+double load_factor(const Project& p, const LoadSpec& l);
+//! Names of the defined loads that a [combination] leaves out (factor 0 by omission), in file order.
+std::vector<std::string> loads_left_out(const Project& p);
 //! The same from the text of a project file; name stands for the file in messages, and relative
 //! surface paths are taken against its folder.
 Project parse_project(const std::string& text, const std::string& name);

@@ -45,6 +45,10 @@ nlohmann::json surface_section(const Face& face) {
   return j;
 }
 
+void add_warnings(nlohmann::json& report, const Progress& progress) {
+  if (!progress.warnings().empty()) report["warnings"] = progress.warnings();
+}
+
 void write_json(const nlohmann::json& j, const std::filesystem::path& path) {
   std::ofstream out(path);
   if (!out) throw InvalidInput("cannot write '" + path.string() + "'");

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 #include <filesystem>
 
+#include "forcegrid/core/progress.h"
 #include "forcegrid/geometry/face.h"
 #include "forcegrid/meshing/quality.h"
 
@@ -12,6 +13,8 @@ namespace forcegrid {
 nlohmann::json grid_section(const GridQuality& q, const QualityOptions& o);
 //! The "surface" section: name, area, bounding box, loops.
 nlohmann::json surface_section(const Face& face);
+//! Adds the run's warnings as "warnings" (a list of lines), when there are any.
+void add_warnings(nlohmann::json& report, const Progress& progress);
 //! Writes j with two-space indentation and a final newline.
 void write_json(const nlohmann::json& j, const std::filesystem::path& path);
 

@@ -18,18 +18,28 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-void check_size(const Face& face, const SizeField& s) {
-  auto bad = [](const char* what, double value, const char* why) {
-    std::ostringstream msg;
-    msg << "grid size " << what << " = " << value << " " << why;
-    throw InvalidInput(msg.str());
-  };
+namespace {
+
+[[noreturn]] void bad_size(const char* what, double value, const char* why) {
+  std::ostringstream msg;
+  msg << "grid size " << what << " = " << value << " " << why;
+  throw InvalidInput(msg.str());
+}
+
+}  // namespace
+
+void check_size(const SizeField& s) {
   for (auto [name, value] : {std::pair{"h", s.h}, {"min", s.h_min}, {"max", s.h_max}}) {
-    if (!std::isfinite(value)) bad(name, value, "is not a finite number");
-    if (value <= 0) bad(name, value, "must be positive");
+    if (!std::isfinite(value)) bad_size(name, value, "is not a finite number");
+    if (value <= 0) bad_size(name, value, "must be positive");
   }
-  if (s.h_min > s.h) bad("min", s.h_min, "is larger than the target size");
-  if (s.h_max < s.h) bad("max", s.h_max, "is smaller than the target size");
+  if (s.h_min > s.h) bad_size("min", s.h_min, "is larger than the target size");
+  if (s.h_max < s.h) bad_size("max", s.h_max, "is smaller than the target size");
+}
+
+void check_size(const Face& face, const SizeField& s) {
+  check_size(s);
+  const auto bad = bad_size;
   const double extent = face.bounding_box().diagonal();
   if (s.h_min < 1e-6 * extent) bad("min", s.h_min, "is below 1e-6 of the face's extent");
   if (s.h > extent) bad("h", s.h, "is larger than the surface");

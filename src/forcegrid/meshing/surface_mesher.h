@@ -64,6 +64,8 @@ SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, const Bou
 //! Checks a size field against a face: finite, positive, ordered, not below 1e-6 of the face's
 //! extent and not larger than the face. Throws InvalidInput naming the offending value.
 void check_size(const Face& face, const SizeField& size);
+//! The checks that need no face: finite, positive, min <= h <= max.
+void check_size(const SizeField& size);
 
 //! Merges nodes that coincide in 3D (within tol [m]) and drops the triangles that collapse.
 //! Returns the old-to-new node map.

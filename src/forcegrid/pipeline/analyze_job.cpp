@@ -1,6 +1,8 @@
 #include "forcegrid/pipeline/analyze_job.h"
 
 #include <chrono>
+#include <cmath>
+#include <sstream>
 #include <set>
 
 #include "forcegrid/core/errors.h"
@@ -10,8 +12,16 @@
 #include "forcegrid/io/output_dir.h"
 #include "forcegrid/io/report_json.h"
 #include "forcegrid/io/stress_writers.h"
+#include "forcegrid/pipeline/node_selection.h"
+#include "forcegrid/pipeline/project_surface.h"
 
 namespace forcegrid {
+namespace {
+
+//! Above this many FE nodes (a solve of some seconds), the analysis first says how large it is.
+constexpr int kLargeModelNodes = 50000;
+
+}  // namespace
 
 double fe_mesh_size(const Project& p) { return p.fe_size > 0 ? p.fe_size : 0.5 * p.grid.h; }
 
@@ -23,26 +33,6 @@ void write_analysis_files(const Analysis& a, const StagedOutput& out, nlohmann::
   report["timings"]["mesh_s"] = a.report["mesh_s"];
   report["timings"]["assemble_s"] = a.report["assemble_s"];
   report["timings"]["solve_s"] = a.report["solve_s"];
-}
-
-std::vector<int> select_boundary_nodes(const Grid& grid, const std::vector<int>& node_loop,
-                                       const std::vector<std::array<int, 2>>& node_edges, const BoundarySelection& sel) {
-  std::vector<std::uint8_t> on_boundary = boundary_nodes(grid);
-  std::vector<int> out;
-  for (int i = 0; i < grid.node_count(); ++i) {
-    if (!on_boundary[i]) continue;
-    bool chosen = false;
-    if (sel.where) chosen |= (*sel.where)(grid.xyz[i]);
-    for (int l : sel.loops) chosen |= node_loop[i] == l;
-    for (int e : sel.edges) chosen |= node_edges[i][0] == e || node_edges[i][1] == e;
-    if (chosen) out.push_back(i);
-  }
-  if (out.empty()) throw InvalidInput(sel.describe + ": selects no boundary node of the surface");
-  return out;
-}
-
-std::vector<int> select_boundary_nodes(const SurfaceMesh& fe, const BoundarySelection& sel) {
-  return select_boundary_nodes(fe.grid, fe.node_loop, fe.node_edges, sel);
 }
 
 Analysis analyze(const Project& p, const Face& face, Progress& progress) {
@@ -68,8 +58,18 @@ Analysis analyze(const Project& p, const Face& face, Progress& progress) {
     Vec3 n = (m.xyz[t[1]] - m.xyz[t[0]]).cross(m.xyz[t[2]] - m.xyz[t[0]]);
     for (int k : t) normal[k] += n;
   }
+  nlohmann::json supports = nlohmann::json::array();
   for (const auto& s : p.supports) {
-    for (int node : select_boundary_nodes(a.fe, s.select)) {
+    double point_distance = 0;
+    const std::vector<int> nodes = select_nodes(a.fe.grid, a.fe.node_loop, a.fe.node_edges, s.select, &point_distance);
+    supports.push_back({{"selection", s.select.describe}, {"nodes", nodes.size()}});
+    if (!s.select.points.empty()) {
+      supports.back()["point_distance_m"] = point_distance;
+      if (point_distance > h)
+        progress.warn(s.select.describe + ": a support point lies " + std::to_string(point_distance) +
+                      " m from the nearest node of the surface (more than the FE size " + std::to_string(h) + " m)");
+    }
+    for (int node : nodes) {
       if (!s.dofs.empty()) {
         static const std::map<std::string, Dof> by_name{{"ux", ux}, {"uy", uy}, {"uz", uz},
                                                          {"rx", rx}, {"ry", ry}, {"rz", rz}};
@@ -90,7 +90,7 @@ Analysis analyze(const Project& p, const Face& face, Progress& progress) {
   centroid /= std::max(1, m.node_count());
   nlohmann::json cases = nlohmann::json::array();
   for (const auto& l : p.loads) {
-    double factor = p.combination.count(l.name) ? p.combination.at(l.name) : (p.combination.empty() ? 1.0 : 0.0);
+    const double factor = load_factor(p, l);
     Eigen::VectorXd f = Eigen::VectorXd::Zero(6 * m.node_count());
     if (l.type == "self_weight") add_self_weight(m, l.value, f);
     else if (l.type == "snow") add_snow(m, l.value, f);
@@ -101,7 +101,7 @@ Analysis analyze(const Project& p, const Face& face, Progress& progress) {
         if ((m.xyz[i] - l.point).norm() < (m.xyz[best] - l.point).norm()) best = i;
       f.segment<3>(6 * best) += l.vector;
     } else if (l.type == "line") {
-      std::vector<int> nodes = select_boundary_nodes(a.fe, l.select);
+      std::vector<int> nodes = select_nodes(a.fe.grid, a.fe.node_loop, a.fe.node_edges, l.select);
       std::set<int> chosen(nodes.begin(), nodes.end());
       std::vector<std::array<int, 2>> edges;
       for (size_t r = 0; r < a.fe.grid.rods.size(); ++r)
@@ -117,18 +117,40 @@ Analysis analyze(const Project& p, const Face& face, Progress& progress) {
                      {"resultant_kn", {total.x(), total.y(), total.z()}}});
   }
 
+  // The scale membrane forces are judged against: the loads' magnitude spread over the surface,
+  // sum |f_i| / sqrt(area) [kN/m] (q a for a uniform q on an a by a plate).
+  double load_sum = 0, area = 0;
+  for (int i = 0; i < m.node_count(); ++i) load_sum += m.load.segment<3>(6 * i).norm();
+  for (const auto& t : m.triangles) area += 0.5 * (m.xyz[t[1]] - m.xyz[t[0]]).cross(m.xyz[t[2]] - m.xyz[t[0]]).norm();
+  a.load_scale = area > 0 ? load_sum / std::sqrt(area) : 0.0;
+
+  if (m.node_count() > kLargeModelNodes)
+    progress.note("shell analysis: " + std::to_string(6 * m.node_count()) + " freedoms, " +
+                  std::to_string(m.triangles.size()) + " elements");
   progress.begin("shell analysis");
   a.solution = solve_shell(m);
-  a.nodal = nodal_stress(m, a.solution);
+  a.nodal = nodal_stress(m, a.solution, kIsotropicTolerance, kMembraneFloor * a.load_scale);
   progress.end();
 
-  double umax = 0, n1 = -1e300, n2 = 1e300;
+  double umax = 0, n1 = -1e300, n2 = 1e300, largest = 0;
   int isotropic = 0;
   for (int i = 0; i < m.node_count(); ++i) {
     umax = std::max(umax, a.solution.u.segment<3>(6 * i).norm());
     n1 = std::max(n1, a.nodal[i].N1);
     n2 = std::min(n2, a.nodal[i].N2);
+    largest = std::max({largest, std::abs(a.nodal[i].N1), std::abs(a.nodal[i].N2)});
     isotropic += a.nodal[i].isotropic;
+  }
+  a.membrane_free = !(largest > kMembraneFloor * a.load_scale) || a.load_scale == 0;
+  if (a.load_scale == 0) {
+    progress.warn("no load acts on the shell (the loads of the combination sum to zero): there is no force flow to "
+                  "follow; the guided grid is the plain grid");
+  } else if (a.membrane_free) {
+    std::ostringstream msg;
+    msg << "the shell carries its loads without membrane forces (largest |N| " << largest << " kN/m against a load "
+        << "scale of " << a.load_scale << " kN/m, below " << kMembraneFloor << " of it): its principal directions "
+        << "are round-off, so no trajectories are traced and the guided grid is the plain grid";
+    progress.warn(msg.str());
   }
   a.report = {{"dofs", a.solution.dofs},
               {"elements", m.triangles.size()},
@@ -139,7 +161,12 @@ Analysis analyze(const Project& p, const Face& face, Progress& progress) {
               {"n1_max", n1},
               {"n2_min", n2},
               {"isotropic_nodes", isotropic},
+              {"load_scale_kn_m", a.load_scale},
+              {"max_membrane_force_kn_m", largest},
+              {"membrane_free", a.membrane_free},
               {"load_cases", cases},
+              {"loads_left_out", loads_left_out(p)},
+              {"supports", supports},
               {"mesh_s", mesh_s},
               {"assemble_s", a.solution.assemble_s},
               {"solve_s", a.solution.solve_s}};
@@ -147,13 +174,13 @@ Analysis analyze(const Project& p, const Face& face, Progress& progress) {
 }
 
 Analysis run_analyze_job(const Project& p, const std::filesystem::path& out_dir, Progress& progress) {
-  Face face = load_surface(p.surface);
-  check_size(face, p.grid);
+  Face face = load_project_surface(p, progress);
   StagedOutput out(out_dir);
   Analysis a = analyze(p, face, progress);
   nlohmann::json report;
   report["surface"] = surface_section(face);
   write_analysis_files(a, out, report);
+  add_warnings(report, progress);
   write_json(report, out.path("report.json"));
   out.commit();
   return a;

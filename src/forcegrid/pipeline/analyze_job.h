@@ -20,21 +20,25 @@ struct Analysis {
   ShellModel model;                   //!< supports and combined loads applied
   ShellSolution solution;
   std::vector<NodalStress> nodal;     //!< #FE nodes
+  //! The loads' magnitude spread over the surface, sum |f_i| / sqrt(area) [kN/m]: membrane forces
+  //! and their differences are judged against it.
+  double load_scale = 0;
+  //! No membrane force worth the name: max |N| <= kMembraneFloor load_scale (a plate under normal
+  //! load) or no load at all. The principal directions are then round-off and are not traced.
+  bool membrane_free = false;
   nlohmann::json report;              //!< the "fem" section
 };
+
+//! A node is isotropic where N1 - N2 <= kIsotropicTolerance max(|N1|, |N2|) ...
+constexpr double kIsotropicTolerance = 0.05;
+//! ... or N1 - N2 <= kMembraneFloor load_scale: relative to the load, the field has no direction.
+constexpr double kMembraneFloor = 1e-4;
 
 //! h_fe: the project's [fem] size, or half the grid size (seed 1).
 double fe_mesh_size(const Project& p);
 
 //! Writes stress.vtu, stress.csv and fe_mesh.obj, and fills report's "fem" and "timings".
 void write_analysis_files(const Analysis& a, const StagedOutput& out, nlohmann::json& report);
-
-//! Boundary nodes of a grid chosen by sel (node_loop, node_edges: #nodes, as SurfaceMesh's);
-//! InvalidInput naming sel if none is.
-std::vector<int> select_boundary_nodes(const Grid& grid, const std::vector<int>& node_loop,
-                                       const std::vector<std::array<int, 2>>& node_edges, const BoundarySelection& sel);
-//! The same on the FE mesh.
-std::vector<int> select_boundary_nodes(const SurfaceMesh& fe, const BoundarySelection& sel);
 
 Analysis analyze(const Project& p, const Face& face, Progress& progress);
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "forcegrid/io/cad_files.h"
+#include "forcegrid/pipeline/project_surface.h"
 #include "forcegrid/io/frame_writers.h"
 #include "forcegrid/io/grid_readers.h"
 #include "forcegrid/io/output_dir.h"
@@ -34,10 +35,10 @@ nlohmann::json compare_row(const FrameRun& run, const std::string& source) {
   return row;
 }
 
-FrameRun run_frame_job(const Project& p, const std::string& grid_path, const std::filesystem::path& out_dir) {
+FrameRun run_frame_job(const Project& p, const std::string& grid_path, const std::filesystem::path& out_dir,
+                       Progress& progress) {
   const auto t0 = std::chrono::steady_clock::now();
-  Face face = load_surface(p.surface);
-  check_size(face, p.grid);
+  Face face = load_project_surface(p, progress);
   ForeignGrid g = read_foreign_grid(grid_path, face, p.grid);
   StagedOutput out(out_dir);
   FrameRun r = frame_project(p, g.grid, g.node_loop, g.node_edges);
@@ -50,6 +51,7 @@ FrameRun run_frame_job(const Project& p, const std::string& grid_path, const std
   report["frame"] = r.report;
   report["timings"] = {{"frame_s", r.report["frame_s"]},
                        {"total_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
+  add_warnings(report, progress);
   write_json(report, out.path("report.json"));
   out.commit();
   return r;
@@ -57,8 +59,7 @@ FrameRun run_frame_job(const Project& p, const std::string& grid_path, const std
 
 nlohmann::json run_compare_job(const Project& p, const std::string& other_path, const std::filesystem::path& out_dir,
                                Progress& progress) {
-  Face face = load_surface(p.surface);
-  check_size(face, p.grid);
+  Face face = load_project_surface(p, progress);
   ForeignGrid other = read_foreign_grid(other_path, face, p.grid);
   StagedOutput out(out_dir);
   GridRun own = grid_project(p, face, progress);
@@ -96,6 +97,7 @@ nlohmann::json run_compare_job(const Project& p, const std::string& other_path, 
                 {"reference_section", ours.report["reference"]["section"]}};
   own.frame = ours;
   write_report_files(figure_data(own, p.grid.h, p.grid.h_min, p.grid.h_max), report, out);
+  add_warnings(report, progress);
   write_json(report, out.path("report.json"));
   out.commit();
   return report;

@@ -25,7 +25,8 @@ ForeignGrid read_foreign_grid(const std::string& path, const Face& face, const S
 nlohmann::json compare_row(const FrameRun& run, const std::string& source);
 
 //! Writes members.csv, frame.vtu and report.json {surface, grid, frame} for the grid file.
-FrameRun run_frame_job(const Project& p, const std::string& grid_path, const std::filesystem::path& out);
+FrameRun run_frame_job(const Project& p, const std::string& grid_path, const std::filesystem::path& out,
+                       Progress& progress);
 
 //! Runs the guided grid and sizes it and the other grid; writes forcegrid's grid and frame files,
 //! other_members.csv, other_frame.vtu and report.json with "compare". Returns the report.

@@ -13,6 +13,7 @@
 #include "forcegrid/io/catalogue_file.h"
 #include "forcegrid/meshing/boundary_locator.h"
 #include "forcegrid/pipeline/analyze_job.h"
+#include "forcegrid/pipeline/node_selection.h"
 
 namespace forcegrid {
 namespace {
@@ -35,11 +36,6 @@ std::vector<Vec3> node_normals(const Grid& g) {
   for (auto& v : n)
     if (v.norm() > 0) v.normalize();
   return n;
-}
-
-double load_factor(const Project& p, const LoadSpec& l) {
-  if (p.combination.count(l.name)) return p.combination.at(l.name);
-  return p.combination.empty() ? 1.0 : 0.0;
 }
 
 std::vector<Section> catalogue_of(const std::string& spec) {
@@ -146,7 +142,7 @@ FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int
 
   // Supports.
   for (const SupportSpec& s : p.supports)
-    for (int node : select_boundary_nodes(grid, node_loop, node_edges, s.select)) {
+    for (int node : select_nodes(grid, node_loop, node_edges, s.select)) {
       if (!s.dofs.empty()) {
         static const std::map<std::string, int> by_name{{"ux", 0}, {"uy", 1}, {"uz", 2}, {"rx", 3}, {"ry", 4}, {"rz", 5}};
         for (const auto& d : s.dofs) m.fixed[6 * node + by_name.at(d)] = 1;
@@ -201,7 +197,7 @@ FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int
         if ((m.xyz[i] - l.point).norm() < (m.xyz[best] - l.point).norm()) best = i;
       nodal[best] += l.vector;
     } else if (l.type == "line") {
-      std::vector<int> nodes = select_boundary_nodes(grid, node_loop, node_edges, l.select);
+      std::vector<int> nodes = select_nodes(grid, node_loop, node_edges, l.select);
       std::set<int> chosen(nodes.begin(), nodes.end());
       std::vector<std::array<int, 2>> edges;
       for (size_t i = 0; i < grid.rods.size(); ++i)

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "forcegrid/io/cad_files.h"
+#include "forcegrid/pipeline/project_surface.h"
 #include "forcegrid/io/frame_writers.h"
 #include "forcegrid/io/output_dir.h"
 #include "forcegrid/io/report_json.h"
@@ -87,8 +88,7 @@ void write_frame_files(const Grid& grid, const FrameRun& frame, const StagedOutp
 GridRun run_grid_job(const Project& p, const std::filesystem::path& out_dir, Progress& progress, bool with_frame) {
   const auto t_start = Clock::now();
   auto t0 = Clock::now();
-  Face face = load_surface(p.surface);
-  check_size(face, p.grid);
+  Face face = load_project_surface(p, progress);
   const double load_s = seconds_since(t0);
   StagedOutput out(out_dir);
   GridRun r = grid_project(p, face, progress);
@@ -120,6 +120,7 @@ GridRun run_grid_job(const Project& p, const std::filesystem::path& out_dir, Pro
   progress.end();
   timings["report_s"] = seconds_since(t0);
   timings["total_s"] = seconds_since(t_start);
+  add_warnings(report, progress);
   write_json(report, out.path("report.json"));
   out.commit();
   r.report = std::move(report);

@@ -27,7 +27,7 @@ MeshJobResult run_mesh_job(const MeshJob& job, Progress& progress) {
   auto t_start = clock::now();
 
   auto t0 = clock::now();
-  Face face = load_surface(job.surface);
+  Face face = load_surface(job.surface, &progress);
   double load_s = seconds(t0);
   check_size(face, job.mesh.size);
 
@@ -54,6 +54,7 @@ MeshJobResult run_mesh_job(const MeshJob& job, Progress& progress) {
   report["timings"] = {{"load_s", load_s},       {"divide_s", t.divide_s}, {"front_s", t.front_s},
                        {"optimize_s", t.optimize_s}, {"merge_s", t.merge_s}, {"write_s", write_s},
                        {"total_s", seconds(t_start)}};
+  add_warnings(report, progress);
   write_json(report, out.path("report.json"));
   out.commit();
   r.report = std::move(report);
@@ -62,6 +63,7 @@ MeshJobResult run_mesh_job(const MeshJob& job, Progress& progress) {
 
 nlohmann::json quality_report(const std::string& grid_path, const QualityOptions& options,
                               const std::string& field_path) {
+  check_size(SizeField{options.h, options.h_min, options.h_max, {}});
   Grid grid = read_grid(grid_path);
   nlohmann::json j;
   j["grid"] = grid_section(measure_quality(grid, options), options);

@@ -5,6 +5,7 @@
 
 #include "forcegrid/core/errors.h"
 #include "forcegrid/io/cad_files.h"
+#include "forcegrid/pipeline/project_surface.h"
 #include "forcegrid/io/output_dir.h"
 #include "forcegrid/io/report_json.h"
 #include "forcegrid/meshing/surface_mesher.h"
@@ -120,8 +121,7 @@ QuadGridRun quadgrid_project(const Project& p, const Face& face, Progress& progr
 
 QuadGridRun run_quadgrid_job(const Project& p, const std::filesystem::path& out_dir, Progress& progress, bool with_frame) {
   const auto t_start = Clock::now();
-  Face face = load_surface(p.surface);
-  check_size(face, p.grid);
+  Face face = load_project_surface(p, progress);
   StagedOutput out(out_dir);
   QuadGridRun r = quadgrid_project(p, face, progress);
   const Grid& grid = r.flattened.grid;
@@ -140,6 +140,7 @@ QuadGridRun run_quadgrid_job(const Project& p, const std::filesystem::path& out_
   write_grid_files(grid, out);
   if (r.frame) write_frame_files(grid, *r.frame, out);
   report["timings"] = {{"total_s", seconds_since(t_start)}};
+  add_warnings(report, progress);
   write_json(report, out.path("report.json"));
   out.commit();
   r.report = std::move(report);

@@ -19,7 +19,9 @@ FigureData figure_data(const GridRun& r, double h, double h_min, double h_max) {
   const Analysis& a = r.trace.analysis;
   d.fe_xyz = a.model.xyz;
   d.fe_triangles = a.model.triangles;
-  for (const auto& s : a.nodal) d.fe_force.push_back(std::max(std::abs(s.N1), std::abs(s.N2)));
+  // A membrane-free field is round-off: no picture of it (its colour bar would read 1e-15 kN/m).
+  if (!a.membrane_free)
+    for (const auto& s : a.nodal) d.fe_force.push_back(std::max(std::abs(s.N1), std::abs(s.N2)));
   for (const auto& c : r.trace.curves) d.trajectories.push_back(c.xyz);
   if (r.frame) {
     const FrameRun& f = *r.frame;

@@ -4,6 +4,7 @@
 
 #include "forcegrid/core/errors.h"
 #include "forcegrid/io/cad_files.h"
+#include "forcegrid/pipeline/project_surface.h"
 #include "forcegrid/io/output_dir.h"
 #include "forcegrid/io/report_json.h"
 #include "forcegrid/io/trajectory_writers.h"
@@ -20,6 +21,7 @@ TraceRun trace_project(const Project& p, const Face& face, Progress& progress) {
   field.uv = r.analysis.fe.grid.uv;
   field.triangles = r.analysis.model.triangles;
   for (const auto& s : r.analysis.nodal) field.N.push_back(s.N);
+  field.isotropic_floor = kMembraneFloor * r.analysis.load_scale;
   field.build_neighbours();
 
   std::vector<Family> families;
@@ -40,6 +42,8 @@ TraceRun trace_project(const Project& p, const Face& face, Progress& progress) {
   double deviation = 0, total = 0;
   int closed = 0;
   nlohmann::json spacing = nlohmann::json::object(), stops = nlohmann::json::object();
+  // A field without membrane force has no directions to follow (analyze warned).
+  if (r.analysis.membrane_free) families.clear();
   for (Family fam : families) {
     o.family = fam;
     std::vector<Trajectory> traced = trace_family(field, o);
@@ -56,8 +60,9 @@ TraceRun trace_project(const Project& p, const Face& face, Progress& progress) {
     r.curves.insert(r.curves.end(), curves.begin(), curves.end());
   }
   progress.end();
-  const auto& first = spacing.begin().value();
+  const nlohmann::json first = spacing.empty() ? nlohmann::json{{"min", 0.0}, {"mean", 0.0}} : spacing.begin().value();
   r.report = {{"family", p.trajectory_family},
+              {"traced", !r.analysis.membrane_free},
               {"count", r.curves.size()},
               {"total_length_m", total},
               {"target_spacing_m", o.spacing},
@@ -80,13 +85,13 @@ void write_trace_files(const Face& face, const TraceRun& r, const StagedOutput& 
 }
 
 TraceRun run_trace_job(const Project& p, const std::filesystem::path& out_dir, Progress& progress) {
-  Face face = load_surface(p.surface);
-  check_size(face, p.grid);
+  Face face = load_project_surface(p, progress);
   StagedOutput out(out_dir);
   TraceRun r = trace_project(p, face, progress);
   nlohmann::json report;
   report["surface"] = surface_section(face);
   write_trace_files(face, r, out, report);
+  add_warnings(report, progress);
   write_json(report, out.path("report.json"));
   out.commit();
   return r;

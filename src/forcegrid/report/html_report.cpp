@@ -134,6 +134,7 @@ th { text-align: left; font-weight: normal; color: #555; } td { text-align: righ
 #legend { position: absolute; bottom: 8px; right: 8px; background: rgba(255,255,255,0.88); padding: 8px; font-size: 12px; }
 #legend .bar { width: 220px; height: 12px; }
 figure { display: inline-block; margin: 8px; width: 580px; } figure img { width: 100%; border: 1px solid #eee; }
+.warnings { background: #fff4e0; border-left: 4px solid #e08a00; padding: 4px 16px; margin: 12px 0; }
 )";
 
 const char* kViewer = R"JS(
@@ -173,7 +174,7 @@ const char* kViewer = R"JS(
   var layers = {};
   layers.surface = new THREE.Mesh(geometry(S.nodes, S.triangles), new THREE.MeshLambertMaterial(
       {color: 0xdfe4ee, side: THREE.DoubleSide, polygonOffset: true, polygonOffsetFactor: 1, polygonOffsetUnits: 1}));
-  if (S.fe && S.fe.nodes.length) {
+  if (S.fe && S.fe.nodes.length && S.fe.force.length) {
     var fg = geometry(S.fe.nodes, S.fe.triangles), top = Math.max.apply(null, S.fe.force) || 1, colours = [];
     for (var i = 0; i < S.fe.force.length; ++i) Array.prototype.push.apply(colours, viridis(S.fe.force[i] / top));
     fg.setAttribute('color', new THREE.Float32BufferAttribute(colours, 3));
@@ -267,6 +268,11 @@ void write_html_report(const FigureData& d, const std::vector<Figure>& figures, 
   const std::string title = "forcegrid report: " + surface.value("source", std::string("grid"));
   o << "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << escape(title)
     << "</title>\n<style>" << kStyle << "</style>\n</head>\n<body>\n<h1>" << escape(title) << "</h1>\n";
+  if (report.contains("warnings")) {
+    o << "<div class=\"warnings\"><h2>Warnings</h2>\n<ul>\n";
+    for (const auto& w : report["warnings"]) o << "<li>" << escape(w.get<std::string>()) << "</li>\n";
+    o << "</ul></div>\n";
+  }
   o << "<div id=\"viewer\"><canvas id=\"view\"></canvas><div id=\"layers\"></div><div id=\"legend\"></div></div>\n";
   o << "<p>Drag to orbit, scroll to zoom, right-drag to pan; the boxes toggle the layers.</p>\n<div class=\"tables\">\n";
   o << table("Surface", surface, {{"source", "source"}, {"area_m2", "area [m&sup2;]"}, {"loops", "boundary loops"},

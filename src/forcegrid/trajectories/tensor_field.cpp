@@ -35,7 +35,7 @@ bool principal_direction(const TensorField& f, int t, const Vec3& b, Family fami
   const double lo = eig.eigenvalues()(0), hi = eig.eigenvalues()(1);
   if (n1) *n1 = hi;
   if (n2) *n2 = lo;
-  if (!(hi - lo > tol * std::max(std::abs(hi), std::abs(lo)))) return false;
+  if (!(hi - lo > std::max(tol * std::max(std::abs(hi), std::abs(lo)), f.isotropic_floor))) return false;
   int col = family == Family::n1 ? 1 : family == Family::n2 ? 0 : (std::abs(hi) >= std::abs(lo) ? 1 : 0);
   Eigen::Vector2d v = eig.eigenvectors().col(col);
   direction = (v.x() * e1 + v.y() * e2).normalized();

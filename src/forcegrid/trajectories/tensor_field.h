@@ -18,6 +18,9 @@ struct TensorField {
   std::vector<Vec2> uv;                       //!< #nodes surface parameters (may be empty)
   std::vector<std::array<int, 3>> triangles;  //!< #triangles
   std::vector<Eigen::Matrix3d> N;             //!< #nodes tensors [kN/m]
+  //! [kN/m]: where N1 - N2 is at most this, the field counts as isotropic whatever its own size
+  //! (a field judged against the load scale: round-off has no direction).
+  double isotropic_floor = 0;
 
   //! Neighbour across edge k (between corners k and k+1) of each triangle, -1 on the boundary.
   std::vector<std::array<int, 3>> neighbours;
@@ -26,7 +29,7 @@ struct TensorField {
 
 //! The principal values of the field in triangle t at barycentric point b, in the triangle's
 //! plane, and the unit direction of the chosen family there (sign arbitrary). Returns false where
-//! the field is isotropic: N1 - N2 <= isotropic_tolerance * max(|N1|, |N2|).
+//! the field is isotropic: N1 - N2 <= max(isotropic_tolerance * max(|N1|, |N2|), f.isotropic_floor).
 bool principal_direction(const TensorField& f, int t, const Vec3& b, Family family,
                          double isotropic_tolerance, Vec3& direction, double* n1 = nullptr,
                          double* n2 = nullptr);

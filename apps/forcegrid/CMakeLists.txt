@@ -7,7 +7,7 @@ configure_file(demo_project.h.in ${CMAKE_CURRENT_BINARY_DIR}/demo_project.h @ONL
 
 add_executable(forcegrid main.cpp command_surfaces.cpp command_export_surface.cpp command_mesh.cpp
                command_quality.cpp command_demo.cpp command_analyze.cpp command_trace.cpp command_grid.cpp
-               command_frame.cpp command_quadgrid.cpp)
+               command_frame.cpp command_quadgrid.cpp summaries.cpp)
 target_include_directories(forcegrid PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(forcegrid PRIVATE forcegrid::pipeline)
 forcegrid_warnings(forcegrid)

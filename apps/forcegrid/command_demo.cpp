@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "commands.h"
+#include "summaries.h"
 #include "demo_project.h"
 #include "forcegrid/io/project_file.h"
 #include "forcegrid/pipeline/grid_job.h"
@@ -19,7 +20,9 @@ void add_demo(CLI::App& app, Common& common) {
     Project p = parse_project(kDemoProject, "examples/sun_valley.toml (built in)");
     Progress progress = common.progress();
     GridRun r = run_grid_job(p, *out, progress, true);
-    if (!common.quiet) print_guided_summary(r, out->string());
+    if (common.quiet) return;
+    print_loads(p);
+    print_guided_summary(r, out->string());
   });
 }
 

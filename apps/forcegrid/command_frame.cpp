@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "commands.h"
+#include "summaries.h"
 #include "forcegrid/io/project_file.h"
 #include "forcegrid/pipeline/compare_job.h"
 
@@ -20,14 +21,9 @@ void add_frame(CLI::App& app, Common& common) {
     Progress progress = common.progress();
     FrameRun r = run_frame_job(p, *grid, out, progress);
     if (common.quiet) return;
-    const auto& f = r.report;
-    std::printf("frame: %d members, %d nodes, steel %.0f kg (%.0f kg above the lightest section), max utilisation %.2f, "
-                "%d failing, buckling factor %s\noutputs in %s/ (members.csv, frame.vtu, report.json)\n",
-                f["members"].get<int>(), f["nodes"].get<int>(), f["steel_kg"].get<double>(),
-                f["steel_above_floor_kg"].get<double>(), f["max_utilisation"].get<double>(),
-                f["failing_members"].get<int>(),
-                f["buckling_factor"].is_null() ? "none" : std::to_string(f["buckling_factor"].get<double>()).c_str(),
-                out.c_str());
+    print_loads(p);
+    print_frame(r.report);
+    std::printf("outputs in %s/ (members.csv, frame.vtu, report.json)\n", out.c_str());
   });
 }
 

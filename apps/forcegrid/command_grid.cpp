@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "commands.h"
+#include "summaries.h"
 #include "forcegrid/io/project_file.h"
 #include "forcegrid/pipeline/grid_job.h"
 
@@ -13,24 +14,21 @@ namespace forcegrid::cli {
 void print_guided_summary(const GridRun& r, const std::string& dir) {
   const auto& q = r.quality;
   const auto& g = r.report["grid"];
-  std::printf("trajectories: %zu curves, %d chains in the grid (%d rods, %d ends on the boundary, %d crossings)\n",
-              r.trace.curves.size(), g["trajectory"]["chains"].get<int>(), g["trajectory"]["rods"].get<int>(),
-              g["trajectory"]["boundary_ends"].get<int>(), g["trajectory"]["crossings"].get<int>());
+  if (r.trace.analysis.membrane_free)
+    std::printf("trajectories: none: the shell has no membrane force to follow (see the warning); the grid is the plain one\n");
+  else
+    std::printf("trajectories: %zu curves, %d chains in the grid (%d rods, %d ends on the boundary, %d crossings)\n",
+                r.trace.curves.size(), g["trajectory"]["chains"].get<int>(), g["trajectory"]["rods"].get<int>(),
+                g["trajectory"]["boundary_ends"].get<int>(), g["trajectory"]["crossings"].get<int>());
   std::printf("grid: %d nodes, %d rods, %d triangles; rods %.3f m +- %.1f%%, %.1f%% in range, mean E(T) %.3f, "
               "min angle %.1f deg, irregular valence %.1f%%\n",
               q.nodes, q.rods, q.triangles, q.rod_length.mean, 100 * q.rod_length.cv, 100 * q.rods_in_range,
               q.et_mean, q.min_angle_deg, 100 * q.irregular_valence_share);
-  std::printf("alignment: %.1f%% of rod length within 10 deg of a principal direction, mean %.1f deg\n",
-              100 * r.alignment.aligned_share_10deg, r.alignment.mean_alignment_deg);
-  if (r.frame) {
-    const auto& f = r.report["frame"];
-    std::printf("frame: %d members, steel %.0f kg (%.0f kg above the lightest section, %d members), max utilisation "
-                "%.2f, %d failing, buckling factor %s, max displacement %.3f m\n",
-                f["members"].get<int>(), f["steel_kg"].get<double>(), f["steel_above_floor_kg"].get<double>(),
-                f["members_above_floor"].get<int>(), f["max_utilisation"].get<double>(), f["failing_members"].get<int>(),
-                f["buckling_factor"].is_null() ? "none" : std::to_string(f["buckling_factor"].get<double>()).c_str(),
-                f["max_displacement_m"].get<double>());
-  }
+  if (!r.trace.analysis.membrane_free)
+    std::printf("alignment: %.1f%% of rod length within 10 deg of a principal direction, mean %.1f deg\n",
+                100 * r.alignment.aligned_share_10deg, r.alignment.mean_alignment_deg);
+  print_grid_checks(g);
+  if (r.frame) print_frame(r.report["frame"]);
   std::printf("outputs in %s/ (grid.*, nodes.csv, members.csv, trajectories.*, stress.*, pictures, report.json) in %.2f s\n",
               dir.c_str(), r.report["timings"]["total_s"].get<double>());
   std::printf("report: %s\n", (std::filesystem::absolute(dir) / "report.html").lexically_normal().c_str());
@@ -47,7 +45,9 @@ void add_grid_command(CLI::App& app, Common& common, const char* name, const cha
     std::string out = a->out_dir(p.output_dir);
     Progress progress = common.progress();
     GridRun r = run_grid_job(p, out, progress, with_frame);
-    if (!common.quiet) print_guided_summary(r, out);
+    if (common.quiet) return;
+    print_loads(p);
+    print_guided_summary(r, out);
   });
 }
 

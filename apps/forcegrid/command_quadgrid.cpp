@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "summaries.h"
 #include "forcegrid/io/project_file.h"
 #include "forcegrid/pipeline/quadgrid_job.h"
 
@@ -36,14 +37,8 @@ void add_quadgrid(CLI::App& app, Common& common) {
     std::printf("flattening reduces the shape index by %.1f%% and the rod-length deviation by %.1f%%\n",
                 q["reduction_percent"]["shape_index_mean"].get<double>(),
                 q["reduction_percent"]["rod_length_deviation"].get<double>());
-    if (r.frame) {
-      const auto& f = r.report["frame"];
-      std::printf("frame: %d members, steel %.0f kg (%.0f kg above the lightest section), max utilisation %.2f, "
-                  "%d failing, buckling factor %s\n",
-                  f["members"].get<int>(), f["steel_kg"].get<double>(), f["steel_above_floor_kg"].get<double>(),
-                  f["max_utilisation"].get<double>(), f["failing_members"].get<int>(),
-                  f["buckling_factor"].is_null() ? "none" : std::to_string(f["buckling_factor"].get<double>()).c_str());
-    }
+    print_grid_checks(q["grid"]);
+    if (r.frame) print_frame(r.report["frame"]);
     std::printf("outputs in %s/ (grid.obj with %s faces, grid.vtu, grid.msh, grid.dxf, nodes.csv, members.csv%s, report.json)\n",
                 out.c_str(), q["triangulated"].get<bool>() ? "triangular" : "quadrilateral", r.frame ? ", frame.vtu" : "");
   });

@@ -77,7 +77,7 @@ TEST(FrameJob, BoundaryTagsOfAnyGridMatchTheMeshersOwn) {
   Progress quiet;
   SurfaceMesh mesh = mesh_surface(face, mo, quiet);
   std::vector<int> loop;
-  std::vector<std::array<int, 2>> edges;
+  std::vector<NodeEdges> edges;
   boundary_tags(face, mesh.grid, 0.015, loop, edges);
   int compared = 0;
   for (int i = 0; i < mesh.grid.node_count(); ++i) {

@@ -22,7 +22,7 @@ TEST(QuadGridJob, TheQuadGridIsSizedAsAFrameInEquilibrium) {
     const Grid& g = r.flattened.grid;
     EXPECT_EQ(g.polygons.empty(), triangulate);
     std::vector<int> node_loop;
-    std::vector<std::array<int, 2>> node_edges;
+    std::vector<NodeEdges> node_edges;
     boundary_tags(face, g, 0.02, node_loop, node_edges);
     FrameRun f = frame_project(q, g, node_loop, node_edges);
     ASSERT_EQ(f.model.members.size(), g.rods.size());

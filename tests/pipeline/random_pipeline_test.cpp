@@ -1,4 +1,4 @@
-// Property test of the whole pipeline on a subset of the generated faces (issue 8): shell analysis,
+// Property test of the whole pipeline on a subset of the generated faces: shell analysis,
 // trajectories, trajectory-guided grid and the frame's analysis and sizing finish on each, the grid
 // keeps every invariant, and the sized frame is in equilibrium with finite forces.
 #include <gtest/gtest.h>
@@ -15,6 +15,9 @@ namespace {
 // Every 7th of the mesher's 200 faces (seeds 1, 8, ..., 162): 24 faces, 4 of each of the generator's
 // 6 kinds, in 2 shards.
 constexpr int kShards = 2, kFacesPerShard = 12, kStride = 7;
+// A chord of a trajectory (a quarter of h long) may deviate from the field this much at most: the
+// 24 faces give 21 deg at most (a loft of ellipses, where the field turns within an element).
+constexpr double kMaxFieldDeviationDeg = 25;
 
 //! A project a user would write for any face: fixed along every boundary loop, self-weight and snow.
 Project project_for(const Face& face, double h) {
@@ -66,9 +69,19 @@ TEST_P(RandomPipeline, FinishesWithAValidGridAndAFrameInEquilibrium) {
       for (const auto& m : f.model.members) applied += m.load * (f.model.xyz[m.b] - f.model.xyz[m.a]).norm();
       if (!((reactions + applied).norm() <= 1e-8 * applied.norm()))
         problems.push_back("reactions do not balance the loads: " + std::to_string((reactions + applied).norm()) + " kN");
-      std::printf("[ value    ] %s, rods %.3g m: %zu rods, %zu chains, %zu FE nodes, lambda_cr %.3g\n",
-                  rf.description.c_str(), h, mesh.grid.rods.size(),
-                  r.guided.curve_nodes.size(), r.trace.analysis.model.xyz.size(), f.buckling.factor);
+      // Trajectories follow the field and never fold (near a pole the mapping through (u,v) could).
+      double turn = 0, deviation = 0;
+      for (const SurfaceCurve& c : r.trace.curves) {
+        turn = std::max(turn, c.max_turn_deg);
+        deviation = std::max(deviation, c.max_field_deviation_deg);
+      }
+      if (turn > 30) problems.push_back("a trajectory turns by " + std::to_string(turn) + " deg between chords");
+      if (deviation > kMaxFieldDeviationDeg)
+        problems.push_back("a trajectory deviates from the field by " + std::to_string(deviation) + " deg");
+      std::printf("[ value    ] %s, rods %.3g m: %zu rods, %zu chains, %zu FE nodes, lambda_cr %.3g, "
+                  "trajectories turn %.1f deg and deviate %.1f deg at most\n",
+                  rf.description.c_str(), h, mesh.grid.rods.size(), r.guided.curve_nodes.size(),
+                  r.trace.analysis.model.xyz.size(), f.buckling.factor, turn, deviation);
       for (const auto& problem : problems) ADD_FAILURE() << rf.description << ": " << problem;
       failures += !problems.empty();
     } catch (const std::exception& e) {

@@ -24,6 +24,11 @@ struct Grid {
   int node_count() const { return static_cast<int>(xyz.size()); }
 };
 
+//! The edges of a face's boundary (their Face edge indices) that a grid node lies on, -1 for none:
+//! one along an edge, two at a corner, three where an edge too short for a rod was merged into the
+//! corner node (see meshing/boundary_division.h).
+using NodeEdges = std::array<int, 3>;
+
 //! Every panel edge (a, b) in panel order: the triangles' then the polygons'.
 std::vector<std::array<int, 2>> panel_edges(const Grid& grid);
 

@@ -1,6 +1,10 @@
 #include "forcegrid/geometry/face.h"
 
+#include <BRepAlgoAPI_Cut.hxx>
 #include <BRepBndLib.hxx>
+#include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRep_Builder.hxx>
+#include <TopoDS_Compound.hxx>
 #include <BRepGProp.hxx>
 #include <BRepTools.hxx>
 #include <BRepTools_WireExplorer.hxx>
@@ -88,6 +92,51 @@ void mark_geometric_seams(Face::Impl& impl) {
   }
 }
 
+//! A hole of a closed face whose loop crosses the seam (some CAD systems write it so: its pcurve runs
+//! past the end of the period) cannot be meshed in one parameter range. Such holes are cut out of
+//! the face again by a boolean on the same surface, which splits their loops at the seam as
+//! OpenCASCADE's own cuts do; the face is returned unchanged when no hole crosses its seam.
+TopoDS_Face split_holes_at_seam(const TopoDS_Face& f) {
+  Handle(Geom_Surface) geom = BRep_Tool::Surface(f);
+  if (geom.IsNull() || !(geom->IsUPeriodic() || geom->IsVPeriodic())) return f;
+  const TopoDS_Wire outer = BRepTools::OuterWire(f);
+  if (outer.IsNull()) return f;
+  double ou0, ou1, ov0, ov1;
+  BRepTools::UVBounds(f, outer, ou0, ou1, ov0, ov1);
+  const double tol = 1e-9 * (1 + std::abs(ou1 - ou0) + std::abs(ov1 - ov0));
+  BRepBuilderAPI_MakeFace base(geom, outer, true);
+  BRep_Builder builder;
+  TopoDS_Compound holes;
+  builder.MakeCompound(holes);
+  bool crossing = false;
+  for (TopExp_Explorer ex(f, TopAbs_WIRE); ex.More(); ex.Next()) {
+    const TopoDS_Wire w = TopoDS::Wire(ex.Current());
+    if (w.IsSame(outer)) continue;
+    double u0, u1, v0, v1;
+    BRepTools::UVBounds(f, w, u0, u1, v0, v1);
+    const bool outside = (geom->IsUPeriodic() && (u0 < ou0 - tol || u1 > ou1 + tol)) ||
+                         (geom->IsVPeriodic() && (v0 < ov0 - tol || v1 > ov1 + tol));
+    if (!outside) {
+      base.Add(w);
+      continue;
+    }
+    crossing = true;
+    BRepBuilderAPI_MakeFace hole(geom, TopoDS::Wire(w.Reversed()), true);
+    if (!hole.IsDone()) return f;
+    builder.Add(holes, hole.Face());
+  }
+  if (!crossing || !base.IsDone()) return f;
+  BRepAlgoAPI_Cut cut(base.Face(), holes);
+  if (!cut.IsDone() || cut.HasErrors()) return f;
+  TopoDS_Face out;
+  int faces = 0;
+  for (TopExp_Explorer ex(cut.Shape(), TopAbs_FACE); ex.More(); ex.Next(), ++faces) out = TopoDS::Face(ex.Current());
+  if (faces != 1) return f;
+  ShapeFix_Face fix(out);
+  fix.Perform();
+  return fix.Face();
+}
+
 }  // namespace
 
 Face make_face(const TopoDS_Face& input, const std::string& name) {
@@ -96,7 +145,7 @@ Face make_face(const TopoDS_Face& input, const std::string& name) {
   try {
     ShapeFix_Face fix(input);
     fix.Perform();
-    impl->face = fix.Face();
+    impl->face = split_holes_at_seam(fix.Face());
     const TopoDS_Face& f = impl->face;
     if (BRep_Tool::Surface(f).IsNull()) throw GeometryError("face '" + name + "' has no surface");
     impl->surface.Initialize(f, true);

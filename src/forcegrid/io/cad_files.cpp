@@ -296,7 +296,6 @@ std::vector<FaceInfo> list_faces(const std::string& path, Progress* progress) {
     for (int l = 0; l < static_cast<int>(f.loops().size()); ++l)
       for (int k = 0; k < static_cast<int>(f.loops()[l].edges.size()); ++k) {
         const auto& e = f.loops()[l].edges[k];
-        ++info.edges;
         info.has_seam |= e.seam;
         info.has_pole |= e.degenerate;
         bool listed = false;
@@ -307,6 +306,7 @@ std::vector<FaceInfo> list_faces(const std::string& path, Progress* progress) {
       }
     std::sort(info.edge_list.begin(), info.edge_list.end(),
               [](const EdgeInfo& a, const EdgeInfo& b) { return a.index < b.index; });
+    info.edges = static_cast<int>(info.edge_list.size());
     out.push_back(info);
   }
   return out;

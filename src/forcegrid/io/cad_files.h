@@ -23,7 +23,8 @@ struct FaceInfo {
   std::string surface;    //!< surface type: plane, bspline, revolution, ...
   double area_m2 = 0;
   Box3 box;
-  int loops = 0, holes = 0, edges = 0;
+  int loops = 0, holes = 0;
+  int edges = 0;  //!< distinct edges: a seam, walked once per side, counts once
   bool has_seam = false, has_pole = false;
   std::vector<EdgeInfo> edge_list;  //!< each edge once (a seam's two sides once), by index
 };

@@ -15,6 +15,8 @@ nlohmann::json grid_section(const GridQuality& q, const QualityOptions& o) {
   j["rod_length_m"] = {{"mean", q.rod_length.mean}, {"cv", q.rod_length.cv},
                        {"min", q.rod_length.min}, {"max", q.rod_length.max}};
   j["rods_in_range"] = q.rods_in_range;
+  j["rods_below_min"] = q.rods_below_min;
+  j["rods_above_max"] = q.rods_above_max;
   j["et_mean"] = q.et_mean;
   j["et_max"] = q.et_max;
   j["et_total"] = q.et_total;

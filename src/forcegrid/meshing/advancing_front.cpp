@@ -130,9 +130,8 @@ class Front {
   }
 
   FrontMesh run(Progress& progress) {
-    const double expected = std::max(1.0, face_.area() / (0.433 * opt_.size.h * opt_.size.h));
-    const size_t limit = static_cast<size_t>(20.0 * face_.area() /
-                                             (0.433 * opt_.size.h_min * opt_.size.h_min)) + 10000;
+    const double expected = std::max(1.0, expected_triangles(face_.area(), opt_.size.h));
+    const size_t limit = static_cast<size_t>(20.0 * expected_triangles(face_.area(), opt_.size.h_min)) + 10000;
     size_t steps = 0;
     while (alive_ > 0) {
       if (queue_.empty()) throw MeshingError("advancing front: queue exhausted with open front");

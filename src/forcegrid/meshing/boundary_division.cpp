@@ -69,6 +69,55 @@ double weighted_at(const std::vector<double>& t, const std::vector<double>& s, d
   return s[j - 1] + w * (s[j] - s[j - 1]);
 }
 
+//! Drops one end of every edge shorter than half of h_min that the division made into a single
+//! segment, keeping the corner that must stay (pins, seams and poles), so that no rod is shorter
+//! than half of h_min because of a sliver edge of the CAD model.
+void collapse_short_edges(const Face& face, double h_min, BoundaryDivision& d) {
+  auto fixed = [&](const BoundaryNode& n) {
+    const auto& edges = face.loops()[n.loop].edges;
+    const BoundaryEdge& e = edges[n.edge];
+    const BoundaryEdge& prev = edges[(n.edge + edges.size() - 1) % edges.size()];
+    return n.pinned || n.on_degenerate || e.seam || e.degenerate || prev.seam || prev.degenerate;
+  };
+  std::vector<char> dropped(d.nodes.size(), 0);
+  for (auto& loop : d.loops) {
+    const size_t n = loop.size();
+    size_t kept = n;
+    for (size_t i = 0; i < n && kept > 3; ++i) {
+      BoundaryNode &a = d.nodes[loop[i]], &b = d.nodes[loop[(i + 1) % n]];
+      if (dropped[loop[i]] || dropped[loop[(i + 1) % n]] || !a.at_vertex || !b.at_vertex || a.merged_edge >= 0 ||
+          b.merged_edge >= 0 || (b.xyz - a.xyz).norm() >= 0.5 * h_min)
+        continue;
+      // a starts the short edge and b the next one. Keep a (it then lies on the next edge too), or
+      // keep b (it lies on the previous edge too) when a must stay.
+      if (!fixed(b)) {
+        a.merged_edge = b.edge;
+        dropped[loop[(i + 1) % n]] = 1;
+      } else if (!fixed(a)) {
+        const auto& edges = face.loops()[a.loop].edges;
+        b.merged_edge = static_cast<int>((a.edge + edges.size() - 1) % edges.size());
+        dropped[loop[i]] = 1;
+      } else {
+        continue;
+      }
+      --kept;
+    }
+  }
+  std::vector<int> index(d.nodes.size(), -1);
+  std::vector<BoundaryNode> nodes;
+  for (size_t i = 0; i < d.nodes.size(); ++i)
+    if (!dropped[i]) index[i] = static_cast<int>(nodes.size()), nodes.push_back(d.nodes[i]);
+  for (auto& loop : d.loops) {
+    std::vector<int> renumbered;
+    for (int i : loop)
+      if (index[i] >= 0) renumbered.push_back(index[i]);
+    loop = std::move(renumbered);
+  }
+  for (int& p : d.pin_nodes)
+    if (p >= 0) p = index[p];  // pins are never dropped
+  d.nodes = std::move(nodes);
+}
+
 }  // namespace
 
 BoundaryDivision divide_boundary(const Face& face, const SizeField& size, const std::vector<BoundaryPin>& pins) {
@@ -165,6 +214,7 @@ BoundaryDivision divide_boundary(const Face& face, const SizeField& size, const 
     }
     out.loops.push_back(loop_nodes);
   }
+  collapse_short_edges(face, size.h_min, out);
   return out;
 }
 

@@ -18,6 +18,9 @@ struct BoundaryNode {
   bool at_vertex = false;  //!< the first node of its edge: a vertex of the face, never moved
   bool on_degenerate = false;
   bool pinned = false;     //!< a required point (where a trajectory meets the boundary): never moved
+  //! Position in the loop of an edge shorter than half h_min merged into this corner node (its
+  //! other end dropped, so that it makes no rod), or -1.
+  int merged_edge = -1;
 };
 
 //! A point the division must contain: edge k of loop l at curve parameter t. Both sides of a seam
@@ -35,7 +38,9 @@ struct BoundaryDivision {
 
 //! Divides every loop of face so that each segment is about size.at(x) long in 3D. Each pin splits
 //! its edge there (seed 1, section 4.3.2); a pin closer than half a size to a vertex or to another
-//! pin becomes that node.
+//! pin becomes that node. An edge shorter than half of size.h_min (a CAD sliver) makes no segment of
+//! its own: one of its end nodes is dropped and the other stands for both corners (merged_edge),
+//! unless both ends are fixed (a pin, a seam's or a pole's end), when it stays.
 BoundaryDivision divide_boundary(const Face& face, const SizeField& size,
                                  const std::vector<BoundaryPin>& pins = {});
 

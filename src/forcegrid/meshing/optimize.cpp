@@ -39,10 +39,11 @@ class Optimizer {
     classify_nodes();
   }
 
-  OptimizeResult run() {
+  OptimizeResult run(Progress* progress) {
     OptimizeResult r;
     r.et_total_before = total_quality();
     for (int round = 0; round < opt_.rounds; ++round) {
+      if (progress) progress->update(double(round) / (opt_.rounds + 1));
       int changed = 0;
       for (int s = 0; s < opt_.smoothing_sweeps; ++s) {
         int moved = smooth_sweep();
@@ -380,9 +381,9 @@ class Optimizer {
 }  // namespace
 
 OptimizeResult optimize_mesh(const Face& face, FrontMesh& mesh, const MeshConstraints& constraints,
-                             const OptimizeOptions& options) {
+                             const OptimizeOptions& options, Progress* progress) {
   Optimizer o(face, mesh, constraints, options);
-  return o.run();
+  return o.run(progress);
 }
 
 }  // namespace forcegrid

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "forcegrid/core/progress.h"
 #include "forcegrid/geometry/face.h"
 #include "forcegrid/meshing/advancing_front.h"
 #include "forcegrid/meshing/size_field.h"
@@ -41,8 +42,9 @@ struct MeshConstraints {
   std::vector<SlidingNode> sliding;
 };
 
-//! Optimises mesh in place (a conforming mesh: seam and pole copies already merged).
+//! Optimises mesh in place (a conforming mesh: seam and pole copies already merged). progress, if
+//! given, is updated once per round.
 OptimizeResult optimize_mesh(const Face& face, FrontMesh& mesh, const MeshConstraints& constraints,
-                             const OptimizeOptions& options);
+                             const OptimizeOptions& options, Progress* progress = nullptr);
 
 }  // namespace forcegrid

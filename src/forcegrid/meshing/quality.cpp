@@ -41,6 +41,8 @@ GridQuality measure_quality(const Grid& grid, const QualityOptions& o) {
       lo = std::min(lo, l);
       hi = std::max(hi, l);
       if (l >= o.h_min && l <= o.h_max) ++in_range;
+      q.rods_below_min += l < o.h_min;
+      q.rods_above_max += l > o.h_max;
     }
     double n = static_cast<double>(grid.rods.size());
     q.rod_length.mean = sum / n;

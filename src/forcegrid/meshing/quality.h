@@ -25,6 +25,7 @@ struct GridQuality {
   int nodes = 0, rods = 0, triangles = 0;
   LengthStats rod_length;
   double rods_in_range = 0;            //!< share of rods with length in [h_min, h_max]
+  int rods_below_min = 0, rods_above_max = 0;  //!< counts of rods outside [h_min, h_max]
   double et_mean = 0, et_max = 0;      //!< E(T) with the target h
   double et_total = 0;
   double min_angle_deg = 0;

@@ -7,6 +7,12 @@
 
 namespace forcegrid {
 
+//! Area of an equilateral triangle of side 1: sqrt(3) / 4.
+constexpr double kEquilateralArea = 0.4330127018922193;
+
+//! Triangles of side length edge [m] that cover area [m^2]: the size of a grid before it is made.
+inline double expected_triangles(double area, double edge) { return area / (kEquilateralArea * edge * edge); }
+
 struct SizeField {
   double h = 2.0;      //!< target rod length [m]
   double h_min = 1.5;  //!< shortest admissible rod [m]

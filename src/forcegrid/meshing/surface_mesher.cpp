@@ -12,6 +12,12 @@
 namespace forcegrid {
 namespace {
 
+//! Above this many expected triangles (some seconds of work), meshing first says how large it is.
+constexpr double kLargeGridTriangles = 2e5;
+
+}  // namespace
+namespace {
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -44,7 +50,7 @@ void check_size(const Face& face, const SizeField& s) {
   if (s.h_min < 1e-6 * extent) bad("min", s.h_min, "is below 1e-6 of the face's extent");
   if (s.h > extent) bad("h", s.h, "is larger than the surface");
   // Bound the work: no more than about 20 million triangles.
-  if (face.area() / (0.433 * s.h_min * s.h_min) > 2e7)
+  if (expected_triangles(face.area(), s.h_min) > 2e7)
     bad("min", s.h_min, "would need more than 20 million triangles on this face");
 }
 
@@ -102,6 +108,9 @@ SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, Progress&
 SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, const FrontConstraints& guide,
                          Progress& progress) {
   check_size(face, options.size);
+  if (const double n = expected_triangles(face.area(), options.size.h); n > kLargeGridTriangles)
+    progress.note("meshing " + face.name() + ": about " + std::to_string(static_cast<long>(std::round(n / 1000))) +
+                  " thousand triangles at h = " + std::to_string(options.size.h) + " m");
   auto t0 = std::chrono::steady_clock::now();
   BoundaryDivision division = divide_boundary(face, options.size);
   const double divide_s = seconds_since(t0);
@@ -161,7 +170,7 @@ SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, const Bou
   std::vector<int> merged = merge_coincident_nodes(mesh, candidates, 1e-7 * face.bounding_box().diagonal());
   result.timings.merge_s = seconds_since(t0);
   result.node_loop.assign(mesh.xyz.size(), -1);
-  result.node_edges.assign(mesh.xyz.size(), {-1, -1});
+  result.node_edges.assign(mesh.xyz.size(), {-1, -1, -1});
   for (int i = 0; i < boundary_count; ++i) {
     const BoundaryNode& node = division.nodes[i];
     const auto& loop = face.loops()[node.loop];
@@ -174,6 +183,7 @@ SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, const Bou
       const BoundaryEdge& prev = loop.edges[(node.edge + loop.edges.size() - 1) % loop.edges.size()];
       if (!prev.seam && !prev.degenerate) e[1] = prev.edge_index;
     }
+    if (node.merged_edge >= 0) e[2] = loop.edges[node.merged_edge].edge_index;
   }
 
   t0 = std::chrono::steady_clock::now();
@@ -195,7 +205,7 @@ SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, const Bou
     oo.size = options.size;
     oo.rounds = options.optimize_rounds;
     progress.begin("optimisation");
-    result.optimization = optimize_mesh(face, mesh, constraints, oo);
+    result.optimization = optimize_mesh(face, mesh, constraints, oo, &progress);
     progress.end();
   }
   result.timings.optimize_s = seconds_since(t0);

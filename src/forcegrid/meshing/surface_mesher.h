@@ -30,7 +30,7 @@ struct SurfaceMesh {
   //! #nodes: the boundary loop a node lies on (-1 inside), and the face edge indices
   //! (BoundaryEdge::edge_index) of the one or two edges it lies on (-1 for none).
   std::vector<int> node_loop;
-  std::vector<std::array<int, 2>> node_edges;
+  std::vector<NodeEdges> node_edges;
   std::vector<int> constraint_nodes;  //!< grid node of each FrontConstraints node
   OptimizeResult optimization;
   MeshTimings timings;

@@ -17,7 +17,7 @@ namespace forcegrid {
 struct ForeignGrid {
   Grid grid;
   std::vector<int> node_loop;
-  std::vector<std::array<int, 2>> node_edges;
+  std::vector<NodeEdges> node_edges;
 };
 ForeignGrid read_foreign_grid(const std::string& path, const Face& face, const SizeField& size);
 

@@ -80,9 +80,9 @@ Section reference_section(const std::string& text) {
 }
 
 void boundary_tags(const Face& face, const Grid& grid, double tol, std::vector<int>& node_loop,
-                   std::vector<std::array<int, 2>>& node_edges) {
+                   std::vector<NodeEdges>& node_edges) {
   node_loop.assign(grid.xyz.size(), -1);
-  node_edges.assign(grid.xyz.size(), {-1, -1});
+  node_edges.assign(grid.xyz.size(), {-1, -1, -1});
   BoundaryLocator locator(face, std::max(1e-6, 0.05 * tol));
   const std::vector<std::uint8_t> on_boundary = boundary_nodes(grid);
   for (size_t i = 0; i < grid.xyz.size(); ++i) {
@@ -105,7 +105,7 @@ void boundary_tags(const Face& face, const Grid& grid, double tol, std::vector<i
 }
 
 FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int>& node_loop,
-                       const std::vector<std::array<int, 2>>& node_edges) {
+                       const std::vector<NodeEdges>& node_edges) {
   const auto t0 = std::chrono::steady_clock::now();
   const FrameSpec& spec = p.frame;
   FrameRun r;

@@ -22,7 +22,7 @@ namespace forcegrid {
 //! node_edges (#nodes, face edge indices, -1 for none), from the nearest boundary point within
 //! tol [m].
 void boundary_tags(const Face& face, const Grid& grid, double tol, std::vector<int>& node_loop,
-                   std::vector<std::array<int, 2>>& node_edges);
+                   std::vector<NodeEdges>& node_edges);
 
 //! Figures of a frame analysis that compare two grids.
 struct FrameFigures {
@@ -44,7 +44,7 @@ struct FrameRun {
 
 //! Analyses and sizes grid (on face) under the project's supports and loads.
 FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int>& node_loop,
-                       const std::vector<std::array<int, 2>>& node_edges);
+                       const std::vector<NodeEdges>& node_edges);
 
 //! The section "60x180x6" [mm] as an RHS; InvalidInput naming the text otherwise.
 Section reference_section(const std::string& text);

@@ -60,6 +60,7 @@ GridRun grid_project(const Project& p, const Face& face, Progress& progress) {
   nlohmann::json& grid = r.report["grid"];
   grid = grid_section(r.quality, qo);
   grid["face_area_m2"] = face.area();
+  grid.update(check_grid(face, g, qo, progress));
   grid["method"] = "trajectory_guided_advancing_front";
   grid["priority"] = {{"trajectory_v", p.trajectory_priority}, {"boundary_v", p.boundary_priority},
                       {"layer_factor_r_m", p.layer_factor}};

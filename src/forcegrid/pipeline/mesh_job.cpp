@@ -2,6 +2,7 @@
 #include "forcegrid/pipeline/quadgrid_job.h"
 
 #include <chrono>
+#include <cstdio>
 
 #include "forcegrid/io/cad_files.h"
 #include "forcegrid/io/field_readers.h"
@@ -9,6 +10,7 @@
 #include "forcegrid/io/grid_writers.h"
 #include "forcegrid/io/output_dir.h"
 #include "forcegrid/io/report_json.h"
+#include "forcegrid/meshing/coverage.h"
 
 namespace forcegrid {
 
@@ -19,6 +21,37 @@ void write_grid_files(const Grid& grid, const StagedOutput& out) {
   write_members_csv(grid, out.path("members.csv"));
   write_dxf(grid, out.path("grid.dxf"));
   write_msh(grid, out.path("grid.msh"));
+}
+
+nlohmann::json check_grid(const Face& face, const Grid& grid, const QualityOptions& q, Progress& progress) {
+  const Coverage c = measure_coverage(face, grid, 0.01 * q.h_min);
+  auto num = [](double x, const char* format) {
+    char s[32];
+    std::snprintf(s, sizeof s, format, x);
+    return std::string(s);
+  };
+  if (!c.area_ok())
+    progress.warn("the grid's panels cover " + num(100 * c.area_ratio, "%.1f") + " % of the face's area (flat panels on " +
+                  "this curvature explain " + num(100 * c.chordal_deficit, "%.2f") + " % less): parts are left " +
+                  "uncovered or covered twice");
+  if (c.gap_nodes > 0)
+    progress.warn(std::to_string(c.gap_nodes) + " boundary node(s) of the grid lie on no boundary of the face (one at (" +
+                  num(c.first_gap.x(), "%.3f") + ", " + num(c.first_gap.y(), "%.3f") + ", " + num(c.first_gap.z(), "%.3f") +
+                  ")): the grid leaves a gap or a T-junction there");
+  double shortest = 1e300;
+  int below_half = 0;
+  for (const auto& r : grid.rods) {
+    const double l = (grid.xyz[r[1]] - grid.xyz[r[0]]).norm();
+    shortest = std::min(shortest, l);
+    below_half += l < 0.5 * q.h_min;
+  }
+  if (below_half > 0)
+    progress.warn(std::to_string(below_half) + " rod(s) are shorter than half of h_min = " + num(q.h_min, "%g") +
+                  " m (the shortest " + num(shortest, "%.4g") + " m): the face has details smaller than the grid");
+  return {{"area_ratio", c.area_ratio},
+          {"area_tolerance", c.area_tolerance},
+          {"chordal_deficit", c.chordal_deficit},
+          {"gap_nodes", c.gap_nodes}};
 }
 
 MeshJobResult run_mesh_job(const MeshJob& job, Progress& progress) {
@@ -45,6 +78,7 @@ MeshJobResult run_mesh_job(const MeshJob& job, Progress& progress) {
   report["surface"] = surface_section(face);
   report["grid"] = grid_section(r.quality, qo);
   report["grid"]["face_area_m2"] = face.area();
+  report["grid"].update(check_grid(face, r.mesh.grid, qo, progress));
   report["grid"]["method"] = "advancing_front";
   report["grid"]["optimization"] = {{"et_total_before", r.mesh.optimization.et_total_before},
                                     {"et_total_after", r.mesh.optimization.et_total_after},

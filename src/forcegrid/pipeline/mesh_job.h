@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "forcegrid/core/progress.h"
+#include "forcegrid/geometry/face.h"
 #include "forcegrid/meshing/quality.h"
 #include "forcegrid/meshing/surface_mesher.h"
 
@@ -28,6 +29,11 @@ MeshJobResult run_mesh_job(const MeshJob& job, Progress& progress);
 
 //! Writes grid.obj, grid.vtu, nodes.csv, members.csv, grid.dxf and grid.msh into a staging folder.
 void write_grid_files(const Grid& grid, const class StagedOutput& out);
+
+//! The checks of a grid against its face, as report fields for the "grid" section: area_ratio,
+//! chordal_deficit and gap_nodes (meshing/coverage.h); warns where the grid does not cover the
+//! face as it should, or where rods are shorter than half of h_min.
+nlohmann::json check_grid(const Face& face, const Grid& grid, const QualityOptions& q, Progress& progress);
 
 //! Quality of any grid file (OBJ or MSH), judged with the same ruler as forcegrid's own grids; with
 //! a principal-direction field (stress.csv), its alignment too.

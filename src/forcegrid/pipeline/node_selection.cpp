@@ -44,7 +44,7 @@ void check_selection(const Face& face, const BoundarySelection& sel) {
 }
 
 std::vector<int> select_nodes(const Grid& grid, const std::vector<int>& node_loop,
-                              const std::vector<std::array<int, 2>>& node_edges, const BoundarySelection& sel,
+                              const std::vector<NodeEdges>& node_edges, const BoundarySelection& sel,
                               double* point_distance) {
   const std::vector<std::uint8_t> on_boundary = boundary_nodes(grid);
   std::vector<std::uint8_t> chosen(grid.node_count(), 0);
@@ -52,7 +52,7 @@ std::vector<int> select_nodes(const Grid& grid, const std::vector<int>& node_loo
     if (sel.where && (on_boundary[i] || sel.all_nodes)) chosen[i] |= (*sel.where)(grid.xyz[i]);
     if (!on_boundary[i]) continue;
     for (int l : sel.loops) chosen[i] |= node_loop[i] == l;
-    for (int e : sel.edges) chosen[i] |= node_edges[i][0] == e || node_edges[i][1] == e;
+    for (int e : sel.edges) chosen[i] |= std::find(node_edges[i].begin(), node_edges[i].end(), e) != node_edges[i].end();
   }
   double farthest = 0;
   for (const Vec3& x : sel.points) {

@@ -16,11 +16,11 @@ namespace forcegrid {
 //! edge of face (a seam or a pole is no boundary), with the valid indices in the message.
 void check_selection(const Face& face, const BoundarySelection& sel);
 
-//! The nodes of a grid that sel chooses (node_loop, node_edges: #nodes, the loop and up to two
-//! edges each boundary node lies on, -1 for none). InvalidInput naming sel if none is chosen.
+//! The nodes of a grid that sel chooses (node_loop, node_edges: #nodes, the loop and the edges
+//! each boundary node lies on, -1 for none). InvalidInput naming sel if none is chosen.
 //! point_distance: if given, receives the largest distance from one of sel.points to its node [m].
 std::vector<int> select_nodes(const Grid& grid, const std::vector<int>& node_loop,
-                              const std::vector<std::array<int, 2>>& node_edges, const BoundarySelection& sel,
+                              const std::vector<NodeEdges>& node_edges, const BoundarySelection& sel,
                               double* point_distance = nullptr);
 
 }  // namespace forcegrid

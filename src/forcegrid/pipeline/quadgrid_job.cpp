@@ -110,6 +110,7 @@ QuadGridRun quadgrid_project(const Project& p, const Face& face, Progress& progr
   q["discrete_surface"] = {{"vertices", surface.vertex_count()}, {"triangles", surface.triangles.size()}};
   q["triangulated"] = p.quadgrid.triangulate;
   q["grid"] = figures(r.flattened);
+  q["grid"].update(check_grid(face, r.flattened.grid, {s, 0.75 * s, 1.5 * s}, progress));
   q["unflattened"] = figures(r.unflattened);
   q["reduction_percent"] = {
       {"shape_index_mean", reduction(r.flattened.quality.shape_index_mean_deg, r.unflattened.quality.shape_index_mean_deg)},
@@ -131,7 +132,7 @@ QuadGridRun run_quadgrid_job(const Project& p, const std::filesystem::path& out_
   if (with_frame) {
     progress.begin("frame analysis and sizing");
     std::vector<int> node_loop;
-    std::vector<std::array<int, 2>> node_edges;
+    std::vector<NodeEdges> node_edges;
     boundary_tags(face, grid, 0.01 * std::min(r.flattened.spacing.x(), r.flattened.spacing.y()), node_loop, node_edges);
     r.frame = frame_project(p, grid, node_loop, node_edges);
     progress.end();

@@ -39,7 +39,7 @@ TraceRun trace_project(const Project& p, const Face& face, Progress& progress) {
   for (const Vec2& uv : p.trajectory_seeds_uv) o.seeds.push_back(face.point(face.wrap(uv)));
   SurfaceCurveOptions so;
   so.resample_step = 0.25 * p.grid.h;
-  double deviation = 0, total = 0;
+  double deviation = 0, total = 0, turn = 0;
   int closed = 0;
   nlohmann::json spacing = nlohmann::json::object(), stops = nlohmann::json::object();
   // A field without membrane force has no directions to follow (analyze warned).
@@ -47,13 +47,14 @@ TraceRun trace_project(const Project& p, const Face& face, Progress& progress) {
   for (Family fam : families) {
     o.family = fam;
     std::vector<Trajectory> traced = trace_family(field, o);
-    for (const auto& t : traced)
-      for (StopReason s : {t.stop_start, t.stop_end}) stops[to_string(s)] = stops.value(to_string(s), 0) + 1;
     std::vector<SurfaceCurve> curves = to_surface(face, field, traced, fam, so);
+    for (const auto& c : curves)
+      for (StopReason s : {c.stop_start, c.stop_end}) stops[to_string(s)] = stops.value(to_string(s), 0) + 1;
     SpacingStats st = curve_spacing(curves);
     spacing[family_name(fam)] = {{"min", st.min}, {"mean", st.mean}};
     for (const auto& c : curves) {
       deviation = std::max(deviation, c.max_field_deviation_deg);
+      turn = std::max(turn, c.max_turn_deg);
       total += c.length();
       closed += c.closed;
     }
@@ -70,6 +71,8 @@ TraceRun trace_project(const Project& p, const Face& face, Progress& progress) {
               {"spacing_by_family_m", spacing},
               {"closed", closed},
               {"max_field_deviation_deg", deviation},
+              {"max_turn_deg", turn},
+              {"cut_at_turns_deg", so.max_turn_deg},
               {"stops", stops},
               {"trace_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
   return r;

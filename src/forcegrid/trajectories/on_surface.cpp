@@ -34,6 +34,30 @@ Vec2 uv_in_triangle(const Face& face, const TensorField& f, int t, const Vec3& b
   return bary(0) * c[0] + bary(1) * c[1] + bary(2) * c[2];
 }
 
+//! Largest turn between chords, and deviation of each chord from the field in the FE triangle of
+//! the nearest traced point (c: the traced curve; index: #points, position among its points).
+void finish(const TensorField& f, const Trajectory& c, const std::vector<double>& index, SurfaceCurve& s) {
+  for (size_t k = 1; k + 1 < s.xyz.size(); ++k) {
+    const Vec3 a = s.xyz[k] - s.xyz[k - 1], b = s.xyz[k + 1] - s.xyz[k];
+    if (a.norm() > 1e-12 && b.norm() > 1e-12)
+      s.max_turn_deg = std::max(s.max_turn_deg, std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180 / M_PI);
+  }
+  auto undefined = [](StopReason r) { return r == StopReason::sharp_turn || r == StopReason::isotropic; };
+  for (size_t k = 1; k < s.xyz.size(); ++k) {
+    if ((k == 1 && undefined(s.stop_start)) || (k + 1 == s.xyz.size() && undefined(s.stop_end))) continue;
+    Vec3 chord = s.xyz[k] - s.xyz[k - 1];
+    if (chord.norm() < 1e-12) continue;
+    size_t i = std::min(c.xyz.size() - 1, static_cast<size_t>(std::lround(0.5 * (index[k] + index[k - 1]))));
+    Vec3 d;
+    if (!principal_direction(f, c.tri[i], c.bary[i], s.family, 0.0, d)) continue;
+    const auto& tri = f.triangles[c.tri[i]];
+    Vec3 nrm = (f.xyz[tri[1]] - f.xyz[tri[0]]).cross(f.xyz[tri[2]] - f.xyz[tri[0]]).normalized();
+    Vec3 in_plane = chord - chord.dot(nrm) * nrm;
+    double cosang = std::abs(in_plane.normalized().dot(d));
+    s.max_field_deviation_deg = std::max(s.max_field_deviation_deg, std::acos(std::min(1.0, cosang)) * 180 / M_PI);
+  }
+}
+
 }  // namespace
 
 double SurfaceCurve::length() const {
@@ -71,7 +95,6 @@ std::vector<SurfaceCurve> to_surface(const Face& face, const TensorField& f, con
     s.closed = c.closed;
     s.stop_start = c.stop_start;
     s.stop_end = c.stop_end;
-    s.family = family;
     const int n = std::max(1, static_cast<int>(std::lround(arc.back() / o.resample_step)));
     std::vector<double> source_index;  // position of each new point among the traced points
     size_t j = 1;
@@ -89,22 +112,29 @@ std::vector<SurfaceCurve> to_surface(const Face& face, const TensorField& f, con
       s.uv.back() = s.uv.front() + (uv.back() - uv.front());  // same point, continuous (u,v)
       s.xyz.back() = s.xyz.front();
     }
-    // 4. Deviation of each chord from the field, in the FE triangle of the nearest traced point.
-    auto undefined = [](StopReason r) { return r == StopReason::sharp_turn || r == StopReason::isotropic; };
-    for (size_t k = 1; k < s.xyz.size(); ++k) {
-      if ((k == 1 && undefined(c.stop_start)) || (k + 1 == s.xyz.size() && undefined(c.stop_end))) continue;
-      Vec3 chord = s.xyz[k] - s.xyz[k - 1];
-      if (chord.norm() < 1e-12) continue;
-      size_t i = std::min(c.xyz.size() - 1, static_cast<size_t>(std::lround(0.5 * (source_index[k] + source_index[k - 1]))));
-      Vec3 d;
-      if (!principal_direction(f, c.tri[i], c.bary[i], family, 0.0, d)) continue;
-      const auto& tri = f.triangles[c.tri[i]];
-      Vec3 nrm = (f.xyz[tri[1]] - f.xyz[tri[0]]).cross(f.xyz[tri[2]] - f.xyz[tri[0]]).normalized();
-      Vec3 in_plane = chord - chord.dot(nrm) * nrm;
-      double cosang = std::abs(in_plane.normalized().dot(d));
-      s.max_field_deviation_deg = std::max(s.max_field_deviation_deg, std::acos(std::min(1.0, cosang)) * 180 / M_PI);
+    // 4. Cut where the curve turns sharply: the field turns gradually, so such a turn is the mapping's.
+    const double cos_max = std::cos(o.max_turn_deg * M_PI / 180);
+    std::vector<size_t> cuts;
+    for (size_t k = 1; k + 1 < s.xyz.size(); ++k) {
+      const Vec3 a = s.xyz[k] - s.xyz[k - 1], b = s.xyz[k + 1] - s.xyz[k];
+      if (a.norm() > 1e-12 && b.norm() > 1e-12 && a.normalized().dot(b.normalized()) < cos_max) cuts.push_back(k);
     }
-    out.push_back(std::move(s));
+    size_t first = 0;
+    cuts.push_back(s.xyz.size() - 1);
+    for (size_t cut : cuts) {
+      SurfaceCurve piece;
+      piece.family = family;
+      piece.closed = s.closed && cuts.size() == 1;
+      piece.stop_start = first == 0 ? s.stop_start : StopReason::sharp_turn;
+      piece.stop_end = cut + 1 == s.xyz.size() ? s.stop_end : StopReason::sharp_turn;
+      piece.uv.assign(s.uv.begin() + first, s.uv.begin() + cut + 1);
+      piece.xyz.assign(s.xyz.begin() + first, s.xyz.begin() + cut + 1);
+      const std::vector<double> index(source_index.begin() + first, source_index.begin() + cut + 1);
+      first = cut;
+      if (piece.xyz.size() < 3) continue;  // shorter than two steps
+      finish(f, c, index, piece);
+      out.push_back(std::move(piece));
+    }
   }
   return out;
 }

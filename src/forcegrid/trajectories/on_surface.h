@@ -1,7 +1,7 @@
 #pragma once
 // Trajectories carried from the FE mesh onto the exact surface (seed 1, eq. 3): each polyline mapped
 // to (u,v) through the mesh (barycentric), joined across the seam, faired (end points kept),
-// resampled by 3D arc length and evaluated on the surface.
+// resampled by 3D arc length and evaluated on the surface, and cut where it turns sharply.
 #include <vector>
 
 #include "forcegrid/geometry/face.h"
@@ -18,12 +18,17 @@ struct SurfaceCurve {
   //! at a sharp turn or an isotropic point are left out (the field has no direction there).
   double max_field_deviation_deg = 0;
   StopReason stop_start = StopReason::boundary, stop_end = StopReason::boundary;
+  double max_turn_deg = 0;  //!< largest angle between consecutive chords
   double length() const;
 };
 
 struct SurfaceCurveOptions {
   double resample_step = 0.5;  //!< distance between points [m]
   int fairing_iterations = 3;  //!< Laplacian passes in (u,v), factor 1/2, ends fixed
+  //! A curve is cut where consecutive chords turn by more than this (near a pole, the mapping through
+  //! (u,v) can fold a curve); the pieces end with StopReason::sharp_turn, and pieces shorter than
+  //! two resample steps are dropped.
+  double max_turn_deg = 30.0;
 };
 
 //! fe_uv: #FE nodes (u,v) of the mesh the field lives on.

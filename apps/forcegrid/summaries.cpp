@@ -1,0 +1,49 @@
+#include "summaries.h"
+
+#include <cstdio>
+#include <string>
+
+namespace forcegrid::cli {
+
+void print_loads(const Project& p) {
+  if (p.loads.empty()) return;
+  std::string used, left;
+  for (const LoadSpec& l : p.loads) {
+    const double factor = load_factor(p, l);
+    std::string& list = p.combination.empty() || p.combination.count(l.name) ? used : left;
+    char item[160];
+    if (&list == &used)
+      std::snprintf(item, sizeof item, "%s x%g (%s)", l.name.c_str(), factor, l.type.c_str());
+    else
+      std::snprintf(item, sizeof item, "%s (%s)", l.name.c_str(), l.type.c_str());
+    list += (list.empty() ? "" : ", ") + std::string(item);
+  }
+  std::printf("loads: %s%s%s\n", used.empty() ? "none" : used.c_str(), left.empty() ? "" : "; left out of the combination: ",
+              left.c_str());
+}
+
+void print_grid_checks(const nlohmann::json& g) {
+  const int below = g.value("rods_below_min", 0), above = g.value("rods_above_max", 0);
+  if (below + above > 0)
+    std::printf("rods outside [%.3g, %.3g] m: %d shorter (shortest %.4g m), %d longer (longest %.4g m)\n",
+                g["size_m"]["min"].get<double>(), g["size_m"]["max"].get<double>(), below,
+                g["rod_length_m"]["min"].get<double>(), above, g["rod_length_m"]["max"].get<double>());
+  if (g.contains("area_ratio") && (std::abs(g["area_ratio"].get<double>() - 1) > g["area_tolerance"].get<double>() ||
+                                   g["gap_nodes"].get<int>() > 0))
+    std::printf("cover: the panels have %.1f%% of the face's area; %d boundary nodes lie off the face's boundary\n",
+                100 * g["area_ratio"].get<double>(), g["gap_nodes"].get<int>());
+}
+
+void print_frame(const nlohmann::json& f) {
+  std::printf("frame: %d members, steel %.0f kg (%.0f kg above the lightest section, %d members), max utilisation "
+              "%.2f, %d failing, buckling factor %s, max displacement %.3f m\n",
+              f["members"].get<int>(), f["steel_kg"].get<double>(), f["steel_above_floor_kg"].get<double>(),
+              f["members_above_floor"].get<int>(), f["max_utilisation"].get<double>(), f["failing_members"].get<int>(),
+              f["buckling_factor"].is_null() ? "none" : std::to_string(f["buckling_factor"].get<double>()).c_str(),
+              f["max_displacement_m"].get<double>());
+  if (!f["converged"].get<bool>())
+    std::printf("frame: the sizing did not converge in %d iterations: the sections are not a finished design\n",
+                f["iterations"].get<int>());
+}
+
+}  // namespace forcegrid::cli

@@ -1,0 +1,62 @@
+#include "forcegrid/meshing/coverage.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "forcegrid/meshing/boundary_locator.h"
+
+namespace forcegrid {
+namespace {
+
+double triangle_area(const Vec3& a, const Vec3& b, const Vec3& c) { return 0.5 * (b - a).cross(c - a).norm(); }
+
+//! Each triangle against its four halves, their new corners the chord midpoints projected onto the
+//! surface: the extrapolated share of the face's area that the flat panels miss. (Midpoints in
+//! (u,v) would not do: on a skewed parametrisation they make a folded lantern of larger area.)
+double chordal_deficit(const Face& face, const Grid& g) {
+  if (g.uv.size() != g.xyz.size()) return 0;
+  const Vec2 periods = face.periods();
+  std::map<std::pair<int, int>, Vec3> mid;  // chord (a < b) -> its midpoint on the surface
+  auto midpoint = [&](int a, int b) {
+    auto [it, fresh] = mid.try_emplace({std::min(a, b), std::max(a, b)}, Vec3::Zero());
+    if (!fresh) return it->second;
+    Vec2 ua = g.uv[a], ub = g.uv[b];
+    for (int d = 0; d < 2; ++d)
+      if (periods[d] > 0) ub[d] -= periods[d] * std::round((ub[d] - ua[d]) / periods[d]);
+    const bool pole = face.normal(ua).squaredNorm() == 0 || face.normal(ub).squaredNorm() == 0;
+    const Vec2 guess = face.wrap(pole ? (face.normal(ua).squaredNorm() == 0 ? ub : ua) : Vec2(0.5 * (ua + ub)));
+    return it->second = face.point(face.project(0.5 * (g.xyz[a] + g.xyz[b]), guess));
+  };
+  double flat = 0, missed = 0;
+  for (const auto& t : g.triangles) {
+    const Vec3 &a = g.xyz[t[0]], &b = g.xyz[t[1]], &c = g.xyz[t[2]];
+    const Vec3 ab = midpoint(t[0], t[1]), bc = midpoint(t[1], t[2]), ca = midpoint(t[2], t[0]);
+    const double a0 = triangle_area(a, b, c);
+    const double a1 = triangle_area(a, ab, ca) + triangle_area(ab, b, bc) + triangle_area(ca, bc, c) + triangle_area(ab, bc, ca);
+    flat += a0;
+    missed += std::max(0.0, a1 - a0) * 4.0 / 3.0;
+  }
+  return flat > 0 ? missed / (flat + missed) : 0;
+}
+
+}  // namespace
+
+Coverage measure_coverage(const Face& face, const Grid& grid, double tol) {
+  Coverage c;
+  c.face_area_m2 = face.area();
+  for (const auto& t : panel_triangles(grid)) c.grid_area_m2 += triangle_area(grid.xyz[t[0]], grid.xyz[t[1]], grid.xyz[t[2]]);
+  c.area_ratio = c.face_area_m2 > 0 ? c.grid_area_m2 / c.face_area_m2 : 1;
+  c.chordal_deficit = chordal_deficit(face, grid);
+  c.area_tolerance = std::max(0.01, 3 * c.chordal_deficit);
+  // The locator refines on the exact curves: its samples need only be dense enough to start there.
+  BoundaryLocator locator(face, std::max({1e-6, tol, 1e-3 * face.bounding_box().diagonal()}));
+  const std::vector<std::uint8_t> on_boundary = boundary_nodes(grid);
+  for (int i = 0; i < grid.node_count(); ++i) {
+    if (!on_boundary[i] || locator.nearest(grid.xyz[i]).distance <= tol) continue;
+    if (c.gap_nodes++ == 0) c.first_gap = grid.xyz[i];
+  }
+  return c;
+}
+
+}  // namespace forcegrid

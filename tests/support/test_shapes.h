@@ -1,0 +1,21 @@
+#pragma once
+// Faces the robustness tests make themselves, written as BREP files for the CLI to read: the
+// shapes new users bring that the built-ins do not cover.
+#include <string>
+
+namespace forcegrid::testing {
+
+//! The lateral face of a cylinder (R, length L along z) with two round holes (radius r, along x)
+//! drilled through its seam (the generator at angle 0).
+void write_cylinder_with_seam_holes(const std::string& path, double R = 5, double L = 20, double r = 2);
+//! A square plate a by a in the plane through the origin with normal (1, 2, 3): tilted, so that its
+//! membrane forces under a normal load are round-off rather than exact zeros.
+void write_tilted_plate(const std::string& path, double a = 20);
+//! A square plate a by a whose corner at (a, a) is cut off by a chamfer of length c (a sliver edge).
+void write_plate_with_chamfer(const std::string& path, double a = 20, double c = 0.004);
+//! A closed face without boundary: a torus (R, r) around z.
+void write_torus(const std::string& path, double R = 10, double r = 3);
+//! A face of a few millimetres: a square s by s [m] at height z.
+void write_small_square(const std::string& path, double s = 0.004, double z = 0.0007);
+
+}  // namespace forcegrid::testing

@@ -26,6 +26,13 @@ forcegrid_test(cli_tests SOURCES cli/cli_test.cpp LIBS nlohmann_json::nlohmann_j
 target_compile_definitions(cli_tests PRIVATE FORCEGRID_BIN="$<TARGET_FILE:forcegrid>"
                                             FORCEGRID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(cli_tests forcegrid)
+# The regressions of inputs that once gave a wrong answer, hung or failed, on faces the tests make.
+forcegrid_test(input_checks_tests SOURCES cli/input_checks_test.cpp support/test_shapes.cpp
+  LIBS nlohmann_json::nlohmann_json forcegrid::geometry ${FORCEGRID_OCCT_LIBS})
+target_include_directories(input_checks_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+target_compile_options(input_checks_tests PRIVATE -Wno-array-bounds)
+target_compile_definitions(input_checks_tests PRIVATE FORCEGRID_BIN="$<TARGET_FILE:forcegrid>")
+add_dependencies(input_checks_tests forcegrid)
 
 # Property tests over generated faces (the generator builds faces with OpenCASCADE).
 forcegrid_test(property_tests SOURCES meshing/random_faces_test.cpp support/random_faces.cpp

@@ -12,7 +12,7 @@ namespace forcegrid::cli {
 void add_surfaces(CLI::App& app, Common& common) {
   auto* cmd = app.add_subcommand("surfaces", "list the faces of a STEP/IGES/BREP file (or the built-ins)");
   auto file = std::make_shared<std::string>();
-  cmd->add_option("FILE", *file, "CAD file, or 'builtin' for the built-in surfaces")->required();
+  cmd->add_option("FILE", *file, "CAD file, builtin:NAME, or 'builtin' for the list of built-in surfaces")->required();
   cmd->callback([file, &common] {
     if (*file == "builtin") {
       for (const auto& b : builtin_surfaces())

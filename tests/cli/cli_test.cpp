@@ -11,50 +11,11 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "cli/run_cli.h"
+
 namespace {
 
-namespace fs = std::filesystem;
-
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
-
-Result run(const std::string& args, const std::string& env = "") {
-  // One stderr file per call and process: ctest runs the test cases in parallel.
-  static int calls = 0;
-  fs::path err_file = fs::path(::testing::TempDir()) /
-                      ("cli_stderr_" + std::to_string(::getpid()) + "_" + std::to_string(++calls) + ".txt");
-  std::string cmd = (env.empty() ? "" : "env " + env + " ") + std::string(FORCEGRID_BIN) + " " + args + " 2> " + err_file.string();
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  int status = pclose(p);
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err_file);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  r.err = ss.str();
-  fs::remove(err_file);
-  return r;
-}
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-fs::path fresh(const std::string& name) {
-  fs::path p = fs::path(::testing::TempDir()) / ("cli_" + name);
-  fs::remove_all(p);
-  return p;
-}
-
-int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+using namespace forcegrid::testing;
 
 TEST(Cli, MeshWritesEveryOutputAndTheReport) {
   fs::path out = fresh("mesh");
@@ -134,6 +95,10 @@ TEST(Cli, BadInputExitsTwoWithOneLineAndLeavesNothing) {
       {"mesh builtin:plate --size abc" + out_flag, "--size"},
       {"mesh" + out_flag, "SURFACE"},
       {"quality " + (dir / "nothing.obj").string(), "no such file"},
+      {"quality " + (dir / "nothing.obj").string() + " --size 0", "must be positive"},
+      {"quality " + (dir / "nothing.obj").string() + " --size -5", "must be positive"},
+      {"quality " + (dir / "nothing.obj").string() + " --size nan", "not a finite number"},
+      {"quality " + (dir / "nothing.obj").string() + " --size 2 --min 3", "larger than the target"},
       {"frobnicate", "frobnicate"},
   };
   for (const auto& c : cases) {
@@ -157,7 +122,9 @@ TEST(Cli, FilesThatCrashedReadersAreOneClearLine) {
       {"mesh " + data + "step_reader_segv.step", "the STEP reader (OpenCASCADE) crashed on it"},
       {"mesh " + data + "step_translate_vertex_segv.step", "the STEP reader (OpenCASCADE) crashed on it"},
       {"mesh " + data + "iges_bspline_surface_segv.igs", "the IGES reader (OpenCASCADE) crashed on it"},
-      {"grid " + data + "project_float_index.toml", "support.loops must be a list of whole numbers"},
+      // Its first fault is now the empty built-in name (line 2); float indices are refused by the
+      // property test of input_checks_test.cpp.
+      {"grid " + data + "project_float_index.toml", "surface.source: no built-in surface ''"},
   };
   for (const auto& c : cases) {
     Result r = run(c.args + " --out " + out.string());

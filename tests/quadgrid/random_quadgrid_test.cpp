@@ -1,10 +1,12 @@
-// Property test of the quad grid on the generated faces (issue 8's generator, issue 6's method):
+// Property test of the quad grid on the generated faces:
 // every 7th face, rods twice the mesher test's length, must finish and keep the invariants.
 // Known defect (docs/quadgrid.md): on surfaces of revolution (with a pole, or a tube) 4 of the 10
 // generated here fail (gaps at the seam or the pole), so those are counted and printed, not asserted;
-// B-spline patches with and without holes, anisotropic patches and lofts are asserted.
+// B-spline patches with and without holes, anisotropic patches and lofts are asserted. The failing
+// ones must be seen by the coverage check that quadgrid runs warn with.
 #include <gtest/gtest.h>
 
+#include "forcegrid/meshing/coverage.h"
 #include "forcegrid/quadgrid/quadgrid.h"
 #include "quadgrid/quad_invariants.h"
 #include "support/random_faces.h"
@@ -31,6 +33,14 @@ TEST(RandomQuadGrids, FinishAndKeepTheInvariants) {
       if (revolution) {
         revolutions_failed += !problems.empty();
         if (!problems.empty()) std::printf("[ known    ] %s: %s\n", rf.description.c_str(), problems.front().c_str());
+        // Never silent: the check every quadgrid run makes (and warns of) sees each such grid.
+        const Coverage c = measure_coverage(rf.face, q.grid, 0.01 * 0.75 * s);
+        std::printf("[ value    ] coverage: area ratio %.5f (tolerance %.4f, chordal deficit %.5f), %d gap nodes\n",
+                    c.area_ratio, c.area_tolerance, c.chordal_deficit, c.gap_nodes);
+        // (An area short of the invariant's 0.5 % by the flat panels' chordal deficit alone is no gap.)
+        const bool area_only = problems.size() == 1 && problems.front().find("grid area") != std::string::npos;
+        if (!problems.empty() && !area_only && c.gap_nodes == 0 && c.area_ok())
+          ADD_FAILURE() << rf.description << ": " << problems.front() << ", but the coverage check sees nothing";
         continue;
       }
       for (const auto& p : problems) ADD_FAILURE() << rf.description << ": " << p;

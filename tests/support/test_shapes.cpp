@@ -1,14 +1,18 @@
 #include "support/test_shapes.h"
 
-#include <BRepAlgoAPI_Cut.hxx>
+#include <BRepBuilderAPI_MakeEdge.hxx>
+#include <BRepBuilderAPI_MakeWire.hxx>
+#include <BRepLib.hxx>
+#include <Geom2d_Circle.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepBuilderAPI_MakePolygon.hxx>
-#include <BRepPrimAPI_MakeCylinder.hxx>
 #include <BRepTools.hxx>
 #include <Geom_CylindricalSurface.hxx>
 #include <Geom_ToroidalSurface.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
+#include <TopoDS_Edge.hxx>
+#include <TopoDS_Wire.hxx>
 #include <gp_Ax3.hxx>
 #include <gp_Pln.hxx>
 
@@ -34,14 +38,17 @@ TopoDS_Face polygon_face(const std::vector<gp_Pnt>& corners) {
 }  // namespace
 
 void write_cylinder_with_seam_holes(const std::string& path, double R, double L, double r) {
+  // The holes as inner loops whose pcurves run across u = 0 (as some CAD systems write them):
+  // circles of radius r / R in (u,v), ellipses of semi-axes r and r / R in the surface.
   Handle(Geom_CylindricalSurface) surface = new Geom_CylindricalSurface(gp_Ax3(gp::Origin(), gp::DZ()), R);
-  TopoDS_Shape shape = BRepBuilderAPI_MakeFace(surface, 0, 2 * M_PI, 0, L, 1e-7).Face();
-  for (double z : {L / 3, 2 * L / 3}) {
-    // A drill along x through the seam line (x = R, y = 0).
-    TopoDS_Shape drill = BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, z), gp::DX()), r, 2 * R).Shape();
-    shape = BRepAlgoAPI_Cut(shape, drill).Shape();
+  BRepBuilderAPI_MakeFace face(surface, 0, 2 * M_PI, 0, L, 1e-7);
+  for (double v : {L / 3, 2 * L / 3}) {
+    Handle(Geom2d_Circle) circle = new Geom2d_Circle(gp_Ax2d(gp_Pnt2d(0.0, v), gp_Dir2d(1, 0)), r / R);
+    TopoDS_Edge edge = BRepBuilderAPI_MakeEdge(circle, surface).Edge();
+    BRepLib::BuildCurves3d(edge);
+    face.Add(TopoDS::Wire(BRepBuilderAPI_MakeWire(edge).Wire().Reversed()));
   }
-  write(largest_face(shape), path);
+  write(face.Face(), path);
 }
 
 void write_tilted_plate(const std::string& path, double a) {

@@ -5,9 +5,10 @@
 
 namespace forcegrid::testing {
 
-//! The lateral face of a cylinder (R, length L along z) with two round holes (radius r, along x)
-//! drilled through its seam (the generator at angle 0).
-void write_cylinder_with_seam_holes(const std::string& path, double R = 5, double L = 20, double r = 2);
+//! The lateral face of a cylinder (R, length L along z) with two holes across its seam (the
+//! generator at angle 0), as inner loops whose pcurves cross u = 0: ellipses of semi-axes r around
+//! and r / R along the axis, at a third and two thirds of L.
+void write_cylinder_with_seam_holes(const std::string& path, double R = 5, double L = 20, double r = 1.5);
 //! A square plate a by a in the plane through the origin with normal (1, 2, 3): tilted, so that its
 //! membrane forces under a normal load are round-off rather than exact zeros.
 void write_tilted_plate(const std::string& path, double a = 20);

@@ -34,6 +34,14 @@ Section rhs(double b, double h, double t) {
   return s;
 }
 
+Section rhs_from_text(const std::string& text) {
+  double b, h, t;
+  char x1, x2, end;
+  if (std::sscanf(text.c_str(), "%lf %c %lf %c %lf %c", &b, &x1, &h, &x2, &t, &end) != 5 || x1 != 'x' || x2 != 'x')
+    throw InvalidInput("\"" + text + "\" must read b x h x t in mm, e.g. \"60x180x6\"");
+  return rhs(b * 1e-3, h * 1e-3, t * 1e-3);
+}
+
 Section chs(double d, double t) {
   if (!(d > 0 && t > 0 && 2 * t < d)) throw InvalidInput("CHS " + mm(d) + "x" + mm(t) + ": the wall must be thinner than the radius");
   Section s;

@@ -19,6 +19,8 @@ struct Section {
 
 //! Rectangular hollow section b x h x t [m], sharp corners; torsion by Bredt's thin-wall formula.
 Section rhs(double b, double h, double t);
+//! The RHS written "b x h x t" in millimetres ("60x180x6"); InvalidInput naming the text otherwise.
+Section rhs_from_text(const std::string& text);
 //! Circular hollow section d x t [m].
 Section chs(double d, double t);
 //! Solid rectangle b x h [m]; torsion by the series for a rectangle (error below 0.5 %).

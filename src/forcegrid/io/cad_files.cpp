@@ -281,34 +281,41 @@ std::string surface_type(const Face& face) {
 
 }  // namespace
 
+namespace {
+
+FaceInfo face_info(const Face& f, int index) {
+  FaceInfo info;
+  info.index = index;
+  info.surface = surface_type(f);
+  info.area_m2 = f.area();
+  info.box = f.bounding_box();
+  info.loops = static_cast<int>(f.loops().size());
+  info.holes = std::max(0, info.loops - 1);
+  for (int l = 0; l < static_cast<int>(f.loops().size()); ++l)
+    for (int k = 0; k < static_cast<int>(f.loops()[l].edges.size()); ++k) {
+      const auto& e = f.loops()[l].edges[k];
+      info.has_seam |= e.seam;
+      info.has_pole |= e.degenerate;
+      bool listed = false;
+      for (const auto& x : info.edge_list) listed |= x.index == e.edge_index;
+      if (!listed)
+        info.edge_list.push_back({e.edge_index, l, e.length, f.edge_point(l, k, e.t_start), f.edge_point(l, k, e.t_end),
+                                  e.seam, e.degenerate});
+    }
+  std::sort(info.edge_list.begin(), info.edge_list.end(),
+            [](const EdgeInfo& a, const EdgeInfo& b) { return a.index < b.index; });
+  info.edges = static_cast<int>(info.edge_list.size());
+  return info;
+}
+
+}  // namespace
+
 std::vector<FaceInfo> list_faces(const std::string& path, Progress* progress) {
+  if (path.rfind("builtin:", 0) == 0) return {face_info(load_surface(path), 1)};
   std::vector<TopoDS_Face> faces = faces_of(read_shape(path, progress));
   std::vector<FaceInfo> out;
-  for (size_t i = 0; i < faces.size(); ++i) {
-    Face f = make_face(faces[i], path + "#" + std::to_string(i + 1));
-    FaceInfo info;
-    info.index = static_cast<int>(i + 1);
-    info.surface = surface_type(f);
-    info.area_m2 = f.area();
-    info.box = f.bounding_box();
-    info.loops = static_cast<int>(f.loops().size());
-    info.holes = info.loops - 1;
-    for (int l = 0; l < static_cast<int>(f.loops().size()); ++l)
-      for (int k = 0; k < static_cast<int>(f.loops()[l].edges.size()); ++k) {
-        const auto& e = f.loops()[l].edges[k];
-        info.has_seam |= e.seam;
-        info.has_pole |= e.degenerate;
-        bool listed = false;
-        for (const auto& x : info.edge_list) listed |= x.index == e.edge_index;
-        if (!listed)
-          info.edge_list.push_back({e.edge_index, l, e.length, f.edge_point(l, k, e.t_start),
-                                    f.edge_point(l, k, e.t_end), e.seam, e.degenerate});
-      }
-    std::sort(info.edge_list.begin(), info.edge_list.end(),
-              [](const EdgeInfo& a, const EdgeInfo& b) { return a.index < b.index; });
-    info.edges = static_cast<int>(info.edge_list.size());
-    out.push_back(info);
-  }
+  for (size_t i = 0; i < faces.size(); ++i)
+    out.push_back(face_info(make_face(faces[i], path + "#" + std::to_string(i + 1)), static_cast<int>(i + 1)));
   return out;
 }
 

@@ -29,7 +29,8 @@ struct FaceInfo {
   std::vector<EdgeInfo> edge_list;  //!< each edge once (a seam's two sides once), by index
 };
 
-//! Every face of a CAD file, in file order. Throws InvalidInput / GeometryError on a bad file.
+//! Every face of a CAD file, in file order (or the one face of "builtin:NAME"). Throws InvalidInput /
+//! GeometryError on a bad file.
 //! progress, if given, receives the warnings of reading (an IGES file cut short).
 std::vector<FaceInfo> list_faces(const std::string& path, Progress* progress = nullptr);
 

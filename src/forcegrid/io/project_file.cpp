@@ -7,6 +7,8 @@
 #include <toml++/toml.h>
 
 #include "forcegrid/core/errors.h"
+#include "forcegrid/frame/section.h"
+#include "forcegrid/geometry/builtin_surfaces.h"
 
 namespace forcegrid {
 namespace {
@@ -180,7 +182,16 @@ Project read_table(const toml::table& root, const std::string& path) {
   r.only(*surface, "[surface]", {"source"});
   p.surface = r.text(*surface, "source", "", "surface");
   if (p.surface.empty()) r.fail(surface, "[surface] needs source = \"file.step#1\" or \"builtin:NAME\"");
-  if (p.surface.rfind("builtin:", 0) != 0) {
+  if (p.surface.rfind("builtin:", 0) == 0) {
+    const std::string name = p.surface.substr(8);
+    std::string names;
+    bool known = false;
+    for (const auto& b : builtin_surfaces()) {
+      known |= b.name == name;
+      names += (names.empty() ? "" : ", ") + b.name;
+    }
+    if (!known) r.fail(surface->get("source"), "surface.source: no built-in surface '" + name + "' (built-ins: " + names + ")");
+  } else {
     if (std::filesystem::path(p.surface).is_relative())
       p.surface = (std::filesystem::path(path).parent_path() / p.surface).string();
     std::string file = p.surface;  // without a #face suffix
@@ -353,6 +364,11 @@ Project read_table(const toml::table& root, const std::string& path) {
       fs.self_weight = *w->value<bool>();
     }
     fs.reference_section = r.text(*f, "reference_section", fs.reference_section, "frame");
+    try {
+      rhs_from_text(fs.reference_section);
+    } catch (const InvalidInput& e) {
+      r.fail(f->get("reference_section"), std::string("frame.reference_section = ") + e.what());
+    }
   }
   if (const toml::table* q = table(root, "quadgrid", r)) {
     r.only(*q, "[quadgrid]", {"spacing", "spacing_across", "cell", "flattening", "lattice", "fit_spacing",

@@ -11,7 +11,7 @@ namespace {
 
 double triangle_area(const Vec3& a, const Vec3& b, const Vec3& c) { return 0.5 * (b - a).cross(c - a).norm(); }
 
-//! Each triangle against its four halves, their new corners the chord midpoints projected onto the
+//! Each panel triangle against its four halves, their new corners the chord midpoints projected onto the
 //! surface: the extrapolated share of the face's area that the flat panels miss. (Midpoints in
 //! (u,v) would not do: on a skewed parametrisation they make a folded lantern of larger area.)
 double chordal_deficit(const Face& face, const Grid& g) {
@@ -29,7 +29,7 @@ double chordal_deficit(const Face& face, const Grid& g) {
     return it->second = face.point(face.project(0.5 * (g.xyz[a] + g.xyz[b]), guess));
   };
   double flat = 0, missed = 0;
-  for (const auto& t : g.triangles) {
+  for (const auto& t : panel_triangles(g)) {
     const Vec3 &a = g.xyz[t[0]], &b = g.xyz[t[1]], &c = g.xyz[t[2]];
     const Vec3 ab = midpoint(t[0], t[1]), bc = midpoint(t[1], t[2]), ca = midpoint(t[2], t[0]);
     const double a0 = triangle_area(a, b, c);
@@ -48,7 +48,7 @@ Coverage measure_coverage(const Face& face, const Grid& grid, double tol) {
   for (const auto& t : panel_triangles(grid)) c.grid_area_m2 += triangle_area(grid.xyz[t[0]], grid.xyz[t[1]], grid.xyz[t[2]]);
   c.area_ratio = c.face_area_m2 > 0 ? c.grid_area_m2 / c.face_area_m2 : 1;
   c.chordal_deficit = chordal_deficit(face, grid);
-  c.area_tolerance = std::max(0.01, 3 * c.chordal_deficit);
+  c.area_tolerance = std::max(0.005, 3 * c.chordal_deficit);
   // The locator refines on the exact curves: its samples need only be dense enough to start there.
   BoundaryLocator locator(face, std::max({1e-6, tol, 1e-3 * face.bounding_box().diagonal()}));
   const std::vector<std::uint8_t> on_boundary = boundary_nodes(grid);

@@ -71,14 +71,6 @@ nlohmann::json figures_json(const FrameFigures& f) {
 
 }  // namespace
 
-Section reference_section(const std::string& text) {
-  double b, h, t;
-  char x1, x2, end;
-  if (std::sscanf(text.c_str(), "%lf %c %lf %c %lf %c", &b, &x1, &h, &x2, &t, &end) != 5 || x1 != 'x' || x2 != 'x')
-    throw InvalidInput("frame.reference_section = \"" + text + "\" must read b x h x t in mm, e.g. \"60x180x6\"");
-  return rhs(b * 1e-3, h * 1e-3, t * 1e-3);
-}
-
 void boundary_tags(const Face& face, const Grid& grid, double tol, std::vector<int>& node_loop,
                    std::vector<NodeEdges>& node_edges) {
   node_loop.assign(grid.xyz.size(), -1);
@@ -228,7 +220,7 @@ FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int
 
   // Every member at one reference section, under the same loads and rules.
   FrameModel ref = m;
-  ref.sections.push_back(reference_section(spec.reference_section));
+  ref.sections.push_back(rhs_from_text(spec.reference_section));
   for (auto& e : ref.members) e.section = static_cast<int>(ref.sections.size()) - 1;
   apply_member_weight(ref, member_load, so.member_weight);
   FrameSolution ref_solution = solve_frame(ref);

@@ -46,7 +46,4 @@ struct FrameRun {
 FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int>& node_loop,
                        const std::vector<NodeEdges>& node_edges);
 
-//! The section "60x180x6" [mm] as an RHS; InvalidInput naming the text otherwise.
-Section reference_section(const std::string& text);
-
 }  // namespace forcegrid

@@ -44,7 +44,15 @@ GridRun grid_project(const Project& p, const Face& face, Progress& progress) {
   o.trajectory_kind = p.trajectory_priority;
   o.boundary_kind = p.boundary_priority;
   o.layer_factor = p.layer_factor;
-  r.guided = mesh_surface_guided(face, o, guide_curves(r.trace.curves), progress);
+  // Without membrane force there is no flow to follow: the plain grid, as `forcegrid mesh` makes it.
+  const bool plain = r.trace.analysis.membrane_free;
+  if (plain) {
+    MeshOptions mo;
+    mo.size = p.grid;
+    r.guided.mesh = mesh_surface(face, mo, progress);
+  } else {
+    r.guided = mesh_surface_guided(face, o, guide_curves(r.trace.curves), progress);
+  }
   const double grid_s = seconds_since(t0);
   const Grid& g = r.guided.mesh.grid;
   QualityOptions qo{p.grid.h, p.grid.h_min, p.grid.h_max};
@@ -61,7 +69,7 @@ GridRun grid_project(const Project& p, const Face& face, Progress& progress) {
   grid = grid_section(r.quality, qo);
   grid["face_area_m2"] = face.area();
   grid.update(check_grid(face, g, qo, progress));
-  grid["method"] = "trajectory_guided_advancing_front";
+  grid["method"] = plain ? "advancing_front" : "trajectory_guided_advancing_front";
   grid["priority"] = {{"trajectory_v", p.trajectory_priority}, {"boundary_v", p.boundary_priority},
                       {"layer_factor_r_m", p.layer_factor}};
   grid["optimization"] = {{"et_total_before", opt.et_total_before}, {"et_total_after", opt.et_total_after},

@@ -28,8 +28,16 @@ void check_selection(const Face& face, const BoundarySelection& sel) {
   for (int l : sel.loops)
     if (l >= static_cast<int>(loops.size()))
       throw InvalidInput(where + ".loops: loop " + std::to_string(l) + " does not exist (the face has " +
-                         (loops.size() == 1 ? std::string("loop 0 only") : "loops 0 to " + std::to_string(loops.size() - 1)) +
+                         (loops.empty()        ? std::string("no boundary: select by points or by where over all nodes")
+                          : loops.size() == 1 ? std::string("loop 0 only")
+                                              : "loops 0 to " + std::to_string(loops.size() - 1)) +
                          "; see 'forcegrid surfaces')");
+  for (int l : sel.loops) {
+    const auto& edges = loops[l].edges;
+    if (std::all_of(edges.begin(), edges.end(), [](const BoundaryEdge& e) { return e.seam || e.degenerate; }))
+      throw InvalidInput(where + ".loops: loop " + std::to_string(l) + " runs along seams and poles only: it is no " +
+                         "boundary (select by points = [[x, y, z]], or by where with nodes = \"all\")");
+  }
   std::set<int> boundary, seam, pole;
   for (const BoundaryLoop& loop : loops)
     for (const BoundaryEdge& e : loop.edges) (e.degenerate ? pole : e.seam ? seam : boundary).insert(e.edge_index);
@@ -71,8 +79,11 @@ std::vector<int> select_nodes(const Grid& grid, const std::vector<int>& node_loo
   for (int i = 0; i < grid.node_count(); ++i)
     if (chosen[i]) out.push_back(i);
   if (out.empty())
-    throw InvalidInput(sel.describe + (sel.all_nodes ? ": selects no node of the surface"
-                                                     : ": selects no boundary node of the surface"));
+    throw InvalidInput(sel.describe + (sel.all_nodes        ? ": selects no node of the surface"
+                                       : sel.key == "support" ? ": selects no boundary node of the surface (nodes = \"all\" "
+                                                                "lets where choose among all nodes; points = [[x, y, z]] "
+                                                                "picks the nearest)"
+                                                              : ": selects no boundary node of the surface"));
   return out;
 }
 

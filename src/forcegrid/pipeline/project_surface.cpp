@@ -1,5 +1,6 @@
 #include "forcegrid/pipeline/project_surface.h"
 
+#include "forcegrid/core/errors.h"
 #include "forcegrid/io/cad_files.h"
 #include "forcegrid/meshing/surface_mesher.h"
 #include "forcegrid/pipeline/node_selection.h"
@@ -7,7 +8,13 @@
 namespace forcegrid {
 
 Face load_project_surface(const Project& p, Progress& progress, bool check_grid_size) {
-  Face face = load_surface(p.surface, &progress);
+  Face face = [&] {
+    try {
+      return load_surface(p.surface, &progress);
+    } catch (const InvalidInput& e) {  // say which key named the file (GeometryError is one)
+      throw GeometryError(p.path + ": surface.source: " + e.what());
+    }
+  }();
   if (check_grid_size) check_size(face, p.grid);
   for (const SupportSpec& s : p.supports) check_selection(face, s.select);
   for (const LoadSpec& l : p.loads)

@@ -11,11 +11,11 @@ function(forcegrid_test name)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)
 endfunction()
 
-forcegrid_test(core_tests SOURCES core/grid_test.cpp LIBS forcegrid::core)
+forcegrid_test(core_tests SOURCES core/grid_test.cpp core/progress_test.cpp LIBS forcegrid::core)
 forcegrid_test(geometry_tests SOURCES geometry/face_test.cpp LIBS forcegrid::geometry)
 forcegrid_test(meshing_tests
   SOURCES meshing/quality_test.cpp meshing/boundary_division_test.cpp meshing/surface_mesher_test.cpp
-          meshing/guided_mesher_test.cpp meshing/alignment_test.cpp
+          meshing/guided_mesher_test.cpp meshing/alignment_test.cpp meshing/coverage_test.cpp
   LIBS forcegrid::meshing forcegrid::io)
 forcegrid_test(io_tests
   SOURCES io/cad_files_test.cpp io/grid_files_test.cpp io/output_dir_test.cpp io/project_file_test.cpp io/field_readers_test.cpp
@@ -48,7 +48,7 @@ forcegrid_test(fem_tests SOURCES fem/shell_element_test.cpp fem/benchmarks_test.
 forcegrid_test(pipeline_tests SOURCES pipeline/analyze_test.cpp pipeline/calculix_test.cpp pipeline/trace_job_test.cpp pipeline/grid_job_test.cpp pipeline/frame_job_test.cpp pipeline/quadgrid_job_test.cpp
   LIBS forcegrid::pipeline)
 target_compile_definitions(pipeline_tests PRIVATE FORCEGRID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-forcegrid_test(trajectories_tests SOURCES trajectories/trace_test.cpp LIBS forcegrid::trajectories forcegrid::fem)
+forcegrid_test(trajectories_tests SOURCES trajectories/trace_test.cpp LIBS forcegrid::trajectories forcegrid::fem forcegrid::geometry)
 forcegrid_test(frame_tests SOURCES frame/frame_test.cpp frame/buckling_test.cpp frame/sizing_test.cpp frame/calculix_frame_test.cpp
   LIBS forcegrid::frame)
 forcegrid_test(report_tests SOURCES report/browser_test.cpp LIBS nlohmann_json::nlohmann_json PkgConfig::CAIRO)

@@ -7,6 +7,8 @@
 #include <functional>
 
 #include "fem/structured_meshes.h"
+#include "forcegrid/geometry/builtin_surfaces.h"
+#include "forcegrid/trajectories/on_surface.h"
 
 namespace forcegrid {
 namespace {
@@ -219,6 +221,35 @@ TEST(Trace, StopsAtTheLengthLimitAndNearOtherCurves) {
   ASSERT_TRUE(stopped_for(slant, StopReason::near_curve, &at)) << to_string(slant.stop_start) << " " << to_string(slant.stop_end);
   // The walk checks its distance at each step: it stops within a step of 0.5 L from the curve.
   EXPECT_NEAR(at.y(), 10 - 0.5 * p.spacing, 0.3);
+}
+
+// A curve carried onto the surface is cut where it turns sharply (near a pole the mapping through
+// (u,v) can fold one): a polyline with a right angle becomes two straight pieces.
+TEST(OnSurface, ACurveIsCutWhereItTurnsSharply) {
+  const Face plate = builtin_surface("plate");  // 20 x 20 m in the plane z = 0
+  const Vec3 lo = plate.bounding_box().min;
+  TensorField f = field(20, 20, [&](double s, double t) { return Vec3(lo.x() + 20 * s, lo.y() + 20 * t, 0); },
+                        [](const Vec3&) { return along(Vec3::UnitX(), 2.0, Vec3::UnitY(), 1.0); });
+  for (const Vec3& x : f.xyz) f.uv.push_back(plate.project(x, plate.wrap(0.5 * (plate.uv_min() + plate.uv_max()))));
+  Trajectory c;
+  for (double s = 0; s <= 8.0001; s += 0.5) c.xyz.push_back(lo + Vec3(2 + s, 5, 0));    // along x ...
+  for (double s = 0.5; s <= 8.0001; s += 0.5) c.xyz.push_back(lo + Vec3(10, 5 + s, 0));  // ... then along y
+  for (const Vec3& x : c.xyz) {
+    MeshPoint m = project_to_mesh(f, x);
+    c.tri.push_back(m.tri);
+    c.bary.push_back(m.bary);
+  }
+  SurfaceCurveOptions o;
+  o.fairing_iterations = 0;
+  const std::vector<SurfaceCurve> pieces = to_surface(plate, f, {c}, Family::n1, o);
+  ASSERT_EQ(pieces.size(), 2u);
+  for (const SurfaceCurve& p : pieces) {
+    EXPECT_NEAR(p.length(), 8.0, 0.6);
+    EXPECT_LE(p.max_turn_deg, o.max_turn_deg);
+  }
+  EXPECT_EQ(pieces[0].stop_end, StopReason::sharp_turn);
+  EXPECT_EQ(pieces[1].stop_start, StopReason::sharp_turn);
+  EXPECT_LT(pieces[0].max_field_deviation_deg, 1.0) << "the first piece runs along the n1 direction";
 }
 
 }  // namespace

@@ -289,4 +289,17 @@ TEST(InputChecks, AClosedFaceIsSupportedAtPointsOrOverAllNodes) {
   EXPECT_GT(report(dir / "all")["fem"]["supports"][0]["nodes"].get<int>(), 4);
 }
 
+TEST(InputChecks, PointsOffTheSurfaceAreWarnedOf) {
+  // A point load and a trajectory seed 30 m above the dome act at, and start from, the nearest
+  // point of the surface: allowed, but never silently.
+  fs::path dir = fresh("points_off");
+  fs::path p = write(dir, "p.toml", kDome + "[[load]]\nname = \"P\"\ntype = \"point\"\npoint = [0, 0, 40]\n"
+                                              "vector = [0, 0, -10]\n[trajectories]\nseeds = [[0, 5, 40]]\n");
+  Result r = run("trace " + p.string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("the point load acts at the nearest node, 30"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("trajectories.seeds: a seed lies"), std::string::npos) << r.err;
+  EXPECT_EQ(report(dir / "out")["warnings"].size(), 2u);
+}
+
 }  // namespace

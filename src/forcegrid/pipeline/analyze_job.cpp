@@ -100,6 +100,9 @@ Analysis analyze(const Project& p, const Face& face, Progress& progress) {
       for (int i = 1; i < m.node_count(); ++i)
         if ((m.xyz[i] - l.point).norm() < (m.xyz[best] - l.point).norm()) best = i;
       f.segment<3>(6 * best) += l.vector;
+      if (const double d = (m.xyz[best] - l.point).norm(); d > h)
+        progress.warn(l.describe + ": the point load acts at the nearest node, " + std::to_string(d) +
+                      " m from the point given (more than the FE size " + std::to_string(h) + " m)");
     } else if (l.type == "line") {
       std::vector<int> nodes = select_nodes(a.fe.grid, a.fe.node_loop, a.fe.node_edges, l.select);
       std::set<int> chosen(nodes.begin(), nodes.end());

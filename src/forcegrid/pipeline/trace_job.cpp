@@ -37,6 +37,10 @@ TraceRun trace_project(const Project& p, const Face& face, Progress& progress) {
   o.step = 0.25 * h_fe;
   o.seeds = p.trajectory_seeds;
   for (const Vec2& uv : p.trajectory_seeds_uv) o.seeds.push_back(face.point(face.wrap(uv)));
+  for (const Vec3& seed : p.trajectory_seeds)
+    if (const double d = (project_to_mesh(field, seed).xyz - seed).norm(); d > p.grid.h)
+      progress.warn(p.path + ": trajectories.seeds: a seed lies " + std::to_string(d) +
+                    " m off the surface; it is traced from the nearest point of the surface");
   SurfaceCurveOptions so;
   so.resample_step = 0.25 * p.grid.h;
   double deviation = 0, total = 0, turn = 0;

@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= 2
 BIN := $(BUILD)/apps/forcegrid/forcegrid
 
-.PHONY: deps build demo test test-asan fuzz bench clean
+.PHONY: deps build demo test test-asan fuzz bench clean format
 
 deps:
 	@scripts/install-deps
@@ -44,6 +44,10 @@ bench: deps
 	bench/compare_frame --forcegrid $(BIN)
 	bench/quad_grids --forcegrid $(BIN)
 	$(BUILD)/bench/bench_shell_solve
+
+# Applies the committed style (.clang-format) to every C++ file; `make test` checks it.
+format:
+	clang-format -i $$(git ls-files '*.cpp' '*.h' | grep -v '^tests/data/')
 
 clean:
 	rm -rf $(BUILD) build-asan build-fuzz

@@ -46,8 +46,16 @@ void BM_ShellAssembleAndSolve(benchmark::State& state) {
 }
 
 BENCHMARK(BM_ShellAssembleAndSolve)
-    ->Arg(10000)->Arg(25000)->Arg(50000)->Arg(100000)->Arg(200000)->Arg(400000)
-    ->Unit(benchmark::kMillisecond)->Repetitions(3)->ReportAggregatesOnly(true)->UseRealTime();
+    ->Arg(10000)
+    ->Arg(25000)
+    ->Arg(50000)
+    ->Arg(100000)
+    ->Arg(200000)
+    ->Arg(400000)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true)
+    ->UseRealTime();
 
 }  // namespace
 

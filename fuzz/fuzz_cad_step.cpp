@@ -11,7 +11,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     forcegrid::Face f = forcegrid::load_surface(forcegrid::fuzz::input_file(data, size, ".step"));
     (void)f.area();
     for (size_t l = 0; l < f.loops().size(); ++l)
-      for (size_t k = 0; k < f.loops()[l].edges.size(); ++k) (void)f.edge_point(int(l), int(k), f.loops()[l].edges[k].t_start);
+      for (size_t k = 0; k < f.loops()[l].edges.size(); ++k)
+        (void)f.edge_point(int(l), int(k), f.loops()[l].edges[k].t_start);
   } catch (const forcegrid::InvalidInput&) {
   }
   return 0;

@@ -61,3 +61,11 @@ forcegrid_test(quadgrid_property_tests SOURCES quadgrid/random_quadgrid_test.cpp
   LIBS forcegrid::quadgrid forcegrid::geometry ${FORCEGRID_OCCT_LIBS})
 target_include_directories(quadgrid_property_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_compile_options(quadgrid_property_tests PRIVATE -Wno-array-bounds)
+
+# The committed style (.clang-format): every C++ file of the project as clang-format leaves it.
+find_program(CLANG_FORMAT clang-format REQUIRED)
+file(GLOB_RECURSE FORMATTED_SOURCES CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/src/*.cpp ${PROJECT_SOURCE_DIR}/src/*.h ${PROJECT_SOURCE_DIR}/apps/*.cpp
+  ${PROJECT_SOURCE_DIR}/apps/*.h ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.h
+  ${PROJECT_SOURCE_DIR}/bench/*.cpp ${PROJECT_SOURCE_DIR}/fuzz/*.cpp)
+add_test(NAME Style.ClangFormat COMMAND ${CLANG_FORMAT} --dry-run -Werror ${FORMATTED_SOURCES})

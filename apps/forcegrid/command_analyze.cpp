@@ -2,9 +2,9 @@
 #include <cstdio>
 
 #include "commands.h"
-#include "summaries.h"
 #include "forcegrid/io/project_file.h"
 #include "forcegrid/pipeline/analyze_job.h"
+#include "summaries.h"
 
 namespace forcegrid::cli {
 
@@ -19,11 +19,11 @@ void add_analyze(CLI::App& app, Common& common) {
     Analysis r = run_analyze_job(p, out, progress);
     if (common.quiet) return;
     print_loads(p);
-    std::printf("shell: %d dofs, %zu elements; max displacement %.4g m; N1 max %.4g, N2 min %.4g kN/m; "
-                  "solve %.2f s\noutputs in %s/ (stress.vtu, stress.csv, fe_mesh.obj, report.json)\n",
-                  r.solution.dofs, r.model.triangles.size(), r.report["max_displacement_m"].get<double>(),
-                  r.report["n1_max"].get<double>(), r.report["n2_min"].get<double>(), r.solution.solve_s,
-                  out.c_str());
+    std::printf(
+        "shell: %d dofs, %zu elements; max displacement %.4g m; N1 max %.4g, N2 min %.4g kN/m; "
+        "solve %.2f s\noutputs in %s/ (stress.vtu, stress.csv, fe_mesh.obj, report.json)\n",
+        r.solution.dofs, r.model.triangles.size(), r.report["max_displacement_m"].get<double>(),
+        r.report["n1_max"].get<double>(), r.report["n2_min"].get<double>(), r.solution.solve_s, out.c_str());
   });
 }
 

@@ -3,10 +3,10 @@
 #include <cstdio>
 
 #include "commands.h"
-#include "summaries.h"
 #include "demo_project.h"
 #include "forcegrid/io/project_file.h"
 #include "forcegrid/pipeline/grid_job.h"
+#include "summaries.h"
 
 namespace forcegrid::cli {
 

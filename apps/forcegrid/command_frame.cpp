@@ -3,9 +3,9 @@
 #include <cstdio>
 
 #include "commands.h"
-#include "summaries.h"
 #include "forcegrid/io/project_file.h"
 #include "forcegrid/pipeline/compare_job.h"
+#include "summaries.h"
 
 namespace forcegrid::cli {
 
@@ -28,7 +28,8 @@ void add_frame(CLI::App& app, Common& common) {
 }
 
 void add_compare(CLI::App& app, Common& common) {
-  auto* cmd = app.add_subcommand("compare", "forcegrid's grid against another grid: same loads, supports and sizing rules");
+  auto* cmd =
+      app.add_subcommand("compare", "forcegrid's grid against another grid: same loads, supports and sizing rules");
   auto a = std::make_shared<ProjectArgs>();
   auto other = std::make_shared<std::string>();
   a->add(*cmd);
@@ -52,10 +53,12 @@ void add_compare(CLI::App& app, Common& common) {
     row("steel above floor [kg]", F["steel_above_floor_kg"], O["steel_above_floor_kg"], R["steel_above_floor_kg"]);
     row("max utilisation", F["max_utilisation"], O["max_utilisation"], R["max_utilisation"]);
     row("buckling factor", F["buckling_factor"], O["buckling_factor"], R["buckling_factor"]);
-    for (const char* k : {"compliance_knm", "bending_energy_share", "max_displacement_m", "max_utilisation", "buckling_factor"})
+    for (const char* k :
+         {"compliance_knm", "bending_energy_share", "max_displacement_m", "max_utilisation", "buckling_factor"})
       row((std::string("ref. ") + k).c_str(), F["reference"][k], O["reference"][k], R[std::string("reference_") + k]);
-    std::printf("outputs in %s/ (report.json with \"compare\", grid and frame files, other_members.csv, other_frame.vtu)\n",
-                out.c_str());
+    std::printf(
+        "outputs in %s/ (report.json with \"compare\", grid and frame files, other_members.csv, other_frame.vtu)\n",
+        out.c_str());
   });
 }
 

@@ -5,9 +5,9 @@
 #include <filesystem>
 
 #include "commands.h"
-#include "summaries.h"
 #include "forcegrid/io/project_file.h"
 #include "forcegrid/pipeline/grid_job.h"
+#include "summaries.h"
 
 namespace forcegrid::cli {
 
@@ -15,22 +15,25 @@ void print_guided_summary(const GridRun& r, const std::string& dir) {
   const auto& q = r.quality;
   const auto& g = r.report["grid"];
   if (r.trace.analysis.membrane_free)
-    std::printf("trajectories: none: the shell has no membrane force to follow (see the warning); the grid is the plain one\n");
+    std::printf(
+        "trajectories: none: the shell has no membrane force to follow (see the warning); the grid is the plain one\n");
   else
     std::printf("trajectories: %zu curves, %d chains in the grid (%d rods, %d ends on the boundary, %d crossings)\n",
                 r.trace.curves.size(), g["trajectory"]["chains"].get<int>(), g["trajectory"]["rods"].get<int>(),
                 g["trajectory"]["boundary_ends"].get<int>(), g["trajectory"]["crossings"].get<int>());
-  std::printf("grid: %d nodes, %d rods, %d triangles; rods %.3f m +- %.1f%%, %.1f%% in range, mean E(T) %.3f, "
-              "min angle %.1f deg, irregular valence %.1f%%\n",
-              q.nodes, q.rods, q.triangles, q.rod_length.mean, 100 * q.rod_length.cv, 100 * q.rods_in_range,
-              q.et_mean, q.min_angle_deg, 100 * q.irregular_valence_share);
+  std::printf(
+      "grid: %d nodes, %d rods, %d triangles; rods %.3f m +- %.1f%%, %.1f%% in range, mean E(T) %.3f, "
+      "min angle %.1f deg, irregular valence %.1f%%\n",
+      q.nodes, q.rods, q.triangles, q.rod_length.mean, 100 * q.rod_length.cv, 100 * q.rods_in_range, q.et_mean,
+      q.min_angle_deg, 100 * q.irregular_valence_share);
   if (!r.trace.analysis.membrane_free)
     std::printf("alignment: %.1f%% of rod length within 10 deg of a principal direction, mean %.1f deg\n",
                 100 * r.alignment.aligned_share_10deg, r.alignment.mean_alignment_deg);
   print_grid_checks(g);
   if (r.frame) print_frame(r.report["frame"]);
-  std::printf("outputs in %s/ (grid.*, nodes.csv, members.csv, trajectories.*, stress.*, pictures, report.json) in %.2f s\n",
-              dir.c_str(), r.report["timings"]["total_s"].get<double>());
+  std::printf(
+      "outputs in %s/ (grid.*, nodes.csv, members.csv, trajectories.*, stress.*, pictures, report.json) in %.2f s\n",
+      dir.c_str(), r.report["timings"]["total_s"].get<double>());
   std::printf("report: %s\n", (std::filesystem::absolute(dir) / "report.html").lexically_normal().c_str());
 }
 
@@ -54,11 +57,13 @@ void add_grid_command(CLI::App& app, Common& common, const char* name, const cha
 }  // namespace
 
 void add_grid(CLI::App& app, Common& common) {
-  add_grid_command(app, common, "grid", "shell analysis, trajectories and the trajectory-guided grid; stops after the grid", false);
+  add_grid_command(app, common, "grid",
+                   "shell analysis, trajectories and the trajectory-guided grid; stops after the grid", false);
 }
 
 void add_run(CLI::App& app, Common& common) {
-  add_grid_command(app, common, "run", "the whole chain from one project file: analysis, trajectories, grid, frame sizing", true);
+  add_grid_command(app, common, "run",
+                   "the whole chain from one project file: analysis, trajectories, grid, frame sizing", true);
 }
 
 }  // namespace forcegrid::cli

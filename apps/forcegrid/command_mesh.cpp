@@ -8,10 +8,11 @@ namespace forcegrid::cli {
 
 void print_grid_summary(const MeshJobResult& r, const std::string& dir) {
   const auto& q = r.quality;
-  std::printf("grid: %d nodes, %d rods, %d triangles; rods %.3f +- %.1f%% m, %.1f%% in range, "
-              "mean E(T) %.3f, min angle %.1f deg, irregular valence %.1f%%\n",
-              q.nodes, q.rods, q.triangles, q.rod_length.mean, 100 * q.rod_length.cv,
-              100 * q.rods_in_range, q.et_mean, q.min_angle_deg, 100 * q.irregular_valence_share);
+  std::printf(
+      "grid: %d nodes, %d rods, %d triangles; rods %.3f +- %.1f%% m, %.1f%% in range, "
+      "mean E(T) %.3f, min angle %.1f deg, irregular valence %.1f%%\n",
+      q.nodes, q.rods, q.triangles, q.rod_length.mean, 100 * q.rod_length.cv, 100 * q.rods_in_range, q.et_mean,
+      q.min_angle_deg, 100 * q.irregular_valence_share);
   std::printf("outputs in %s/ (grid.obj, grid.vtu, nodes.csv, members.csv, grid.dxf, grid.msh, report.json)\n",
               dir.c_str());
 }

@@ -4,14 +4,15 @@
 #include <memory>
 
 #include "commands.h"
-#include "summaries.h"
 #include "forcegrid/io/project_file.h"
 #include "forcegrid/pipeline/quadgrid_job.h"
+#include "summaries.h"
 
 namespace forcegrid::cli {
 
 void add_quadgrid(CLI::App& app, Common& common) {
-  auto* cmd = app.add_subcommand("quadgrid", "quadrilateral grid by surface flattening and guide lines ([quadgrid] table)");
+  auto* cmd =
+      app.add_subcommand("quadgrid", "quadrilateral grid by surface flattening and guide lines ([quadgrid] table)");
   auto a = std::make_shared<ProjectArgs>();
   auto frame = std::make_shared<bool>(false);
   a->add(*cmd);
@@ -24,13 +25,14 @@ void add_quadgrid(CLI::App& app, Common& common) {
     if (common.quiet) return;
     const auto& q = r.report["quadgrid"];
     auto line = [](const char* what, const nlohmann::json& g) {
-      std::printf("%s: %d nodes, %d rods, %d quads, %d other cells; corners off 90 deg by %.2f (max %.1f), "
-                  "rods %.3f m +- %.1f%%, planarity %.5f; flattening changes areas by %.2f%%, angles by %.2f deg\n",
-                  what, g["nodes"].get<int>(), g["rods"].get<int>(), g["quads"].get<int>(), g["other_cells"].get<int>(),
-                  g["shape_index_mean_deg"].get<double>(), g["shape_index_max_deg"].get<double>(),
-                  g["rod_length_mean_m"].get<double>(), 100 * g["rod_length_deviation"].get<double>(),
-                  g["planarity"].get<double>(), 100 * g["distortion"]["area_mean"].get<double>(),
-                  g["distortion"]["angle_mean_deg"].get<double>());
+      std::printf(
+          "%s: %d nodes, %d rods, %d quads, %d other cells; corners off 90 deg by %.2f (max %.1f), "
+          "rods %.3f m +- %.1f%%, planarity %.5f; flattening changes areas by %.2f%%, angles by %.2f deg\n",
+          what, g["nodes"].get<int>(), g["rods"].get<int>(), g["quads"].get<int>(), g["other_cells"].get<int>(),
+          g["shape_index_mean_deg"].get<double>(), g["shape_index_max_deg"].get<double>(),
+          g["rod_length_mean_m"].get<double>(), 100 * g["rod_length_deviation"].get<double>(),
+          g["planarity"].get<double>(), 100 * g["distortion"]["area_mean"].get<double>(),
+          g["distortion"]["angle_mean_deg"].get<double>());
     };
     line("quad grid", q["grid"]);
     line("same lattice in (u,v)", q["unflattened"]);
@@ -39,8 +41,10 @@ void add_quadgrid(CLI::App& app, Common& common) {
                 q["reduction_percent"]["rod_length_deviation"].get<double>());
     print_grid_checks(q["grid"]);
     if (r.frame) print_frame(r.report["frame"]);
-    std::printf("outputs in %s/ (grid.obj with %s faces, grid.vtu, grid.msh, grid.dxf, nodes.csv, members.csv%s, report.json)\n",
-                out.c_str(), q["triangulated"].get<bool>() ? "triangular" : "quadrilateral", r.frame ? ", frame.vtu" : "");
+    std::printf(
+        "outputs in %s/ (grid.obj with %s faces, grid.vtu, grid.msh, grid.dxf, nodes.csv, members.csv%s, "
+        "report.json)\n",
+        out.c_str(), q["triangulated"].get<bool>() ? "triangular" : "quadrilateral", r.frame ? ", frame.vtu" : "");
   });
 }
 

@@ -1,4 +1,5 @@
-// forcegrid quality GRID --size H [--min --max] [--field stress.csv]: the grid figures of report.json for any grid file.
+// forcegrid quality GRID --size H [--min --max] [--field stress.csv]: the grid figures of report.json for any grid
+// file.
 #include <cstdio>
 
 #include "commands.h"

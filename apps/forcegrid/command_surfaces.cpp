@@ -15,14 +15,13 @@ void add_surfaces(CLI::App& app, Common& common) {
   cmd->add_option("FILE", *file, "CAD file, builtin:NAME, or 'builtin' for the list of built-in surfaces")->required();
   cmd->callback([file, &common] {
     if (*file == "builtin") {
-      for (const auto& b : builtin_surfaces())
-        std::printf("builtin:%-12s %s\n", b.name.c_str(), b.description.c_str());
+      for (const auto& b : builtin_surfaces()) std::printf("builtin:%-12s %s\n", b.name.c_str(), b.description.c_str());
       return;
     }
     Progress progress = common.progress();
     auto faces = list_faces(*file, &progress);
-    std::printf("%-5s %-10s %12s  %-56s %5s %5s  %s\n", "face", "surface", "area_m2", "bounding box [m]",
-                "loops", "edges", "notes");
+    std::printf("%-5s %-10s %12s  %-56s %5s %5s  %s\n", "face", "surface", "area_m2", "bounding box [m]", "loops",
+                "edges", "notes");
     // Significant digits, not decimals: a part in millimetres must show its size as well as a roof.
     double tiny = 0;  // below a millionth of the face's size: a tolerance, shown as 0
     auto num = [&tiny](double x) {
@@ -43,9 +42,11 @@ void add_surfaces(CLI::App& app, Common& common) {
                   box.c_str(), f.loops, f.edges, notes.c_str());
       for (const auto& e : f.edge_list)
         std::printf("      edge %-3d loop %-2d %10s m  (%s, %s, %s) -> (%s, %s, %s)%s\n", e.index, e.loop,
-                    num(e.length_m).c_str(), num(e.start.x()).c_str(), num(e.start.y()).c_str(), num(e.start.z()).c_str(),
-                    num(e.end.x()).c_str(), num(e.end.y()).c_str(), num(e.end.z()).c_str(),
-                    e.seam ? "  seam" : e.degenerate ? "  pole" : "");
+                    num(e.length_m).c_str(), num(e.start.x()).c_str(), num(e.start.y()).c_str(),
+                    num(e.start.z()).c_str(), num(e.end.x()).c_str(), num(e.end.y()).c_str(), num(e.end.z()).c_str(),
+                    e.seam         ? "  seam"
+                    : e.degenerate ? "  pole"
+                                   : "");
     }
   });
 }

@@ -2,9 +2,9 @@
 #include <cstdio>
 
 #include "commands.h"
-#include "summaries.h"
 #include "forcegrid/io/project_file.h"
 #include "forcegrid/pipeline/trace_job.h"
+#include "summaries.h"
 
 namespace forcegrid::cli {
 
@@ -19,10 +19,11 @@ void add_trace(CLI::App& app, Common& common) {
     TraceRun r = run_trace_job(p, out, progress);
     if (common.quiet) return;
     print_loads(p);
-    std::printf("trajectories: %zu curves (%d closed), %.0f m in all, spacing %.1f m mean (target %.1f)\n"
-                  "outputs in %s/ (trajectories.csv/.obj/.vtu, stress.vtu, stress.csv, fe_mesh.obj, report.json)\n",
-                  r.curves.size(), r.report["closed"].get<int>(), r.report["total_length_m"].get<double>(),
-                  r.report["spacing_m"]["mean"].get<double>(), r.report["target_spacing_m"].get<double>(), out.c_str());
+    std::printf(
+        "trajectories: %zu curves (%d closed), %.0f m in all, spacing %.1f m mean (target %.1f)\n"
+        "outputs in %s/ (trajectories.csv/.obj/.vtu, stress.vtu, stress.csv, fe_mesh.obj, report.json)\n",
+        r.curves.size(), r.report["closed"].get<int>(), r.report["total_length_m"].get<double>(),
+        r.report["spacing_m"]["mean"].get<double>(), r.report["target_spacing_m"].get<double>(), out.c_str());
   });
 }
 

@@ -18,8 +18,8 @@ void print_loads(const Project& p) {
       std::snprintf(item, sizeof item, "%s (%s)", l.name.c_str(), l.type.c_str());
     list += (list.empty() ? "" : ", ") + std::string(item);
   }
-  std::printf("loads: %s%s%s\n", used.empty() ? "none" : used.c_str(), left.empty() ? "" : "; left out of the combination: ",
-              left.c_str());
+  std::printf("loads: %s%s%s\n", used.empty() ? "none" : used.c_str(),
+              left.empty() ? "" : "; left out of the combination: ", left.c_str());
 }
 
 void print_grid_checks(const nlohmann::json& g) {
@@ -35,12 +35,13 @@ void print_grid_checks(const nlohmann::json& g) {
 }
 
 void print_frame(const nlohmann::json& f) {
-  std::printf("frame: %d members, steel %.0f kg (%.0f kg above the lightest section, %d members), max utilisation "
-              "%.2f, %d failing, buckling factor %s, max displacement %.3f m\n",
-              f["members"].get<int>(), f["steel_kg"].get<double>(), f["steel_above_floor_kg"].get<double>(),
-              f["members_above_floor"].get<int>(), f["max_utilisation"].get<double>(), f["failing_members"].get<int>(),
-              f["buckling_factor"].is_null() ? "none" : std::to_string(f["buckling_factor"].get<double>()).c_str(),
-              f["max_displacement_m"].get<double>());
+  std::printf(
+      "frame: %d members, steel %.0f kg (%.0f kg above the lightest section, %d members), max utilisation "
+      "%.2f, %d failing, buckling factor %s, max displacement %.3f m\n",
+      f["members"].get<int>(), f["steel_kg"].get<double>(), f["steel_above_floor_kg"].get<double>(),
+      f["members_above_floor"].get<int>(), f["max_utilisation"].get<double>(), f["failing_members"].get<int>(),
+      f["buckling_factor"].is_null() ? "none" : std::to_string(f["buckling_factor"].get<double>()).c_str(),
+      f["max_displacement_m"].get<double>());
   if (!f["converged"].get<bool>())
     std::printf("frame: the sizing did not converge in %d iterations: the sections are not a finished design\n",
                 f["iterations"].get<int>());

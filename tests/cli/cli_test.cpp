@@ -185,9 +185,11 @@ TEST(Cli, StepFilesWithAbsurdCountsAreOneClearLine) {
 
 TEST(Cli, QuadgridWritesQuadFacesTheComparisonAndTheFrame) {
   fs::path out = fresh("quadgrid");
-  Result r = run("quadgrid " + std::string(FORCEGRID_SOURCE_DIR) + "/examples/canopy_quadgrid.toml --frame --out " + out.string());
+  Result r = run("quadgrid " + std::string(FORCEGRID_SOURCE_DIR) + "/examples/canopy_quadgrid.toml --frame --out " +
+                 out.string());
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* f : {"grid.obj", "grid.vtu", "grid.msh", "grid.dxf", "nodes.csv", "members.csv", "frame.vtu", "report.json"})
+  for (const char* f :
+       {"grid.obj", "grid.vtu", "grid.msh", "grid.dxf", "nodes.csv", "members.csv", "frame.vtu", "report.json"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   const auto j = nlohmann::json::parse(slurp(out / "report.json"));
   const auto& q = j["quadgrid"];
@@ -207,7 +209,10 @@ TEST(Cli, QuadgridWritesQuadFacesTheComparisonAndTheFrame) {
   EXPECT_EQ(j["frame"]["members"].get<int>(), q["grid"]["rods"].get<int>());
   // The same project again: the same bytes.
   fs::path again = fresh("quadgrid_again");
-  ASSERT_EQ(run("quadgrid " + std::string(FORCEGRID_SOURCE_DIR) + "/examples/canopy_quadgrid.toml --frame --out " + again.string()).code, 0);
+  ASSERT_EQ(run("quadgrid " + std::string(FORCEGRID_SOURCE_DIR) + "/examples/canopy_quadgrid.toml --frame --out " +
+                again.string())
+                .code,
+            0);
   for (const char* f : {"grid.obj", "members.csv"}) EXPECT_EQ(slurp(out / f), slurp(again / f)) << f;
 }
 
@@ -227,7 +232,8 @@ TEST(Cli, AnalyzeWritesTheStressFieldAndReport) {
   fs::path out = fresh("analyze");
   Result r = run("analyze " + std::string(FORCEGRID_SOURCE_DIR) + "/examples/dome.toml --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* f : {"stress.vtu", "stress.csv", "fe_mesh.obj", "report.json"}) EXPECT_TRUE(fs::exists(out / f)) << f;
+  for (const char* f : {"stress.vtu", "stress.csv", "fe_mesh.obj", "report.json"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
   auto j = nlohmann::json::parse(slurp(out / "report.json"))["fem"];
   for (const char* k : {"dofs", "elements", "max_displacement_m", "n1_max", "n2_min", "solve_s"})
     EXPECT_TRUE(j.contains(k)) << k;
@@ -250,7 +256,8 @@ TEST(Cli, AnalyzeNamesTheFileLineAndKeyOfABadProject) {
   std::ofstream(dir / "q.toml") << "[surface]\nsource = \"builtin:dome\"\n[[support]]\nwhere = \"z > 100\"\n";
   r = run("analyze " + (dir / "q.toml").string() + " --out " + (dir / "out").string());
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("q.toml:3 [[support]] where = \"z > 100\": selects no boundary node"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("q.toml:3 [[support]] where = \"z > 100\": selects no boundary node"), std::string::npos)
+      << r.err;
   EXPECT_FALSE(fs::exists(dir / "out"));
 }
 
@@ -280,7 +287,8 @@ TEST(Cli, TraceIsByteIdenticalRunToRun) {
 int count_tag(const std::string& members_csv, const std::string& tag) {
   int n = 0;
   std::istringstream in(members_csv);
-  for (std::string line; std::getline(in, line);) n += line.size() > tag.size() && line.substr(line.size() - tag.size()) == tag;
+  for (std::string line; std::getline(in, line);)
+    n += line.size() > tag.size() && line.substr(line.size() - tag.size()) == tag;
   return n;
 }
 
@@ -288,8 +296,9 @@ TEST(Cli, GridWritesEveryStageAndOneReport) {
   fs::path out = fresh("grid");
   Result r = run("grid " + std::string(FORCEGRID_SOURCE_DIR) + "/examples/dome.toml --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* f : {"grid.obj", "grid.vtu", "nodes.csv", "members.csv", "grid.dxf", "grid.msh", "stress.vtu",
-                        "stress.csv", "fe_mesh.obj", "trajectories.csv", "trajectories.obj", "trajectories.vtu", "report.json"})
+  for (const char* f :
+       {"grid.obj", "grid.vtu", "nodes.csv", "members.csv", "grid.dxf", "grid.msh", "stress.vtu", "stress.csv",
+        "fe_mesh.obj", "trajectories.csv", "trajectories.obj", "trajectories.vtu", "report.json"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   auto j = nlohmann::json::parse(slurp(out / "report.json"));
   for (const char* s : {"surface", "fem", "trajectories", "grid", "timings"}) EXPECT_TRUE(j.contains(s)) << s;
@@ -317,7 +326,8 @@ TEST(Cli, RunAndGridAreByteIdenticalRunToRun) {
   ASSERT_EQ(run("run " + project + " --out " + a.string()).code, 0);
   ASSERT_EQ(run("run " + project + " --out " + b.string()).code, 0);
   ASSERT_EQ(run("grid " + project + " --out " + g.string()).code, 0);
-  for (const char* f : {"grid.obj", "members.csv", "frame.vtu", "nodes.csv", "grid.msh", "trajectories.csv", "stress.csv"})
+  for (const char* f :
+       {"grid.obj", "members.csv", "frame.vtu", "nodes.csv", "grid.msh", "trajectories.csv", "stress.csv"})
     EXPECT_EQ(slurp(a / f), slurp(b / f)) << f;
   for (const char* f : {"grid.obj", "nodes.csv", "grid.msh", "trajectories.csv"})
     EXPECT_EQ(slurp(a / f), slurp(g / f)) << "grid stops after the same grid: " << f;
@@ -328,9 +338,11 @@ TEST(Cli, OutputsDoNotDependOnTheBlasThreadCount) {
   // A multithreaded BLAS sums in thread-dependent order; forcegrid asks it for one thread.
   fs::path a = fresh("threads_1"), b = fresh("threads_2");
   const std::string project = std::string(FORCEGRID_SOURCE_DIR) + "/examples/dome.toml";
-  std::string cmd = std::string("env OPENBLAS_NUM_THREADS=2 ") + FORCEGRID_BIN + " run " + project + " --out " + b.string();
+  std::string cmd =
+      std::string("env OPENBLAS_NUM_THREADS=2 ") + FORCEGRID_BIN + " run " + project + " --out " + b.string();
   ASSERT_EQ(std::system((cmd + " > /dev/null 2>&1").c_str()), 0);
-  std::string one = std::string("env OPENBLAS_NUM_THREADS=1 ") + FORCEGRID_BIN + " run " + project + " --out " + a.string() + "_1";
+  std::string one =
+      std::string("env OPENBLAS_NUM_THREADS=1 ") + FORCEGRID_BIN + " run " + project + " --out " + a.string() + "_1";
   fs::remove_all(a.string() + "_1");
   ASSERT_EQ(std::system((one + " > /dev/null 2>&1").c_str()), 0);
   for (const char* f : {"grid.obj", "members.csv", "stress.csv", "trajectories.csv", "frame.vtu"})
@@ -358,7 +370,8 @@ TEST(Cli, GridNamesTheFileLineAndKeyOfEveryBadProject) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {head + "[grid]\nsize = 2.0\nspacing = 3\n", "p.toml:5: unknown key 'spacing' in [grid]"},
       {"[surface]\nsource = \"roof.step\"\n", "p.toml:2: surface.source: no such file"},
-      {head + "[[support]]\nwhere = \"z > 100\"\n", "p.toml:3 [[support]] where = \"z > 100\": selects no boundary node"},
+      {head + "[[support]]\nwhere = \"z > 100\"\n",
+       "p.toml:3 [[support]] where = \"z > 100\": selects no boundary node"},
       {head + "[grid]\nsize = \"two\"\n", "p.toml:4: grid.size must be a number"},
       {head + "[trajectories]\nspacing = [1]\n", "p.toml:4: trajectories.spacing must be a number"},
   };
@@ -381,7 +394,8 @@ TEST(Cli, FrameSizesAnyGridAndCompareSetsTwoGridsSideBySide) {
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* f : {"members.csv", "frame.vtu", "report.json"}) EXPECT_TRUE(fs::exists(dir / "f" / f)) << f;
   std::string csv = slurp(dir / "f" / "members.csv");
-  EXPECT_EQ(csv.substr(0, csv.find('\n')), "id,node_a,node_b,length_m,tag,section,N_kn,My_knm,Mz_knm,T_knm,utilisation");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "id,node_a,node_b,length_m,tag,section,N_kn,My_knm,Mz_knm,T_knm,utilisation");
   auto j = nlohmann::json::parse(slurp(dir / "f" / "report.json"))["frame"];
   for (const char* k : {"members", "nodes", "n_max_kn", "n_min_kn", "m_max_knm", "width_mm", "height_mm", "steel_kg",
                         "steel_floor_kg", "members_above_floor", "iterations", "failing_members", "max_displacement_m",
@@ -391,7 +405,8 @@ TEST(Cli, FrameSizesAnyGridAndCompareSetsTwoGridsSideBySide) {
   Result c = run("compare " + project + " --against " + plain + " --out " + (dir / "c").string());
   ASSERT_EQ(c.code, 0) << c.err;
   auto cmp = nlohmann::json::parse(slurp(dir / "c" / "report.json"))["compare"];
-  EXPECT_NE(slurp(dir / "c" / "report.html").find("<h2>Comparison</h2>"), std::string::npos) << "the report shows the table";
+  EXPECT_NE(slurp(dir / "c" / "report.html").find("<h2>Comparison</h2>"), std::string::npos)
+      << "the report shows the table";
   for (const char* side : {"forcegrid", "other"})
     for (const char* k : {"members", "nodes", "steel_kg", "steel_above_floor_kg", "reference"})
       EXPECT_TRUE(cmp[side].contains(k)) << side << " " << k;
@@ -400,11 +415,13 @@ TEST(Cli, FrameSizesAnyGridAndCompareSetsTwoGridsSideBySide) {
   for (const char* k : {"reference_compliance_knm", "reference_bending_energy_share", "reference_buckling_factor"})
     EXPECT_TRUE(cmp["ratios"][k].is_number()) << k;
   // Bad input: a missing grid, a grid on another surface (no node on the supports' edge).
-  Result missing = run("frame " + project + " --grid " + (dir / "none.obj").string() + " --out " + (dir / "g").string());
+  Result missing =
+      run("frame " + project + " --grid " + (dir / "none.obj").string() + " --out " + (dir / "g").string());
   EXPECT_EQ(missing.code, 2);
   EXPECT_NE(missing.err.find("no such file"), std::string::npos) << missing.err;
   ASSERT_EQ(run("mesh builtin:plate --out " + (dir / "elsewhere").string()).code, 0);
-  Result wrong = run("frame " + project + " --grid " + (dir / "elsewhere" / "grid.obj").string() + " --out " + (dir / "g").string());
+  Result wrong = run("frame " + project + " --grid " + (dir / "elsewhere" / "grid.obj").string() + " --out " +
+                     (dir / "g").string());
   EXPECT_EQ(wrong.code, 2);
   EXPECT_NE(wrong.err.find("selects no boundary node"), std::string::npos) << wrong.err;
   EXPECT_EQ(lines(wrong.err), 1) << wrong.err;

@@ -31,14 +31,16 @@ void expect_refused(const std::string& args, const fs::path& out, const std::str
   EXPECT_FALSE(fs::exists(out)) << args << ": output left behind";
 }
 
-const std::string kDome = "[surface]\nsource = \"builtin:dome\"\n[[support]]\nloops = [0]\ntype = \"pinned\"\n"
-                          "[[load]]\nname = \"G\"\ntype = \"self_weight\"\nvalue = 1.0\n"
-                          "[[load]]\nname = \"S\"\ntype = \"snow\"\nvalue = 0.8\n";
+const std::string kDome =
+    "[surface]\nsource = \"builtin:dome\"\n[[support]]\nloops = [0]\ntype = \"pinned\"\n"
+    "[[load]]\nname = \"G\"\ntype = \"self_weight\"\nvalue = 1.0\n"
+    "[[load]]\nname = \"S\"\ntype = \"snow\"\nvalue = 0.8\n";
 
 TEST(InputChecks, ACombinationNamingNoLoadIsRefusedWithTheNamesThatExist) {
   fs::path dir = fresh("combination_typo");
   fs::path p = write(dir, "p.toml", kDome + "[combination]\nG = 1.35\nSNOW = 1.5\n");
-  expect_refused("analyze " + p.string(), dir / "out", "p.toml:16: combination.SNOW names no load (the loads are: G, S)");
+  expect_refused("analyze " + p.string(), dir / "out",
+                 "p.toml:16: combination.SNOW names no load (the loads are: G, S)");
   p = write(dir, "q.toml", "[surface]\nsource = \"builtin:dome\"\n[[support]]\nloops = [0]\n[combination]\nG = 1\n");
   expect_refused("analyze " + p.string(), dir / "out", "combination.G names no load (the project defines none)");
 }
@@ -54,7 +56,8 @@ TEST(InputChecks, ALoadTheCombinationLeavesOutIsNamedInTheSummaryAndTheReport) {
   fs::path p = write(dir, "p.toml", kDome + "[combination]\nG = 1.35\n");
   Result r = run("analyze " + p.string() + " --out " + (dir / "out").string());
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.out.find("loads: G x1.35 (self_weight); left out of the combination: S (snow)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("loads: G x1.35 (self_weight); left out of the combination: S (snow)"), std::string::npos)
+      << r.out;
   EXPECT_NE(r.err.find("warning: the [combination] leaves out load 'S'"), std::string::npos) << r.err;
   const auto j = report(dir / "out");
   EXPECT_EQ(j["fem"]["loads_left_out"], nlohmann::json::array({"S"}));
@@ -69,14 +72,16 @@ TEST(InputChecks, LoopAndEdgeIndicesAreCheckedAgainstTheFaceWithTheValidRange) {
   const std::string dome = "[surface]\nsource = \"builtin:dome\"\n";           // edge 0 seam, 1 base, 2 pole
   const std::vector<std::pair<std::string, std::string>> cases = {
       {canopy + "[[support]]\nedges = [1, 3, 99]\n",
-       "p.toml:3 [[support]] edges = [1, 3, 99]: support.edges: edge 99 does not exist (the face's boundary edges are 0 to 5"},
+       "p.toml:3 [[support]] edges = [1, 3, 99]: support.edges: edge 99 does not exist (the face's boundary edges are "
+       "0 to 5"},
       {canopy + "[[support]]\nedges = [1, 99]\n", "support.edges: edge 99 does not exist"},
       {canopy + "[[support]]\nloops = [2]\n", "support.loops: loop 2 does not exist (the face has loops 0 to 1"},
       {canopy + "[[support]]\nloops = [0]\n[[load]]\ntype = \"line\"\nedges = [6]\nvector = [0, 0, -1]\n",
        "p.toml:5 [[load]] edges = [6]: load.edges: edge 6 does not exist"},
       {canopy + "[[support]]\nloops = [0]\n[[load]]\ntype = \"line\"\nloops = [7]\nvector = [0, 0, -1]\n",
        "load.loops: loop 7 does not exist"},
-      {dome + "[[support]]\nedges = [0]\n", "support.edges: edge 0 is the seam of a closed surface, not a boundary edge (the face's boundary edges are 1;"},
+      {dome + "[[support]]\nedges = [0]\n",
+       "support.edges: edge 0 is the seam of a closed surface, not a boundary edge (the face's boundary edges are 1;"},
       {dome + "[[support]]\nedges = [2]\n", "support.edges: edge 2 is the pole of the surface"},
       {dome + "[[support]]\nloops = [1]\n", "support.loops: loop 1 does not exist (the face has loop 0 only"},
   };
@@ -98,8 +103,9 @@ TEST(InputChecks, EveryKeyThatNamesSomethingRefusesWrongValues) {
   };
   const std::string head = "[surface]\nsource = \"builtin:canopy-hole\"\n";
   const std::string support = "[[support]]\nloops = [0]\n";
-  const std::string loads = "[[load]]\nname = \"G\"\ntype = \"self_weight\"\nvalue = 1.0\n"
-                            "[[load]]\nname = \"S\"\ntype = \"snow\"\nvalue = 0.8\n";
+  const std::string loads =
+      "[[load]]\nname = \"G\"\ntype = \"self_weight\"\nvalue = 1.0\n"
+      "[[load]]\nname = \"S\"\ntype = \"snow\"\nvalue = 0.8\n";
   std::mt19937 rng(20261216);
   auto index = [&](int lo, int hi) { return std::to_string(std::uniform_int_distribution<int>(lo, hi)(rng)); };
   const std::vector<std::string> not_indices = {"[-1]", "[1.5]", "[\"1\"]", "[true]", "[1000001]", "3", "\"edge\""};
@@ -108,20 +114,32 @@ TEST(InputChecks, EveryKeyThatNamesSomethingRefusesWrongValues) {
       {"support.loops", head + "[[support]]\nloops = {{X}}\n" + loads, {}},
       {"load.edges", head + support + "[[load]]\ntype = \"line\"\nvector = [0, 0, -1]\nedges = {{X}}\n", {}},
       {"load.loops", head + support + "[[load]]\ntype = \"line\"\nvector = [0, 0, -1]\nloops = {{X}}\n", {}},
-      {"combination.", head + support + loads + "[combination]\nG = 1.35\n{{X}} = 1.5\n", {"SNOW", "s", "G2", "\"S \"", "W"}},
-      {"support.type", head + "[[support]]\nloops = [0]\ntype = {{X}}\n" + loads, {"\"clamped\"", "\"Fixed\"", "1", "\"\""}},
-      {"support.dofs", head + "[[support]]\nloops = [0]\ndofs = {{X}}\n" + loads, {"[\"uz\", \"w\"]", "[\"UX\"]", "\"ux\"", "[1]"}},
-      {"support.nodes", head + "[[support]]\nwhere = \"z < 0\"\nnodes = {{X}}\n" + loads, {"\"every\"", "true", "\"ALL\""}},
-      {"load.type", head + support + "[[load]]\nname = \"G\"\ntype = {{X}}\nvalue = 1\n", {"\"gravity\"", "\"Snow\"", "2"}},
+      {"combination.",
+       head + support + loads + "[combination]\nG = 1.35\n{{X}} = 1.5\n",
+       {"SNOW", "s", "G2", "\"S \"", "W"}},
+      {"support.type",
+       head + "[[support]]\nloops = [0]\ntype = {{X}}\n" + loads,
+       {"\"clamped\"", "\"Fixed\"", "1", "\"\""}},
+      {"support.dofs",
+       head + "[[support]]\nloops = [0]\ndofs = {{X}}\n" + loads,
+       {"[\"uz\", \"w\"]", "[\"UX\"]", "\"ux\"", "[1]"}},
+      {"support.nodes",
+       head + "[[support]]\nwhere = \"z < 0\"\nnodes = {{X}}\n" + loads,
+       {"\"every\"", "true", "\"ALL\""}},
+      {"load.type",
+       head + support + "[[load]]\nname = \"G\"\ntype = {{X}}\nvalue = 1\n",
+       {"\"gravity\"", "\"Snow\"", "2"}},
       {"trajectories.family", head + support + loads + "[trajectories]\nfamily = {{X}}\n", {"\"n3\"", "\"N1\"", "1"}},
       {"frame.catalogue", head + support + loads + "[frame]\ncatalogue = {{X}}\n", {"\"shs\"", "\"missing.csv\"", "3"}},
       {"frame.orientation", head + support + loads + "[frame]\norientation = {{X}}\n", {"\"up\"", "\"width\"", "0"}},
       {"frame.load_transfer", head + support + loads + "[frame]\nload_transfer = {{X}}\n", {"\"panels\"", "false"}},
-      {"frame.reference_section", head + support + loads + "[frame]\nreference_section = {{X}}\n",
+      {"frame.reference_section",
+       head + support + loads + "[frame]\nreference_section = {{X}}\n",
        {"\"60x180\"", "\"RHS60x180x6\"", "\"60 by 180 by 6\"", "\"60x180x40\""}},
       {"quadgrid.flattening", head + support + loads + "[quadgrid]\nflattening = {{X}}\n", {"\"lscm\"", "\"Rigid\""}},
       {"quadgrid.lattice", head + support + loads + "[quadgrid]\nlattice = {{X}}\n", {"\"square\"", "1"}},
-      {"surface.source", "[surface]\nsource = {{X}}\n" + support + loads,
+      {"surface.source",
+       "[surface]\nsource = {{X}}\n" + support + loads,
        {"\"builtin:canopy\"", "\"roof.step#2\"", "\"builtin:\"", "3"}},
   };
   for (Key& k : keys)
@@ -141,8 +159,9 @@ TEST(InputChecks, EveryKeyThatNamesSomethingRefusesWrongValues) {
       ++cases;
       EXPECT_EQ(r.code, 2) << k.name << " = " << value << "\n" << r.err;
       EXPECT_EQ(lines(r.err), 1) << k.name << " = " << value << "\n" << r.err;
-      EXPECT_NE(r.err.find(k.name), std::string::npos) << k.name << " = " << value << ": the message names another key\n"
-                                                      << r.err;
+      EXPECT_NE(r.err.find(k.name), std::string::npos)
+          << k.name << " = " << value << ": the message names another key\n"
+          << r.err;
       EXPECT_FALSE(fs::exists(dir / "out")) << k.name << " = " << value;
     }
   std::printf("[ value    ] %d wrong values of %zu keys refused\n", cases, keys.size());
@@ -154,8 +173,9 @@ TEST(InputChecks, AMembraneFreeShellIsNotTracedAndGetsThePlainGrid) {
   fs::path dir = fresh("membrane_free");
   fs::create_directories(dir);
   write_tilted_plate((dir / "plate.brep").string());
-  fs::path p = write(dir, "p.toml", "[surface]\nsource = \"plate.brep\"\n[[support]]\nloops = [0]\ntype = \"pinned\"\n"
-                                    "[[load]]\nname = \"P\"\ntype = \"wind\"\nvalue = 1.0\ndirection = [1, 2, 3]\n");
+  fs::path p = write(dir, "p.toml",
+                     "[surface]\nsource = \"plate.brep\"\n[[support]]\nloops = [0]\ntype = \"pinned\"\n"
+                     "[[load]]\nname = \"P\"\ntype = \"wind\"\nvalue = 1.0\ndirection = [1, 2, 3]\n");
   Result r = run("grid " + p.string() + " --out " + (dir / "grid").string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("warning: the shell carries its loads without membrane forces"), std::string::npos) << r.err;
@@ -186,14 +206,18 @@ TEST(InputChecks, ASliverEdgeMakesNoShortRodAndItsCornerStaysSelectable) {
   // Each of the three edges at the merged corner selects its node: the chamfer (edge 2) that one
   // node, its neighbours (edges 1 and 3) the node with the rest of their nodes.
   for (const char* edges : {"[2]", "[1]", "[3]"}) {
-    fs::path p = write(dir, "p.toml", std::string("[surface]\nsource = \"plate.brep\"\n[grid]\nsize = 2\n[[support]]\n") +
-                                          "edges = " + edges + "\ntype = \"pinned\"\n[[support]]\nedges = [0]\n"
-                                          "type = \"pinned\"\n[[load]]\ntype = \"snow\"\nvalue = 1\n");
+    fs::path p =
+        write(dir, "p.toml",
+              std::string("[surface]\nsource = \"plate.brep\"\n[grid]\nsize = 2\n[[support]]\n") + "edges = " + edges +
+                  "\ntype = \"pinned\"\n[[support]]\nedges = [0]\n"
+                  "type = \"pinned\"\n[[load]]\ntype = \"snow\"\nvalue = 1\n");
     Result a = run("analyze " + p.string() + " --out " + (dir / "a").string());
     ASSERT_EQ(a.code, 0) << edges << "\n" << a.err;
     const int nodes = report(dir / "a")["fem"]["supports"][0]["nodes"].get<int>();
-    if (std::string(edges) == "[2]") EXPECT_EQ(nodes, 1);
-    else EXPECT_EQ(nodes, 21) << edges << ": 20 m at the FE size 1 m, both ends";
+    if (std::string(edges) == "[2]")
+      EXPECT_EQ(nodes, 1);
+    else
+      EXPECT_EQ(nodes, 21) << edges << ": 20 m at the FE size 1 m, both ends";
     fs::remove_all(dir / "a");
   }
 }
@@ -274,7 +298,8 @@ TEST(InputChecks, AClosedFaceIsSupportedAtPointsOrOverAllNodes) {
   p = write(dir, "p.toml", head + "[[support]]\nloops = [0]\n" + load);
   expect_refused("analyze " + p.string(), dir / "out", "support.loops: loop 0 runs along seams and poles only");
   // Four columns under the torus' bottom circle.
-  p = write(dir, "p.toml", head + "[[support]]\npoints = [[10, 0, -3], [0, 10, -3], [-10, 0, -3], [0, -10, -3]]\n" + load);
+  p = write(dir, "p.toml",
+            head + "[[support]]\npoints = [[10, 0, -3], [0, 10, -3], [-10, 0, -3], [0, -10, -3]]\n" + load);
   Result r = run("analyze " + p.string() + " --out " + (dir / "points").string());
   ASSERT_EQ(r.code, 0) << r.err;
   auto s = report(dir / "points")["fem"]["supports"][0];
@@ -282,7 +307,8 @@ TEST(InputChecks, AClosedFaceIsSupportedAtPointsOrOverAllNodes) {
   EXPECT_LT(s["point_distance_m"].get<double>(), 1.0) << "each point has a node within half the FE size";
   // Self-weight alone: the reactions carry the whole weight, 1 kN/m^2 times the area 4 pi^2 R r.
   const auto fem = report(dir / "points")["fem"];
-  EXPECT_NEAR(fem["load_cases"][0]["resultant_kn"][2].get<double>(), -4 * M_PI * M_PI * 10 * 3, 0.01 * 4 * M_PI * M_PI * 30);
+  EXPECT_NEAR(fem["load_cases"][0]["resultant_kn"][2].get<double>(), -4 * M_PI * M_PI * 10 * 3,
+              0.01 * 4 * M_PI * M_PI * 30);
   p = write(dir, "p.toml", head + "[[support]]\nwhere = \"z < -2.9\"\nnodes = \"all\"\n" + load);
   r = run("analyze " + p.string() + " --out " + (dir / "all").string());
   ASSERT_EQ(r.code, 0) << r.err;
@@ -293,8 +319,10 @@ TEST(InputChecks, PointsOffTheSurfaceAreWarnedOf) {
   // A point load and a trajectory seed 30 m above the dome act at, and start from, the nearest
   // point of the surface: allowed, but never silently.
   fs::path dir = fresh("points_off");
-  fs::path p = write(dir, "p.toml", kDome + "[[load]]\nname = \"P\"\ntype = \"point\"\npoint = [0, 0, 40]\n"
-                                              "vector = [0, 0, -10]\n[trajectories]\nseeds = [[0, 5, 40]]\n");
+  fs::path p = write(dir, "p.toml",
+                     kDome +
+                         "[[load]]\nname = \"P\"\ntype = \"point\"\npoint = [0, 0, 40]\n"
+                         "vector = [0, 0, -10]\n[trajectories]\nseeds = [[0, 5, 40]]\n");
   Result r = run("trace " + p.string() + " --out " + (dir / "out").string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("the point load acts at the nearest node, 30"), std::string::npos) << r.err;

@@ -27,7 +27,8 @@ inline Result run(const std::string& args, const std::string& env = "") {
   static int calls = 0;
   fs::path err_file = fs::path(::testing::TempDir()) /
                       ("cli_stderr_" + std::to_string(::getpid()) + "_" + std::to_string(++calls) + ".txt");
-  std::string cmd = (env.empty() ? "" : "env " + env + " ") + std::string(FORCEGRID_BIN) + " " + args + " 2> " + err_file.string();
+  std::string cmd =
+      (env.empty() ? "" : "env " + env + " ") + std::string(FORCEGRID_BIN) + " " + args + " 2> " + err_file.string();
   Result r;
   FILE* p = popen(cmd.c_str(), "r");
   std::array<char, 4096> buf;

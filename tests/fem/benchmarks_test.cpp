@@ -32,13 +32,13 @@ double plate_centre_deflection(bool clamped) {
     for (int j = 0; j <= n; ++j)
       if (i == 0 || j == 0 || i == n || j == n) {
         for (Dof d : {ux, uy, uz}) m.fix(node(i, j, n), d);
-        if (clamped) for (Dof d : {rx, ry}) m.fix(node(i, j, n), d);
+        if (clamped)
+          for (Dof d : {rx, ry}) m.fix(node(i, j, n), d);
       }
   ShellSolution s = solve_shell(m);
   const double D = 1e6 * std::pow(0.01, 3) / (12 * (1 - 0.09));
   double w = -s.u(6 * node(n / 2, n / 2, n) + uz) * D;  // w D / (q a^4)
-  report(clamped ? "clamped plate w D / q a^4" : "simply supported plate w D / q a^4", w,
-         clamped ? 0.00126 : 0.00406);
+  report(clamped ? "clamped plate w D / q a^4" : "simply supported plate w D / q a^4", w, clamped ? 0.00126 : 0.00406);
   return w;
 }
 
@@ -46,9 +46,7 @@ TEST(ShellBenchmarks, SimplySupportedSquarePlate) {
   EXPECT_NEAR(plate_centre_deflection(false), 0.00406, 0.01 * 0.00406);
 }
 
-TEST(ShellBenchmarks, ClampedSquarePlate) {
-  EXPECT_NEAR(plate_centre_deflection(true), 0.00126, 0.01 * 0.00126);
-}
+TEST(ShellBenchmarks, ClampedSquarePlate) { EXPECT_NEAR(plate_centre_deflection(true), 0.00126, 0.01 * 0.00126); }
 
 // Scordelis-Lo roof: R 25, L 50, t 0.25, E 4.32e8, nu 0, 40 degree half-angle, gravity 90 per unit
 // area, rigid diaphragms at the ends; the whole roof, 32 x 32 cells.
@@ -161,16 +159,15 @@ TEST(ShellBenchmarks, DomeUnderSelfWeightIsAMembrane) {
     double n_phi = a.dot(N * a) / a.squaredNorm(), n_theta = b.dot(N * b) / b.squaredNorm();
     double ref_phi = -R / (1 + std::cos(phi)), ref_theta = R * (1 / (1 + std::cos(phi)) - std::cos(phi));
     double scale = std::max(std::abs(ref_phi), std::abs(ref_theta));
-    worst_n = std::max({worst_n, std::abs(n_phi - ref_phi) / std::abs(ref_phi),
-                        std::abs(n_theta - ref_theta) / scale});
+    worst_n = std::max({worst_n, std::abs(n_phi - ref_phi) / std::abs(ref_phi), std::abs(n_theta - ref_theta) / scale});
     // Principal direction of the more compressive force: along the meridian.
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(N);
     Eigen::Vector2d d = eig.eigenvectors().col(0);  // smallest = N_phi (most compressive)
     double cosang = std::abs(d.dot(a.normalized()));
     worst_angle = std::max(worst_angle, std::acos(std::min(1.0, cosang)) * 180 / M_PI);
   }
-  std::printf("[ value    ] dome 20-80 deg: worst N error %.2f %%, worst direction error %.2f deg\n",
-              100 * worst_n, worst_angle);
+  std::printf("[ value    ] dome 20-80 deg: worst N error %.2f %%, worst direction error %.2f deg\n", 100 * worst_n,
+              worst_angle);
   EXPECT_LT(worst_n, 0.03);
   EXPECT_LT(worst_angle, 2.0);
 }

@@ -21,7 +21,8 @@ TEST(ShellElement, RigidBodyMotionsStoreNoEnergy) {
     Vec18 u = Vec18::Zero();
     Vec3 axis = Vec3::Unit(mode % 3);
     for (int i = 0; i < 3; ++i) {
-      if (mode < 3) u.segment<3>(6 * i) = axis;
+      if (mode < 3)
+        u.segment<3>(6 * i) = axis;
       else {
         u.segment<3>(6 * i) = axis.cross(x[i]);
         u.segment<3>(6 * i + 3) = axis;

@@ -16,7 +16,7 @@ TEST(Buckling, PinEndedColumnBucklesAtEulersLoad) {
   for (int i = 0; i <= n; ++i) m.xyz[i] = Vec3(0, 0, L * i / n);
   m.sections = {s};
   for (int i = 0; i < n; ++i) m.members.push_back({i, i + 1, 0, Vec3::UnitX(), Vec3::Zero()});
-  for (int d : {0, 1, 2, 5}) m.fixed[d] = 1;     // base: pinned, twist held
+  for (int d : {0, 1, 2, 5}) m.fixed[d] = 1;    // base: pinned, twist held
   for (int d : {0, 1}) m.fixed[6 * n + d] = 1;  // top: held sideways, free to shorten
   m.load(6 * n + 2) = -P;
   FrameSolution sol = solve_frame(m);
@@ -51,7 +51,8 @@ TEST(Buckling, SwayPortalWithAStiffBeamBucklesLikeAColumnOfEffectiveLengthL) {
   }
   m.members.push_back({prev, top1, 1, Vec3::UnitY(), Vec3::Zero()});
   for (int d = 0; d < 6; ++d) m.fixed[d] = m.fixed[6 * (n + 1) + d] = 1;
-  for (int i = 0; i < m.node_count(); ++i) m.fixed[6 * i + 1] = m.fixed[6 * i + 3] = m.fixed[6 * i + 5] = 1;  // in plane
+  for (int i = 0; i < m.node_count(); ++i)
+    m.fixed[6 * i + 1] = m.fixed[6 * i + 3] = m.fixed[6 * i + 5] = 1;  // in plane
   m.load(6 * top0 + 2) = -P;
   m.load(6 * top1 + 2) = -P;
   FrameSolution sol = solve_frame(m);

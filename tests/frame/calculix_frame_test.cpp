@@ -45,7 +45,8 @@ TEST(FrameCalculix, SpaceFrameOfRoundBarsAgreesWithCcx) {
   m.xyz = xyz;
   m.sections = {bar};
   for (const auto& ids : along)
-    for (size_t k = 0; k + 1 < ids.size(); ++k) m.members.push_back({ids[k], ids[k + 1], 0, Vec3::UnitZ(), Vec3::Zero()});
+    for (size_t k = 0; k + 1 < ids.size(); ++k)
+      m.members.push_back({ids[k], ids[k + 1], 0, Vec3::UnitZ(), Vec3::Zero()});
   for (int j : {2, 3})
     for (int d = 0; d < 6; ++d) m.fixed[6 * j + d] = 1;
   m.load.segment<3>(0) = F1;
@@ -61,7 +62,8 @@ TEST(FrameCalculix, SpaceFrameOfRoundBarsAgreesWithCcx) {
     std::ofstream inp(dir / "job.inp");
     inp.precision(12);
     inp << "*NODE, NSET=NALL\n";
-    for (size_t i = 0; i < xyz.size(); ++i) inp << i + 1 << ", " << xyz[i].x() << ", " << xyz[i].y() << ", " << xyz[i].z() << "\n";
+    for (size_t i = 0; i < xyz.size(); ++i)
+      inp << i + 1 << ", " << xyz[i].x() << ", " << xyz[i].y() << ", " << xyz[i].z() << "\n";
     inp << "*ELEMENT, TYPE=B32, ELSET=EALL\n";
     int e = 0;
     for (const auto& ids : along)

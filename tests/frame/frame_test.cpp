@@ -30,7 +30,8 @@ TEST(Frame, WeaversSpaceFrameToFourDigits) {
   m.xyz = {{0, 120, 0}, {240, 120, 0}, {0, 0, 0}, {360, 0, 120}};
   m.material = {30000, 12000};
   m.sections = {given(11, 56, 56, 83)};
-  m.members = {{2, 0, 0, Vec3::UnitZ(), Vec3::Zero()}, {0, 1, 0, Vec3::UnitZ(), Vec3::Zero()},
+  m.members = {{2, 0, 0, Vec3::UnitZ(), Vec3::Zero()},
+               {0, 1, 0, Vec3::UnitZ(), Vec3::Zero()},
                {1, 3, 0, Vec3::UnitZ(), Vec3::Zero()}};
   fix_all(m, 2);
   fix_all(m, 3);
@@ -125,7 +126,8 @@ TEST(Frame, AMechanismIsNamed) {
     FAIL() << "a frame held by one pin is a mechanism";
   } catch (const InvalidInput& e) {
     EXPECT_NE(std::string(e.what()).find("a mechanism:"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("rotation about x"), std::string::npos) << "the twist about the member" << e.what();
+    EXPECT_NE(std::string(e.what()).find("rotation about x"), std::string::npos)
+        << "the twist about the member" << e.what();
   }
 }
 

@@ -1,12 +1,12 @@
 #include "forcegrid/io/cad_files.h"
 
+#include <gtest/gtest.h>
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepTools.hxx>
 #include <BRep_Builder.hxx>
 #include <STEPControl_Writer.hxx>
 #include <TopoDS_Compound.hxx>
 #include <gp_Pln.hxx>
-#include <gtest/gtest.h>
 
 #include <fstream>
 

@@ -29,9 +29,9 @@ std::string error_of(const std::string& name, const std::string& text) {
 
 TEST(FieldReader, ReadsColumnsByNameAndNormalisesDirections) {
   PrincipalDirections f = read_principal_directions(write("ok",
-      "d2x,d2y,d2z,N1,x,y,z,d1x,d1y,d1z,isotropic\n"
-      "0,2,0,5.0,1.5,2.5,3.5,3,0,0,0\n"
-      "0,0,0,1.0,0,0,0,0,0,0,1\n"));
+                                                          "d2x,d2y,d2z,N1,x,y,z,d1x,d1y,d1z,isotropic\n"
+                                                          "0,2,0,5.0,1.5,2.5,3.5,3,0,0,0\n"
+                                                          "0,0,0,1.0,0,0,0,0,0,0,1\n"));
   ASSERT_EQ(f.xyz.size(), 2u);
   EXPECT_EQ(f.xyz[0], Vec3(1.5, 2.5, 3.5));
   EXPECT_EQ(f.d1[0], Vec3::UnitX());

@@ -74,8 +74,8 @@ TEST(GridFiles, ReadsAGmshMeshWithTheAreaGmshMeshed) {
   export_surface(builtin_surface("plate"), step);
   for (const char* format : {"msh41", "msh22"}) {
     std::string msh = temp(std::string("plate_") + format + ".msh");
-    std::string cmd = "gmsh -2 " + step + " -format " + format +
-                      " -clmax 2 -setstring Geometry.OCCTargetUnit M -o " + msh + " > /dev/null 2>&1";
+    std::string cmd = "gmsh -2 " + step + " -format " + format + " -clmax 2 -setstring Geometry.OCCTargetUnit M -o " +
+                      msh + " > /dev/null 2>&1";
     ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
     Grid g = read_grid(msh);
     EXPECT_NEAR(surface_area(g), 400.0, 1e-9) << format;
@@ -100,8 +100,10 @@ TEST(GridFiles, MalformedFilesNameTheLine) {
   expect_error("bad3.obj", "v 0 0 nan\n", "bad3.obj:1");
   expect_error("bad4.obj", "# nothing\n", "not a grid");
   expect_error("bad5.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n999999999999\n", "bad5.msh:5");
-  expect_error("bad6.msh", "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1\n1 0 0 0\n$EndNodes\n"
-                           "$Elements\n1\n1 2 0 1 2 3\n", "unknown node");
+  expect_error("bad6.msh",
+               "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n1\n1 0 0 0\n$EndNodes\n"
+               "$Elements\n1\n1 2 0 1 2 3\n",
+               "unknown node");
   expect_error("bad7.msh", "$MeshFormat\n4.1 1 8\n", "binary");
   expect_error("grid.stl", "solid x\n", "unknown grid file type");
 }

@@ -19,8 +19,8 @@ std::string write(const std::string& name, const std::string& text) {
 std::string error_of(const std::string& text) {
   // A file of its own per call: ctest runs the test cases of this file in parallel.
   static int calls = 0;
-  const std::string name = std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" +
-                           std::to_string(++calls);
+  const std::string name =
+      std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "_" + std::to_string(++calls);
   try {
     read_project(write(name, text));
   } catch (const InvalidInput& e) {
@@ -92,15 +92,16 @@ TEST(ProjectFile, IndexListsTakeWholeNumbersInRange) {
 }
 
 TEST(ProjectFile, ReadsManualSeedsIn3DAndInUV) {
-  Project p = read_project(write("seeds", "[surface]\nsource = \"builtin:dome\"\n[trajectories]\n"
-                                           "family = \"both\"\nseeds = [[1.0, 2.0, 3.0]]\nseeds_uv = [[0.5, 0.7], [1, 1]]\n"));
+  Project p = read_project(write("seeds",
+                                 "[surface]\nsource = \"builtin:dome\"\n[trajectories]\n"
+                                 "family = \"both\"\nseeds = [[1.0, 2.0, 3.0]]\nseeds_uv = [[0.5, 0.7], [1, 1]]\n"));
   EXPECT_EQ(p.trajectory_family, "both");
   ASSERT_EQ(p.trajectory_seeds.size(), 1u);
   EXPECT_EQ(p.trajectory_seeds[0], Vec3(1, 2, 3));
   ASSERT_EQ(p.trajectory_seeds_uv.size(), 2u);
   EXPECT_EQ(p.trajectory_seeds_uv[1], Vec2(1, 1));
-  EXPECT_NE(error_of("[surface]\nsource = \"builtin:dome\"\n[trajectories]\nseeds_uv = [[1, 2, 3]]\n").find(
-                "seeds_uv must be a list of [u, v] points"),
+  EXPECT_NE(error_of("[surface]\nsource = \"builtin:dome\"\n[trajectories]\nseeds_uv = [[1, 2, 3]]\n")
+                .find("seeds_uv must be a list of [u, v] points"),
             std::string::npos);
   EXPECT_NE(error_of("[surface]\nsource = \"builtin:dome\"\n[trajectories]\nfamily = \"n3\"\n").find("family"),
             std::string::npos);
@@ -120,8 +121,9 @@ TEST(ProjectFile, AMissingSurfaceFileIsNamedWithItsLine) {
 }
 
 TEST(ProjectFile, ReadsTheGuidedFrontPriorities) {
-  Project p = read_project(write("prio", "[surface]\nsource = \"builtin:dome\"\n[grid]\nsize = 2.0\n"
-                                         "trajectory_priority = 1.0\nboundary_priority = 5.0\nlayer_factor = 4.0\n"));
+  Project p = read_project(write("prio",
+                                 "[surface]\nsource = \"builtin:dome\"\n[grid]\nsize = 2.0\n"
+                                 "trajectory_priority = 1.0\nboundary_priority = 5.0\nlayer_factor = 4.0\n"));
   EXPECT_DOUBLE_EQ(p.trajectory_priority, 1.0);
   EXPECT_DOUBLE_EQ(p.boundary_priority, 5.0);
   EXPECT_DOUBLE_EQ(p.layer_factor, 4.0);

@@ -85,8 +85,7 @@ TEST(Alignment, IsotropicSamplesAreLeftOutAndTheNormalComponentIgnored) {
   for (auto& d : l.field.d1) d = Vec3(1, 0, 0.3).normalized();  // ... and the field with it
   l.field.xyz = l.grid.xyz;
   AlignmentStats s = measure_alignment(l.grid, l.field);
-  EXPECT_NEAR(s.aligned_share_10deg, along_x, 1e-12)
-      << "rods along d1 are aligned wherever the plane is";
+  EXPECT_NEAR(s.aligned_share_10deg, along_x, 1e-12) << "rods along d1 are aligned wherever the plane is";
   std::fill(l.field.isotropic.begin(), l.field.isotropic.end(), 1);
   s = measure_alignment(l.grid, l.field);
   EXPECT_DOUBLE_EQ(s.measured_length_m, 0.0);

@@ -65,8 +65,8 @@ TEST(BoundaryDivision, PoleGetsARingOfAboutSixSegments) {
 TEST(BoundaryDivision, PinsSplitTheirEdgeAndNearbyPinsJoinAVertex) {
   Face f = builtin_surface("plate");
   const BoundaryEdge& e = f.loops()[0].edges[0];
-  const double t_mid = e.t_start + 0.37 * (e.t_end - e.t_start);        // 7.4 m along a 20 m edge
-  const double t_near = e.t_start + 0.01 * (e.t_end - e.t_start);       // 0.2 m from its first vertex
+  const double t_mid = e.t_start + 0.37 * (e.t_end - e.t_start);   // 7.4 m along a 20 m edge
+  const double t_near = e.t_start + 0.01 * (e.t_end - e.t_start);  // 0.2 m from its first vertex
   BoundaryDivision d = divide_boundary(f, SizeField{2.0, 1.5, 3.0, {}}, {{0, 0, t_mid}, {0, 0, t_near}});
   ASSERT_EQ(d.pin_nodes.size(), 2u);
   const BoundaryNode& mid = d.nodes[d.pin_nodes[0]];

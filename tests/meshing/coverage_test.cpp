@@ -22,7 +22,7 @@ TEST(Coverage, AWholeGridCoversItsFaceAndLeavesNoGap) {
   const Face plate = builtin_surface("plate");
   const Coverage c = measure_coverage(plate, mesh(plate, 2.0).grid, 0.015);
   EXPECT_NEAR(c.area_ratio, 1.0, 1e-9);  // flat panels on a plane: exact
-  EXPECT_LT(c.chordal_deficit, 1e-12);  // round-off
+  EXPECT_LT(c.chordal_deficit, 1e-12);   // round-off
   EXPECT_EQ(c.gap_nodes, 0);
   EXPECT_TRUE(c.area_ok());
 }
@@ -33,7 +33,9 @@ TEST(Coverage, AMissingPanelIsAGapAndPanelsTwiceAreAnOverlap) {
   // The panel nearest the centre, taken out: its three corners are boundary nodes inside the face.
   size_t centre = 0;
   const Vec3 middle = 0.5 * (plate.bounding_box().min + plate.bounding_box().max);
-  auto centroid = [&](size_t t) { return (g.xyz[g.triangles[t][0]] + g.xyz[g.triangles[t][1]] + g.xyz[g.triangles[t][2]]) / 3; };
+  auto centroid = [&](size_t t) {
+    return (g.xyz[g.triangles[t][0]] + g.xyz[g.triangles[t][1]] + g.xyz[g.triangles[t][2]]) / 3;
+  };
   for (size_t t = 1; t < g.triangles.size(); ++t)
     if ((centroid(t) - middle).norm() < (centroid(centre) - middle).norm()) centre = t;
   Grid holed = g;

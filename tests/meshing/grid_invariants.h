@@ -125,7 +125,8 @@ inline std::vector<std::string> check_grid(const Face& face, const Grid& g, doub
   for (const auto& [n, next] : boundary_next) {
     double best = 1e300;
     for (const auto& [a, b] : chords) best = std::min(best, point_segment_distance(g.xyz[n], a, b));
-    if (best > 1e-3 * h) fail("boundary node " + std::to_string(n) + " is " + std::to_string(best) + " m off the boundary");
+    if (best > 1e-3 * h)
+      fail("boundary node " + std::to_string(n) + " is " + std::to_string(best) + " m off the boundary");
   }
   (void)span;
   return problems;

@@ -18,8 +18,8 @@ TEST(ElementQuality, RightIsoscelesTriangleMatchesEquation6) {
   // Legs h, hypotenuse sqrt(2) h, area h^2 / 2:
   // E = sqrt(3)/36 (2 + sqrt 2)^2 h^2 / (h^2 / 2) + (sqrt 2 + 1/sqrt 2 - 2).
   const double h = 1.7;
-  const double expected = std::sqrt(3.0) / 18.0 * std::pow(2 + std::sqrt(2.0), 2) +
-                          (std::sqrt(2.0) + 1 / std::sqrt(2.0) - 2);
+  const double expected =
+      std::sqrt(3.0) / 18.0 * std::pow(2 + std::sqrt(2.0), 2) + (std::sqrt(2.0) + 1 / std::sqrt(2.0) - 2);
   EXPECT_NEAR(element_quality({0, 0, 0}, {h, 0, 0}, {0, 0, h}, h), expected, 1e-12);
   EXPECT_NEAR(expected, 1.2430, 1e-4);
 }

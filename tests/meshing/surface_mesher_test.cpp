@@ -101,7 +101,7 @@ TEST(SurfaceMesher, RejectsBadSizes) {
   EXPECT_THROW(mesh_with(0, 0, 0), InvalidInput);
   EXPECT_THROW(mesh_with(NAN, 1, 2), InvalidInput);
   EXPECT_THROW(mesh_with(INFINITY, 1, INFINITY), InvalidInput);
-  EXPECT_THROW(mesh_with(2, 2.5, 3), InvalidInput);    // min above target
+  EXPECT_THROW(mesh_with(2, 2.5, 3), InvalidInput);     // min above target
   EXPECT_THROW(mesh_with(100, 75, 150), InvalidInput);  // larger than the plate
   EXPECT_THROW(mesh_with(1e-7, 1e-7, 1e-7), InvalidInput);
 }

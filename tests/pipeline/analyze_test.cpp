@@ -52,7 +52,8 @@ TEST(Analyze, SphericalCapUnderSelfWeightFollowsMembraneTheory) {
     // Principal values: N1 = N_theta (less compressive), N2 = N_phi.
     worst = std::max({worst, std::abs(s.N2 - n_phi) / std::abs(n_phi), std::abs(s.N1 - n_theta) / std::abs(n_phi)});
     Vec3 meridian = Vec3(r.x(), r.y(), 0).normalized().cross(Vec3::UnitZ()).cross(r.normalized());
-    worst_angle = std::max(worst_angle, std::acos(std::min(1.0, std::abs(s.d2.dot(meridian.normalized())))) * 180 / M_PI);
+    worst_angle =
+        std::max(worst_angle, std::acos(std::min(1.0, std::abs(s.d2.dot(meridian.normalized())))) * 180 / M_PI);
     ++checked;
   }
   std::printf("[ value    ] cap 10-40 deg, %d nodes: worst N error %.2f %% of |N_phi|, worst direction %.2f deg\n",
@@ -125,8 +126,10 @@ TEST(Analyze, SunValleyFlowsVerticallyLowAndHorizontallyHigh) {
       high_horizontal += above_horizontal < 10;  // the rim is 22 deg steep: hoops, not meridians
     }
   }
-  std::printf("[ value    ] Sun Valley: %d of %d nodes below 10 m flow along the meridian, %d of %d above 38 m "
-              "flow horizontally\n", low_vertical, low, high_horizontal, high);
+  std::printf(
+      "[ value    ] Sun Valley: %d of %d nodes below 10 m flow along the meridian, %d of %d above 38 m "
+      "flow horizontally\n",
+      low_vertical, low, high_horizontal, high);
   EXPECT_GT(low_vertical, 0.9 * low);
   EXPECT_GT(high_horizontal, 0.9 * high);
 }

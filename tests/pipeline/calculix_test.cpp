@@ -19,11 +19,11 @@ namespace {
 namespace fs = std::filesystem;
 
 struct CcxResult {
-  std::vector<Vec3> centre;              //!< per element: centre on the surface
-  std::vector<Vec3> normal;              //!< per element: surface normal at the centre
-  std::vector<Vec3> axis;                //!< per element: local x of its stresses (along node 1 -> 2)
-  std::vector<Eigen::Matrix3d> N;        //!< per element: membrane force tensor t * mean stress
-  Vec3 reaction = Vec3::Zero();          //!< total reaction at the supports
+  std::vector<Vec3> centre;        //!< per element: centre on the surface
+  std::vector<Vec3> normal;        //!< per element: surface normal at the centre
+  std::vector<Vec3> axis;          //!< per element: local x of its stresses (along node 1 -> 2)
+  std::vector<Eigen::Matrix3d> N;  //!< per element: membrane force tensor t * mean stress
+  Vec3 reaction = Vec3::Zero();    //!< total reaction at the supports
 };
 
 // Sun Valley, fixed at the bottom ellipse, self-weight 1 kN/m^2 (gravity on density 10 with t 0.1)
@@ -51,9 +51,8 @@ CcxResult run_ccx(const Face& face, const fs::path& dir, double pressure_sign) {
   for (int a = 0; a < nu; ++a)
     for (int b = 0; b < nv; ++b) {
       int i = 2 * a, j = 2 * b;
-      inp << ++e << ", " << id(i, j) << ", " << id(i + 2, j) << ", " << id(i + 2, j + 2) << ", " << id(i, j + 2)
-          << ", " << id(i + 1, j) << ", " << id(i + 2, j + 1) << ", " << id(i + 1, j + 2) << ", " << id(i, j + 1)
-          << "\n";
+      inp << ++e << ", " << id(i, j) << ", " << id(i + 2, j) << ", " << id(i + 2, j + 2) << ", " << id(i, j + 2) << ", "
+          << id(i + 1, j) << ", " << id(i + 2, j + 1) << ", " << id(i + 1, j + 2) << ", " << id(i, j + 1) << "\n";
       Vec2 c = uv(i + 1, j + 1);
       Vec3 pc, ru, rv;
       face.derivatives(c, pc, ru, rv);
@@ -80,8 +79,14 @@ CcxResult run_ccx(const Face& face, const fs::path& dir, double pressure_sign) {
   std::map<int, int> count;
   enum { none, stress, force } section = none;
   while (std::getline(dat, line)) {
-    if (line.find("stresses (elem") != std::string::npos) { section = stress; continue; }
-    if (line.find("total force") != std::string::npos) { section = force; continue; }
+    if (line.find("stresses (elem") != std::string::npos) {
+      section = stress;
+      continue;
+    }
+    if (line.find("total force") != std::string::npos) {
+      section = force;
+      continue;
+    }
     std::istringstream s(line);
     if (section == stress) {
       int el, ip;
@@ -179,8 +184,10 @@ TEST(CalculixPeer, SunValleyPrincipalDirectionsAgree) {
   ASSERT_GT(diff.size(), ccx.N.size() / 2);
   std::sort(diff.begin(), diff.end());
   double median = diff[diff.size() / 2], p90 = diff[diff.size() * 9 / 10];
-  std::printf("[ value    ] principal directions vs CalculiX S8R on %zu anisotropic points: median %.2f deg, "
-              "90th percentile %.2f deg\n", diff.size(), median, p90);
+  std::printf(
+      "[ value    ] principal directions vs CalculiX S8R on %zu anisotropic points: median %.2f deg, "
+      "90th percentile %.2f deg\n",
+      diff.size(), median, p90);
   EXPECT_LE(median, 3.0);
   EXPECT_LE(p90, 10.0);
 }

@@ -52,7 +52,8 @@ TEST(FrameJob, DomeFrameIsInEquilibriumAndSized) {
     EXPECT_LT((reactions + f).norm(), 1e-9 * f.norm()) << transfer;
     // The applied load is the project's: 1.35 G + 1.5 S on the panels, plus the steel's weight.
     double panels = 0;
-    for (const auto& c : d.run.report["load_cases"]) panels += c["factor"].get<double>() * c["resultant_kn"][2].get<double>();
+    for (const auto& c : d.run.report["load_cases"])
+      panels += c["factor"].get<double>() * c["resultant_kn"][2].get<double>();
     const double steel_kn = d.run.report["steel_kg"].get<double>() * 9.81e-3;
     EXPECT_NEAR(f.z(), panels - steel_kn, 1e-6 * std::abs(f.z())) << transfer;
     EXPECT_TRUE(d.run.sizing.converged);

@@ -16,7 +16,8 @@ namespace {
 
 double distance_to_polyline(const Vec3& p, const std::vector<Vec3>& line) {
   double best = 1e300;
-  for (size_t i = 1; i < line.size(); ++i) best = std::min(best, testing::point_segment_distance(p, line[i - 1], line[i]));
+  for (size_t i = 1; i < line.size(); ++i)
+    best = std::min(best, testing::point_segment_distance(p, line[i - 1], line[i]));
   return best;
 }
 
@@ -29,10 +30,11 @@ TEST(GridJob, SunValleyMeetsTheGuidedGridBar) {
   for (const auto& problem : testing::check_grid(face, g, p.grid.h)) ADD_FAILURE() << problem;
 
   const GridQuality& q = r.quality;
-  std::printf("[ value    ] Sun Valley guided: %d rods, %.2f %% in range, cv %.4f, mean E(T) %.4f, min angle %.1f deg, "
-              "aligned %.1f %%, mean %.1f deg, %zu chains\n",
-              q.rods, 100 * q.rods_in_range, q.rod_length.cv, q.et_mean, q.min_angle_deg,
-              100 * r.alignment.aligned_share_10deg, r.alignment.mean_alignment_deg, r.guided.curve_nodes.size());
+  std::printf(
+      "[ value    ] Sun Valley guided: %d rods, %.2f %% in range, cv %.4f, mean E(T) %.4f, min angle %.1f deg, "
+      "aligned %.1f %%, mean %.1f deg, %zu chains\n",
+      q.rods, 100 * q.rods_in_range, q.rod_length.cv, q.et_mean, q.min_angle_deg, 100 * r.alignment.aligned_share_10deg,
+      r.alignment.mean_alignment_deg, r.guided.curve_nodes.size());
   EXPECT_GE(q.rods_in_range, 0.99);
   EXPECT_LE(q.rod_length.cv, 0.08);
   EXPECT_LE(q.et_mean, 1.05);
@@ -54,7 +56,8 @@ TEST(GridJob, SunValleyMeetsTheGuidedGridBar) {
     for (int v : c) {
       double d = 1e300;
       for (const auto& curve : r.trace.curves) d = std::min(d, distance_to_polyline(g.xyz[v], curve.xyz));
-      EXPECT_LT(d, on_boundary[v] ? 0.6 * p.grid.h : 0.02) << "chain node " << v << " is " << d << " m off every trajectory";
+      EXPECT_LT(d, on_boundary[v] ? 0.6 * p.grid.h : 0.02)
+          << "chain node " << v << " is " << d << " m off every trajectory";
     }
   // ... so the trajectory rods follow the field: within 10 degrees but for a few kinks.
   Grid along;

@@ -4,8 +4,8 @@
 
 #include <gtest/gtest.h>
 
-#include "forcegrid/geometry/builtin_surfaces.h"
 #include "forcegrid/core/errors.h"
+#include "forcegrid/geometry/builtin_surfaces.h"
 #include "forcegrid/io/project_file.h"
 
 namespace forcegrid {
@@ -35,7 +35,8 @@ TEST(QuadGridJob, TheQuadGridIsSizedAsAFrameInEquilibrium) {
     EXPECT_LT((reactions + applied).norm(), 1e-8 * applied.norm()) << triangulate;
     // Panels' load: 1.35 G + 1.5 S over the grid's panel area (self-weight per area, snow per plan area).
     double panels = 0;
-    for (const auto& c : f.report["load_cases"]) panels += c["factor"].get<double>() * c["resultant_kn"][2].get<double>();
+    for (const auto& c : f.report["load_cases"])
+      panels += c["factor"].get<double>() * c["resultant_kn"][2].get<double>();
     EXPECT_LT(panels, -1.35 * 1.0 * 0.9 * face.area()) << "self-weight alone is most of the face's area";
     EXPECT_GT(f.sized.compliance_knm, 0);
     std::printf("[ value    ] canopy quad grid%s: %zu members, steel %.0f kg, max utilisation %.2f, lambda_cr %.3f\n",

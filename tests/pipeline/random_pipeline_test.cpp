@@ -68,7 +68,8 @@ TEST_P(RandomPipeline, FinishesWithAValidGridAndAFrameInEquilibrium) {
       }
       for (const auto& m : f.model.members) applied += m.load * (f.model.xyz[m.b] - f.model.xyz[m.a]).norm();
       if (!((reactions + applied).norm() <= 1e-8 * applied.norm()))
-        problems.push_back("reactions do not balance the loads: " + std::to_string((reactions + applied).norm()) + " kN");
+        problems.push_back("reactions do not balance the loads: " + std::to_string((reactions + applied).norm()) +
+                           " kN");
       // Trajectories follow the field and never fold (near a pole the mapping through (u,v) could).
       double turn = 0, deviation = 0;
       for (const SurfaceCurve& c : r.trace.curves) {
@@ -78,10 +79,11 @@ TEST_P(RandomPipeline, FinishesWithAValidGridAndAFrameInEquilibrium) {
       if (turn > 30) problems.push_back("a trajectory turns by " + std::to_string(turn) + " deg between chords");
       if (deviation > kMaxFieldDeviationDeg)
         problems.push_back("a trajectory deviates from the field by " + std::to_string(deviation) + " deg");
-      std::printf("[ value    ] %s, rods %.3g m: %zu rods, %zu chains, %zu FE nodes, lambda_cr %.3g, "
-                  "trajectories turn %.1f deg and deviate %.1f deg at most\n",
-                  rf.description.c_str(), h, mesh.grid.rods.size(), r.guided.curve_nodes.size(),
-                  r.trace.analysis.model.xyz.size(), f.buckling.factor, turn, deviation);
+      std::printf(
+          "[ value    ] %s, rods %.3g m: %zu rods, %zu chains, %zu FE nodes, lambda_cr %.3g, "
+          "trajectories turn %.1f deg and deviate %.1f deg at most\n",
+          rf.description.c_str(), h, mesh.grid.rods.size(), r.guided.curve_nodes.size(),
+          r.trace.analysis.model.xyz.size(), f.buckling.factor, turn, deviation);
       for (const auto& problem : problems) ADD_FAILURE() << rf.description << ": " << problem;
       failures += !problems.empty();
     } catch (const std::exception& e) {

@@ -33,10 +33,11 @@ TEST(TraceJob, SunValleyHasMeridiansLowAndClosedHoopsHigh) {
       low_vertical += std::abs(chord.normalized().z()) > std::sin(45 * M_PI / 180);
     }
   }
-  std::printf("[ value    ] Sun Valley: %zu curves, %d closed hoops above 30 m, %d of %d chords below 10 m "
-              "steeper than 45 deg; spacing mean %.1f m (target %.1f), field deviation %.1f deg\n",
-              r.curves.size(), closed_hoops, low_vertical, low_chords, r.report["spacing_m"]["mean"].get<double>(),
-              r.report["target_spacing_m"].get<double>(), r.report["max_field_deviation_deg"].get<double>());
+  std::printf(
+      "[ value    ] Sun Valley: %zu curves, %d closed hoops above 30 m, %d of %d chords below 10 m "
+      "steeper than 45 deg; spacing mean %.1f m (target %.1f), field deviation %.1f deg\n",
+      r.curves.size(), closed_hoops, low_vertical, low_chords, r.report["spacing_m"]["mean"].get<double>(),
+      r.report["target_spacing_m"].get<double>(), r.report["max_field_deviation_deg"].get<double>());
   EXPECT_GE(closed_hoops, 1);
   EXPECT_GT(low_chords, 0);
   EXPECT_GT(low_vertical, 0.9 * low_chords);

@@ -22,11 +22,11 @@ namespace {
 
 void print(const std::string& what, const QuadGrid& q) {
   const auto& m = q.quality;
-  std::printf("[ value    ] %s: %d nodes, %d rods, %d quads, %d other; shape index %.2f (max %.1f) deg, rod dev %.4f, "
-              "planarity %.5f; flattening: areas %.4f, angles %.2f deg, %d flipped\n",
-              what.c_str(), m.nodes, m.rods, m.quads, m.other_cells, m.shape_index_mean_deg, m.shape_index_max_deg,
-              m.rod_length_deviation, m.planarity, q.distortion.area_mean, q.distortion.angle_mean_deg,
-              q.distortion.flipped);
+  std::printf(
+      "[ value    ] %s: %d nodes, %d rods, %d quads, %d other; shape index %.2f (max %.1f) deg, rod dev %.4f, "
+      "planarity %.5f; flattening: areas %.4f, angles %.2f deg, %d flipped\n",
+      what.c_str(), m.nodes, m.rods, m.quads, m.other_cells, m.shape_index_mean_deg, m.shape_index_max_deg,
+      m.rod_length_deviation, m.planarity, q.distortion.area_mean, q.distortion.angle_mean_deg, q.distortion.flipped);
 }
 
 struct Built {
@@ -128,9 +128,11 @@ TEST(QuadGrid, FlatteningBeatsTheLatticeInUV) {
     std::printf("[ value    ] %s: shape index -%.1f %%, rod-length deviation -%.1f %%\n", c.face,
                 100 * (1 - flat.quality.shape_index_mean_deg / uv.quality.shape_index_mean_deg),
                 100 * (1 - flat.quality.rod_length_deviation / uv.quality.rod_length_deviation));
-    for (const auto& problem : testing::check_quad_grid(b.face, flat.grid, 2.0)) ADD_FAILURE() << c.face << ": " << problem;
+    for (const auto& problem : testing::check_quad_grid(b.face, flat.grid, 2.0))
+      ADD_FAILURE() << c.face << ": " << problem;
     if (c.check_uv_grid)
-      for (const auto& problem : testing::check_quad_grid(b.face, uv.grid, 2.0)) ADD_FAILURE() << c.face << " (u,v): " << problem;
+      for (const auto& problem : testing::check_quad_grid(b.face, uv.grid, 2.0))
+        ADD_FAILURE() << c.face << " (u,v): " << problem;
     EXPECT_EQ(flat.distortion.flipped, 0) << c.face;
     EXPECT_GT(flat.quality.quads, 10 * flat.quality.other_cells) << c.face << ": mostly quads";
     EXPECT_LT(flat.quality.shape_index_mean_deg, uv.quality.shape_index_mean_deg) << c.face;

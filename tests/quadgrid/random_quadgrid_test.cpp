@@ -50,9 +50,10 @@ TEST(RandomQuadGrids, FinishAndKeepTheInvariants) {
       ++failures;
     }
   }
-  std::printf("[ value    ] %d faces: %d of the %d that are not surfaces of revolution failed; %d of %d surfaces of "
-              "revolution have a known defect\n",
-              tried, failures, tried - revolutions, revolutions_failed, revolutions);
+  std::printf(
+      "[ value    ] %d faces: %d of the %d that are not surfaces of revolution failed; %d of %d surfaces of "
+      "revolution have a known defect\n",
+      tried, failures, tried - revolutions, revolutions_failed, revolutions);
   EXPECT_EQ(failures, 0);
 }
 

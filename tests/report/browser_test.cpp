@@ -36,7 +36,8 @@ double ink(const fs::path& png) {
     cairo_surface_destroy(s);
     return -1;
   }
-  const int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s), stride = cairo_image_surface_get_stride(s);
+  const int w = cairo_image_surface_get_width(s), h = cairo_image_surface_get_height(s),
+            stride = cairo_image_surface_get_stride(s);
   const unsigned char* data = cairo_image_surface_get_data(s);
   long inked = 0;
   for (int y = 0; y < h; ++y)
@@ -80,9 +81,11 @@ const DomeRun& dome_run() {
 
 std::string chromium(const DomeRun& r, const std::string& extra, const std::string& hash) {
   const fs::path profile = r.dir.parent_path() / ("chromium_profile_" + std::to_string(::getpid()));
-  return run("chromium --headless --no-sandbox --disable-gpu --use-angle=swiftshader --enable-unsafe-swiftshader "
-             "--user-data-dir=" + profile.string() + " --window-size=1280,900 --virtual-time-budget=8000 " + extra +
-             " 'file://" + (r.dir / "report.html").string() + hash + "'");
+  return run(
+      "chromium --headless --no-sandbox --disable-gpu --use-angle=swiftshader --enable-unsafe-swiftshader "
+      "--user-data-dir=" +
+      profile.string() + " --window-size=1280,900 --virtual-time-budget=8000 " + extra + " 'file://" +
+      (r.dir / "report.html").string() + hash + "'");
 }
 
 TEST(Report, PicturesAreWrittenAndNotBlank) {

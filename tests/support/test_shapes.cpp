@@ -1,12 +1,12 @@
 #include "support/test_shapes.h"
 
 #include <BRepBuilderAPI_MakeEdge.hxx>
-#include <BRepBuilderAPI_MakeWire.hxx>
-#include <BRepLib.hxx>
-#include <Geom2d_Circle.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepBuilderAPI_MakePolygon.hxx>
+#include <BRepBuilderAPI_MakeWire.hxx>
+#include <BRepLib.hxx>
 #include <BRepTools.hxx>
+#include <Geom2d_Circle.hxx>
 #include <Geom_CylindricalSurface.hxx>
 #include <Geom_ToroidalSurface.hxx>
 #include <TopExp_Explorer.hxx>
@@ -58,7 +58,8 @@ void write_tilted_plate(const std::string& path, double a) {
 
 void write_plate_with_chamfer(const std::string& path, double a, double c) {
   const double d = c / std::sqrt(2.0);
-  write(polygon_face({gp_Pnt(0, 0, 0), gp_Pnt(a, 0, 0), gp_Pnt(a, a - d, 0), gp_Pnt(a - d, a, 0), gp_Pnt(0, a, 0)}), path);
+  write(polygon_face({gp_Pnt(0, 0, 0), gp_Pnt(a, 0, 0), gp_Pnt(a, a - d, 0), gp_Pnt(a - d, a, 0), gp_Pnt(0, a, 0)}),
+        path);
 }
 
 void write_torus(const std::string& path, double R, double r) {

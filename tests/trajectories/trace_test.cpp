@@ -30,8 +30,9 @@ Eigen::Matrix3d along(const Vec3& a, double na, const Vec3& b, double nb) {
 }
 
 TensorField uniform_plane() {
-  return field(40, 40, [](double s, double t) { return Vec3(20 * s, 20 * t, 0); },
-               [](const Vec3&) { return along(Vec3::UnitX(), 2.0, Vec3::UnitY(), 1.0); });
+  return field(
+      40, 40, [](double s, double t) { return Vec3(20 * s, 20 * t, 0); },
+      [](const Vec3&) { return along(Vec3::UnitX(), 2.0, Vec3::UnitY(), 1.0); });
 }
 
 TEST(Trace, UniformFieldGivesStraightLinesToTheBoundary) {
@@ -53,13 +54,16 @@ TEST(Trace, UniformFieldGivesStraightLinesToTheBoundary) {
 // with the larger force along the hoops.
 TensorField dome_field(double hoop, double meridian) {
   const int n = 28, m = 96;
-  TensorField f = field(n, m, [](double s, double t) {
-    double phi = (10 + 70 * s) * M_PI / 180, th = 2 * M_PI * t;
-    return Vec3(10 * std::sin(phi) * std::cos(th), 10 * std::sin(phi) * std::sin(th), 10 * std::cos(phi));
-  }, [&](const Vec3& p) {
-    Vec3 h = Vec3::UnitZ().cross(p).normalized(), r = p.normalized(), mer = h.cross(r);
-    return along(h, hoop, mer, meridian);
-  });
+  TensorField f = field(
+      n, m,
+      [](double s, double t) {
+        double phi = (10 + 70 * s) * M_PI / 180, th = 2 * M_PI * t;
+        return Vec3(10 * std::sin(phi) * std::cos(th), 10 * std::sin(phi) * std::sin(th), 10 * std::cos(phi));
+      },
+      [&](const Vec3& p) {
+        Vec3 h = Vec3::UnitZ().cross(p).normalized(), r = p.normalized(), mer = h.cross(r);
+        return along(h, hoop, mer, meridian);
+      });
   // Stitch the seam: column m is column 0.
   for (auto& t : f.triangles)
     for (int& v : t)
@@ -109,8 +113,8 @@ TEST(Trace, HoopFieldOnADomeGivesClosedParallels) {
       worst = std::max(worst, a);
     }
   }
-  std::printf("[ value    ] parallel: length %.3f (2 pi r sin 45 = %.3f), worst tangent error %.3f deg\n",
-              c.length(), 2 * M_PI * 10 * std::sin(M_PI / 4), worst);
+  std::printf("[ value    ] parallel: length %.3f (2 pi r sin 45 = %.3f), worst tangent error %.3f deg\n", c.length(),
+              2 * M_PI * 10 * std::sin(M_PI / 4), worst);
   EXPECT_LT(worst, 1.0);
   EXPECT_NEAR(c.length(), 2 * M_PI * 10 * std::sin(M_PI / 4), 0.01 * c.length());
   o.family = Family::n2;  // meridians: from boundary to boundary
@@ -148,9 +152,11 @@ TEST(Trace, AutomaticSeedingKeepsTheSpacing) {
 }
 
 TEST(Trace, StopsWhereTheDirectionTurnsSharply) {
-  TensorField f = field(40, 40, [](double s, double t) { return Vec3(20 * s, 20 * t, 0); }, [](const Vec3& p) {
-    return p.x() < 10 ? along(Vec3::UnitX(), 2, Vec3::UnitY(), 1) : along(Vec3::UnitY(), 2, Vec3::UnitX(), 1);
-  });
+  TensorField f = field(
+      40, 40, [](double s, double t) { return Vec3(20 * s, 20 * t, 0); },
+      [](const Vec3& p) {
+        return p.x() < 10 ? along(Vec3::UnitX(), 2, Vec3::UnitY(), 1) : along(Vec3::UnitY(), 2, Vec3::UnitX(), 1);
+      });
   TraceOptions o;
   o.family = Family::n1;
   o.step = 0.2;
@@ -161,9 +167,11 @@ TEST(Trace, StopsWhereTheDirectionTurnsSharply) {
 }
 
 TEST(Trace, StopsAtAnIsotropicRegion) {
-  TensorField f = field(40, 40, [](double s, double t) { return Vec3(20 * s, 20 * t, 0); }, [](const Vec3& p) {
-    return p.x() < 12 ? along(Vec3::UnitX(), 2, Vec3::UnitY(), 1) : Eigen::Matrix3d(Eigen::Matrix3d::Identity());
-  });
+  TensorField f = field(
+      40, 40, [](double s, double t) { return Vec3(20 * s, 20 * t, 0); },
+      [](const Vec3& p) {
+        return p.x() < 12 ? along(Vec3::UnitX(), 2, Vec3::UnitY(), 1) : Eigen::Matrix3d(Eigen::Matrix3d::Identity());
+      });
   TraceOptions o;
   o.family = Family::n1;
   o.step = 0.2;
@@ -176,14 +184,17 @@ TEST(Trace, StopsAtAnIsotropicRegion) {
 TEST(Trace, StopsWhenItEntersAnElementItCrossedBefore) {
   // A field whose lines spiral slowly inward (0.3 deg off the hoops) on an annulus: after one turn
   // the curve runs through elements it already crossed.
-  TensorField f = field(16, 120, [](double s, double t) {
-    double r = 3 + 5 * s, th = 2 * M_PI * t;
-    return Vec3(r * std::cos(th), r * std::sin(th), 0);
-  }, [](const Vec3& p) {
-    Vec3 hoop = Vec3::UnitZ().cross(p).normalized(), in = -p.normalized();
-    Vec3 d = (hoop + std::tan(0.3 * M_PI / 180) * in).normalized();
-    return along(d, 2, Vec3::UnitZ().cross(d), 1);
-  });
+  TensorField f = field(
+      16, 120,
+      [](double s, double t) {
+        double r = 3 + 5 * s, th = 2 * M_PI * t;
+        return Vec3(r * std::cos(th), r * std::sin(th), 0);
+      },
+      [](const Vec3& p) {
+        Vec3 hoop = Vec3::UnitZ().cross(p).normalized(), in = -p.normalized();
+        Vec3 d = (hoop + std::tan(0.3 * M_PI / 180) * in).normalized();
+        return along(d, 2, Vec3::UnitZ().cross(d), 1);
+      });
   for (auto& t : f.triangles)
     for (int& v : t)
       if (v % 121 == 120) v -= 120;
@@ -211,14 +222,17 @@ TEST(Trace, StopsAtTheLengthLimitAndNearOtherCurves) {
   p.step = 0.2;
   p.spacing = 4.0;
   Trajectory base = trace_from(f, Vec3(10, 10, 0), p, {});
-  TensorField g = field(40, 40, [](double s, double t) { return Vec3(20 * s, 20 * t, 0); }, [](const Vec3& q) {
-    Vec3 d = Vec3(1, 0.6, 0).normalized();  // lines that run into y = 10 at a slant
-    (void)q;
-    return along(d, 2, Vec3::UnitZ().cross(d), 1);
-  });
+  TensorField g = field(
+      40, 40, [](double s, double t) { return Vec3(20 * s, 20 * t, 0); },
+      [](const Vec3& q) {
+        Vec3 d = Vec3(1, 0.6, 0).normalized();  // lines that run into y = 10 at a slant
+        (void)q;
+        return along(d, 2, Vec3::UnitZ().cross(d), 1);
+      });
   Trajectory slant = trace_from(g, Vec3(5, 2, 0), p, {base});
   Vec3 at;
-  ASSERT_TRUE(stopped_for(slant, StopReason::near_curve, &at)) << to_string(slant.stop_start) << " " << to_string(slant.stop_end);
+  ASSERT_TRUE(stopped_for(slant, StopReason::near_curve, &at))
+      << to_string(slant.stop_start) << " " << to_string(slant.stop_end);
   // The walk checks its distance at each step: it stops within a step of 0.5 L from the curve.
   EXPECT_NEAR(at.y(), 10 - 0.5 * p.spacing, 0.3);
 }
@@ -228,11 +242,12 @@ TEST(Trace, StopsAtTheLengthLimitAndNearOtherCurves) {
 TEST(OnSurface, ACurveIsCutWhereItTurnsSharply) {
   const Face plate = builtin_surface("plate");  // 20 x 20 m in the plane z = 0
   const Vec3 lo = plate.bounding_box().min;
-  TensorField f = field(20, 20, [&](double s, double t) { return Vec3(lo.x() + 20 * s, lo.y() + 20 * t, 0); },
-                        [](const Vec3&) { return along(Vec3::UnitX(), 2.0, Vec3::UnitY(), 1.0); });
+  TensorField f = field(
+      20, 20, [&](double s, double t) { return Vec3(lo.x() + 20 * s, lo.y() + 20 * t, 0); },
+      [](const Vec3&) { return along(Vec3::UnitX(), 2.0, Vec3::UnitY(), 1.0); });
   for (const Vec3& x : f.xyz) f.uv.push_back(plate.project(x, plate.wrap(0.5 * (plate.uv_min() + plate.uv_max()))));
   Trajectory c;
-  for (double s = 0; s <= 8.0001; s += 0.5) c.xyz.push_back(lo + Vec3(2 + s, 5, 0));    // along x ...
+  for (double s = 0; s <= 8.0001; s += 0.5) c.xyz.push_back(lo + Vec3(2 + s, 5, 0));     // along x ...
   for (double s = 0.5; s <= 8.0001; s += 0.5) c.xyz.push_back(lo + Vec3(10, 5 + s, 0));  // ... then along y
   for (const Vec3& x : c.xyz) {
     MeshPoint m = project_to_mesh(f, x);

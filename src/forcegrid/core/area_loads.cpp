@@ -17,9 +17,15 @@ std::vector<Vec3> triangle_forces(const std::vector<Vec3>& xyz, const Triangles&
     }
     n.normalize();
     switch (type) {
-      case AreaLoad::self_weight: f.emplace_back(0, 0, -q * area); break;
-      case AreaLoad::snow: f.emplace_back(0, 0, -q * area * std::abs(n.z())); break;
-      case AreaLoad::wind: f.push_back(q * n.dot(dir) * n * area); break;
+      case AreaLoad::self_weight:
+        f.emplace_back(0, 0, -q * area);
+        break;
+      case AreaLoad::snow:
+        f.emplace_back(0, 0, -q * area * std::abs(n.z()));
+        break;
+      case AreaLoad::wind:
+        f.push_back(q * n.dot(dir) * n * area);
+        break;
     }
   }
   return f;

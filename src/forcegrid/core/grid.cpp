@@ -9,9 +9,12 @@ namespace forcegrid {
 
 std::string_view to_string(RodTag tag) {
   switch (tag) {
-    case RodTag::boundary: return "boundary";
-    case RodTag::trajectory: return "trajectory";
-    case RodTag::interior: break;
+    case RodTag::boundary:
+      return "boundary";
+    case RodTag::trajectory:
+      return "trajectory";
+    case RodTag::interior:
+      break;
   }
   return "interior";
 }
@@ -39,13 +42,17 @@ void clip_ears(const Grid& grid, const std::vector<int>& p, std::vector<std::arr
   const Vec3 y = normal.cross(x);
   std::vector<Vec2> q;
   for (int v : p) q.emplace_back(grid.xyz[v].dot(x), grid.xyz[v].dot(y));
-  auto cross = [](const Vec2& a, const Vec2& b, const Vec2& c) { return (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x(); };
+  auto cross = [](const Vec2& a, const Vec2& b, const Vec2& c) {
+    return (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+  };
   std::vector<int> left(p.size());
   std::iota(left.begin(), left.end(), 0);
   // Each step cuts off the ear with the largest smallest angle, so that corners on a straight side
   // (a node where a seam or another line meets it) go early and no sliver is left at the end.
   auto smallest_angle = [&](const Vec2& a, const Vec2& b, const Vec2& c) {
-    auto angle = [](const Vec2& u, const Vec2& v) { return std::atan2(std::abs(u.x() * v.y() - u.y() * v.x()), u.dot(v)); };
+    auto angle = [](const Vec2& u, const Vec2& v) {
+      return std::atan2(std::abs(u.x() * v.y() - u.y() * v.x()), u.dot(v));
+    };
     return std::min({angle(b - a, c - a), angle(a - b, c - b), angle(a - c, b - c)});
   };
   while (left.size() > 3) {
@@ -82,8 +89,7 @@ std::vector<std::array<int, 3>> panel_triangles(const Grid& grid) {
 void rebuild_rods(Grid& grid) {
   std::map<std::array<int, 2>, RodTag> previous;
   for (size_t i = 0; i < grid.rods.size(); ++i)
-    if (i < grid.rod_tags.size() && grid.rod_tags[i] == RodTag::trajectory)
-      previous[grid.rods[i]] = RodTag::trajectory;
+    if (i < grid.rod_tags.size() && grid.rod_tags[i] == RodTag::trajectory) previous[grid.rods[i]] = RodTag::trajectory;
 
   std::vector<std::array<int, 3>> edges;  // a, b, panel count
   for (auto [a, b] : panel_edges(grid)) edges.push_back({std::min(a, b), std::max(a, b), 1});

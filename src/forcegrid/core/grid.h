@@ -14,12 +14,12 @@ enum class RodTag : std::uint8_t { interior = 0, boundary = 1, trajectory = 2 };
 std::string_view to_string(RodTag tag);
 
 struct Grid {
-  std::vector<Vec3> xyz;                     //!< #nodes positions in model space [m]
-  std::vector<Vec2> uv;                      //!< #nodes surface parameters, or empty when unknown
-  std::vector<std::array<int, 3>> triangles; //!< #triangles node indices, counter-clockwise in (u,v)
-  std::vector<std::vector<int>> polygons;    //!< panels with 4 or more corners (quad grids), same order
-  std::vector<std::array<int, 2>> rods;      //!< #rods node indices, a < b, sorted
-  std::vector<RodTag> rod_tags;              //!< #rods
+  std::vector<Vec3> xyz;                      //!< #nodes positions in model space [m]
+  std::vector<Vec2> uv;                       //!< #nodes surface parameters, or empty when unknown
+  std::vector<std::array<int, 3>> triangles;  //!< #triangles node indices, counter-clockwise in (u,v)
+  std::vector<std::vector<int>> polygons;     //!< panels with 4 or more corners (quad grids), same order
+  std::vector<std::array<int, 2>> rods;       //!< #rods node indices, a < b, sorted
+  std::vector<RodTag> rod_tags;               //!< #rods
 
   int node_count() const { return static_cast<int>(xyz.size()); }
 };

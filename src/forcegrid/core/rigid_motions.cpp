@@ -42,7 +42,7 @@ std::vector<std::string> free_rigid_motions(const std::vector<Vec3>& xyz, const 
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(G);
   std::vector<std::string> out;
   const char* names[6] = {"translation along x", "translation along y", "translation along z",
-                          "rotation about x", "rotation about y", "rotation about z"};
+                          "rotation about x",    "rotation about y",    "rotation about z"};
   // A motion restrained a million times more weakly than the best-held one counts as free.
   const double tol = 1e-6 * std::max(1e-300, eig.eigenvalues().maxCoeff());
   for (int k = 0; k < 6; ++k) {

@@ -17,7 +17,7 @@ void add_snow(ShellModel& m, double q, Eigen::VectorXd& f);
 void add_wind(ShellModel& m, double q, const Vec3& d, Eigen::VectorXd& f);
 //! Line load along boundary edges (node pairs): vector [kN/m] plus radial [kN/m], horizontal and
 //! outward from the vertical axis through axis_point; each edge's share to its two end nodes.
-void add_line_load(ShellModel& m, const std::vector<std::array<int, 2>>& edges, const Vec3& vector,
-                   double radial, const Vec3& axis_point, Eigen::VectorXd& f);
+void add_line_load(ShellModel& m, const std::vector<std::array<int, 2>>& edges, const Vec3& vector, double radial,
+                   const Vec3& axis_point, Eigen::VectorXd& f);
 
 }  // namespace forcegrid

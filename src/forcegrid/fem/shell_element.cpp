@@ -93,8 +93,10 @@ Mat12x9 dkt_map(const Plane& t) {
   // Corner slope as a row over the 9 freedoms: beta_x = -ry, beta_y = rx.
   auto corner = [](int i, int comp) {
     Eigen::Matrix<double, 1, 9> row = Eigen::Matrix<double, 1, 9>::Zero();
-    if (comp == 0) row(3 * i + 2) = -1;
-    else row(3 * i + 1) = 1;
+    if (comp == 0)
+      row(3 * i + 2) = -1;
+    else
+      row(3 * i + 1) = 1;
     return row;
   };
   for (int i = 0; i < 3; ++i) {
@@ -125,9 +127,8 @@ Eigen::Matrix3d plane_stress(double E, double nu) {
   return D * (E / (1 - nu * nu));
 }
 
-constexpr std::array<std::array<double, 3>, 3> kGauss = {{{2. / 3, 1. / 6, 1. / 6},
-                                                          {1. / 6, 2. / 3, 1. / 6},
-                                                          {1. / 6, 1. / 6, 2. / 3}}};
+constexpr std::array<std::array<double, 3>, 3> kGauss = {
+    {{2. / 3, 1. / 6, 1. / 6}, {1. / 6, 2. / 3, 1. / 6}, {1. / 6, 1. / 6, 2. / 3}}};
 
 // Positions of (u, v, rz) and (w, rx, ry) of node i among the 18 local freedoms.
 int membrane_dof(int k) { return 6 * (k / 3) + (k % 3 == 2 ? 5 : k % 3); }

@@ -13,8 +13,8 @@
 namespace forcegrid {
 
 struct ShellSection {
-  double E = 2.1e8;      //!< Young's modulus [kN/m^2]
-  double nu = 0.3;       //!< Poisson's ratio
+  double E = 2.1e8;        //!< Young's modulus [kN/m^2]
+  double nu = 0.3;         //!< Poisson's ratio
   double thickness = 0.1;  //!< [m]
   //! Drilling penalty: k = drilling_factor * E t A on the difference between each corner's
   //! rotation and the element's continuum rotation (removes Allman's spurious mode).

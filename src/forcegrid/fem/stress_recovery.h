@@ -17,8 +17,8 @@ struct NodalStress {
 };
 
 //! Principal membrane forces of each element at its centroid: #elements.
-std::vector<NodalStress> element_principal(const ShellModel& m, const ShellSolution& s, double isotropic_tolerance = 0.05,
-                                           double floor = 0.0);
+std::vector<NodalStress> element_principal(const ShellModel& m, const ShellSolution& s,
+                                           double isotropic_tolerance = 0.05, double floor = 0.0);
 
 //! Nodal recovery: the element tensors averaged by area over the elements around each node, then
 //! projected onto the node's tangent plane: #nodes.

@@ -51,7 +51,8 @@ BucklingResult buckling_factor(const FrameModel& m, const FrameSolution& s) {
     std::vector<Eigen::Triplet<double>> trip;
     for (int k = 0; k < A.outerSize(); ++k)
       for (SpMat::InnerIterator it(A, k); it; ++it)
-        if (index[it.row()] >= 0 && index[it.col()] >= 0) trip.emplace_back(index[it.row()], index[it.col()], it.value());
+        if (index[it.row()] >= 0 && index[it.col()] >= 0)
+          trip.emplace_back(index[it.row()], index[it.col()], it.value());
     SpMat R(dofs, dofs);
     R.setFromTriplets(trip.begin(), trip.end());
     return R;

@@ -9,8 +9,8 @@
 namespace forcegrid {
 
 struct BucklingResult {
-  double factor = 0;         //!< lambda_cr; infinity when no member is in compression
-  Eigen::VectorXd mode;      //!< 6 #nodes buckling mode, largest translation 1
+  double factor = 0;     //!< lambda_cr; infinity when no member is in compression
+  Eigen::VectorXd mode;  //!< 6 #nodes buckling mode, largest translation 1
   bool converged = false;
 };
 

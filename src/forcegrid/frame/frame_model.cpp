@@ -127,9 +127,8 @@ void FrameModel::resize(int nodes) {
 }
 
 Eigen::SparseMatrix<double> frame_stiffness(const FrameModel& m) {
-  return assemble(m, [&](size_t i, double L) {
-    return beam_stiffness_local(m.sections.at(m.members[i].section), m.material, L);
-  });
+  return assemble(
+      m, [&](size_t i, double L) { return beam_stiffness_local(m.sections.at(m.members[i].section), m.material, L); });
 }
 
 Eigen::SparseMatrix<double> frame_geometric_stiffness(const FrameModel& m, const FrameSolution& s) {

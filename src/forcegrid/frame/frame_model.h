@@ -13,20 +13,20 @@
 namespace forcegrid {
 
 struct FrameMember {
-  int a = 0, b = 0;                //!< node indices
-  int section = 0;                 //!< index into FrameModel::sections
-  Vec3 y_hint = Vec3::UnitZ();     //!< direction of the section's width axis (local y), see member_axes
-  Vec3 load = Vec3::Zero();        //!< uniform load along the member, global axes [kN/m]
+  int a = 0, b = 0;             //!< node indices
+  int section = 0;              //!< index into FrameModel::sections
+  Vec3 y_hint = Vec3::UnitZ();  //!< direction of the section's width axis (local y), see member_axes
+  Vec3 load = Vec3::Zero();     //!< uniform load along the member, global axes [kN/m]
 };
 
 struct FrameModel {
-  std::vector<Vec3> xyz;                 //!< #nodes [m]
-  std::vector<FrameMember> members;      //!< #members
+  std::vector<Vec3> xyz;             //!< #nodes [m]
+  std::vector<FrameMember> members;  //!< #members
   std::vector<Section> sections;
   BeamMaterial material;
-  std::vector<std::uint8_t> fixed;       //!< 6 #nodes flags: freedom held at zero
+  std::vector<std::uint8_t> fixed;         //!< 6 #nodes flags: freedom held at zero
   std::vector<std::pair<int, Vec3>> skew;  //!< (node, direction): translation held along direction (a roller)
-  Eigen::VectorXd load;                  //!< 6 #nodes nodal forces [kN] and moments [kN m]
+  Eigen::VectorXd load;                    //!< 6 #nodes nodal forces [kN] and moments [kN m]
 
   explicit FrameModel(int nodes = 0) { resize(nodes); }
   void resize(int nodes);
@@ -36,10 +36,10 @@ struct FrameModel {
 //! End forces of a member in its local axes: N (tension +), Vy, Vz, T, My, Mz at each end, and the
 //! largest bending moments along it (ends and span, with its uniform load).
 struct MemberForces {
-  Vec12 local = Vec12::Zero();  //!< forces the nodes exert on the member, local freedoms
-  double N = 0;                 //!< axial force, tension positive [kN]
+  Vec12 local = Vec12::Zero();    //!< forces the nodes exert on the member, local freedoms
+  double N = 0;                   //!< axial force, tension positive [kN]
   double My_max = 0, Mz_max = 0;  //!< largest |M| about local y and z along the member [kN m]
-  double T = 0;                 //!< torque [kN m]
+  double T = 0;                   //!< torque [kN m]
 };
 
 struct FrameSolution {

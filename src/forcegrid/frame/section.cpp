@@ -43,7 +43,8 @@ Section rhs_from_text(const std::string& text) {
 }
 
 Section chs(double d, double t) {
-  if (!(d > 0 && t > 0 && 2 * t < d)) throw InvalidInput("CHS " + mm(d) + "x" + mm(t) + ": the wall must be thinner than the radius");
+  if (!(d > 0 && t > 0 && 2 * t < d))
+    throw InvalidInput("CHS " + mm(d) + "x" + mm(t) + ": the wall must be thinner than the radius");
   Section s;
   s.name = "CHS " + mm(d) + "x" + mm(t);
   s.b = s.h = d;
@@ -91,9 +92,8 @@ std::vector<Section> default_rhs_catalogue() {
 }
 
 void sort_by_mass(std::vector<Section>& catalogue) {
-  std::stable_sort(catalogue.begin(), catalogue.end(), [](const Section& a, const Section& b) {
-    return a.A != b.A ? a.A < b.A : a.name < b.name;
-  });
+  std::stable_sort(catalogue.begin(), catalogue.end(),
+                   [](const Section& a, const Section& b) { return a.A != b.A ? a.A < b.A : a.name < b.name; });
 }
 
 }  // namespace forcegrid

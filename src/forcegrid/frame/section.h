@@ -8,12 +8,12 @@
 namespace forcegrid {
 
 struct Section {
-  std::string name;        //!< e.g. "RHS 60x180x6"
-  double b = 0, h = 0;     //!< width and height [m] (a circle: both the diameter)
-  double A = 0;            //!< area [m^2]
-  double Iy = 0, Iz = 0;   //!< second moments about the local y and z axes [m^4]
-  double J = 0;            //!< Saint-Venant torsion constant [m^4]
-  double Wy = 0, Wz = 0;   //!< elastic section moduli [m^3]
+  std::string name;                                 //!< e.g. "RHS 60x180x6"
+  double b = 0, h = 0;                              //!< width and height [m] (a circle: both the diameter)
+  double A = 0;                                     //!< area [m^2]
+  double Iy = 0, Iz = 0;                            //!< second moments about the local y and z axes [m^4]
+  double J = 0;                                     //!< Saint-Venant torsion constant [m^4]
+  double Wy = 0, Wz = 0;                            //!< elastic section moduli [m^3]
   double mass_per_m() const { return 7850.0 * A; }  //!< [kg/m], steel
 };
 

@@ -21,8 +21,8 @@ double utilisation(const Section& s, const MemberForces& f, double E, double len
 
 void apply_member_weight(FrameModel& m, const std::vector<Vec3>& base, double weight_density) {
   for (size_t i = 0; i < m.members.size(); ++i)
-    m.members[i].load = (i < base.size() ? base[i] : Vec3::Zero()) -
-                        Vec3(0, 0, weight_density * m.sections.at(m.members[i].section).A);
+    m.members[i].load =
+        (i < base.size() ? base[i] : Vec3::Zero()) - Vec3(0, 0, weight_density * m.sections.at(m.members[i].section).A);
 }
 
 SizingResult size_members(FrameModel& m, const SizingOptions& o, const std::vector<int>& member_catalogue,

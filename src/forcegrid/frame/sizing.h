@@ -10,9 +10,9 @@
 namespace forcegrid {
 
 struct SizingOptions {
-  double design_strength = 310e3;  //!< f_d [kN/m^2] (Q345, 16-35 mm: 310 MPa)
-  double yield_strength = 345e3;   //!< f_y for the slenderness [kN/m^2]
-  double imperfection = 0.49;      //!< alpha of the column curve: 0.49 curve c (cold-formed hollow sections)
+  double design_strength = 310e3;       //!< f_d [kN/m^2] (Q345, 16-35 mm: 310 MPa)
+  double yield_strength = 345e3;        //!< f_y for the slenderness [kN/m^2]
+  double imperfection = 0.49;           //!< alpha of the column curve: 0.49 curve c (cold-formed hollow sections)
   double buckling_length_factor = 1.0;  //!< L_cr = factor x member length (pin-ended)
   double member_weight = 0;  //!< weight density of the members [kN/m^3] (steel: 77.0), carried as a member load
   int max_iterations = 30;
@@ -29,9 +29,9 @@ double column_curve(const Section& s, double E, double length, const SizingOptio
 double utilisation(const Section& s, const MemberForces& f, double E, double length, const SizingOptions& o);
 
 struct SizingResult {
-  FrameSolution solution;              //!< the analysis with the final sections
-  std::vector<double> utilisation;     //!< #members
-  std::vector<char> failing;           //!< #members: no section of the catalogue satisfies u <= 1
+  FrameSolution solution;           //!< the analysis with the final sections
+  std::vector<double> utilisation;  //!< #members
+  std::vector<char> failing;        //!< #members: no section of the catalogue satisfies u <= 1
   int iterations = 0;
   bool converged = false;
 };
@@ -40,8 +40,8 @@ struct SizingResult {
 //! lists of indices into model.sections (empty: one catalogue of all sections); member_catalogue:
 //! #members index into catalogues (empty: all 0). With member_weight, each member's uniform load is
 //! the load it came with plus its own weight.
-SizingResult size_members(FrameModel& model, const SizingOptions& options, const std::vector<int>& member_catalogue = {},
-                          std::vector<std::vector<int>> catalogues = {});
+SizingResult size_members(FrameModel& model, const SizingOptions& options,
+                          const std::vector<int>& member_catalogue = {}, std::vector<std::vector<int>> catalogues = {});
 
 //! Sets each member's uniform load to base (#members, or zero) plus weight_density x A down [kN/m].
 void apply_member_weight(FrameModel& model, const std::vector<Vec3>& base, double weight_density);

@@ -36,7 +36,8 @@ struct SparseCholesky::Impl {
   }
 };
 
-SparseCholesky::SparseCholesky(const Eigen::SparseMatrix<double>& A) : impl_(std::make_unique<Impl>()), rows_(A.rows()) {
+SparseCholesky::SparseCholesky(const Eigen::SparseMatrix<double>& A)
+    : impl_(std::make_unique<Impl>()), rows_(A.rows()) {
   use_single_threaded_blas();
   Impl& m = *impl_;
   m.common.supernodal = CHOLMOD_SUPERNODAL;

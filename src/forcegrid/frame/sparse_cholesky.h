@@ -17,7 +17,7 @@ class SparseCholesky {
   SparseCholesky(const SparseCholesky&) = delete;
   SparseCholesky& operator=(const SparseCholesky&) = delete;
 
-  Eigen::VectorXd solve(const Eigen::VectorXd& b) const;  //!< A^-1 b
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const;        //!< A^-1 b
   Eigen::VectorXd lower_solve(const Eigen::VectorXd& b) const;  //!< L^-1 P b
   Eigen::VectorXd upper_solve(const Eigen::VectorXd& b) const;  //!< P^T L^-T b
   Eigen::Index rows() const { return rows_; }

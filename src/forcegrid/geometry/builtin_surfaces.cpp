@@ -28,7 +28,6 @@ namespace {
 
 constexpr double kTol = 1e-6;
 
-
 // Sun Valley of the Expo 2010 Axis (seed 1, section 5): a trumpet 41 m high whose horizontal
 // sections are ellipses, 21 x 15 m at the bottom and 90 x 70 m at the top. Profile: the semi-axes
 // grow as a(z) = a0 + (a1 - a0) s^3, b(z) likewise, s = z / 41: walls vertical at the foot, flaring
@@ -70,8 +69,7 @@ TopoDS_Face canopy_hole() {
     }
   GeomAPI_PointsToBSplineSurface fit(net);
   TopoDS_Face face = BRepBuilderAPI_MakeFace(fit.Surface(), kTol).Face();
-  TopoDS_Shape cylinder =
-      BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(6, 3, -10), gp_Dir(0, 0, 1)), 5.0, 30.0).Shape();
+  TopoDS_Shape cylinder = BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(6, 3, -10), gp_Dir(0, 0, 1)), 5.0, 30.0).Shape();
   BRepAlgoAPI_Cut cut(face, cylinder);
   if (!cut.IsDone()) throw MeshingError("built-in canopy-hole: boolean cut failed");
   return largest_face(cut.Shape());
@@ -102,8 +100,7 @@ TopoDS_Face saddle() {
     }
   Handle(Geom_BezierSurface) s = new Geom_BezierSurface(poles);
   TopoDS_Face face = BRepBuilderAPI_MakeFace(s, kTol).Face();
-  TopoDS_Shape cylinder =
-      BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, -30), gp_Dir(0, 0, 1)), 18.0, 60.0).Shape();
+  TopoDS_Shape cylinder = BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(0, 0, -30), gp_Dir(0, 0, 1)), 18.0, 60.0).Shape();
   BRepAlgoAPI_Common common(face, cylinder);
   if (!common.IsDone()) throw MeshingError("built-in saddle: boolean common failed");
   return largest_face(common.Shape());
@@ -118,9 +115,7 @@ TopoDS_Face vault() {
 }
 
 // Planar square 20 x 20 m in z = 0.
-TopoDS_Face plate() {
-  return BRepBuilderAPI_MakeFace(gp_Pln(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), 0, 20, 0, 20).Face();
-}
+TopoDS_Face plate() { return BRepBuilderAPI_MakeFace(gp_Pln(gp_Pnt(0, 0, 0), gp_Dir(0, 0, 1)), 0, 20, 0, 20).Face(); }
 
 struct Builtin {
   BuiltinInfo info;
@@ -129,11 +124,9 @@ struct Builtin {
 
 const std::vector<Builtin>& registry() {
   static const std::vector<Builtin> all = {
-      {{"sun-valley", "Expo 2010 Sun Valley trumpet, 41 m high, ellipses 21x15 m to 90x70 m (seam)"},
-       sun_valley},
+      {{"sun-valley", "Expo 2010 Sun Valley trumpet, 41 m high, ellipses 21x15 m to 90x70 m (seam)"}, sun_valley},
       {{"dome", "spherical cap R 20 m from latitude 30 deg to the pole (pole, seam)"}, dome},
-      {{"canopy-hole", "doubly curved B-spline canopy 40x30 m with a 10 m opening (hole)"},
-       canopy_hole},
+      {{"canopy-hole", "doubly curved B-spline canopy 40x30 m with a 10 m opening (hole)"}, canopy_hole},
       {{"hypar", "hyperbolic paraboloid 30x30 m, corners +-5 m (saddle)"}, hypar},
       {{"saddle", "hyperbolic paraboloid over a circle of radius 18 m, rise +-6.5 m (trimmed saddle)"}, saddle},
       {{"vault", "barrel vault: half cylinder R 10 m, 30 m long (developable)"}, vault},

@@ -3,11 +3,10 @@
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepBndLib.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>
-#include <BRep_Builder.hxx>
-#include <TopoDS_Compound.hxx>
 #include <BRepGProp.hxx>
 #include <BRepTools.hxx>
 #include <BRepTools_WireExplorer.hxx>
+#include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
 #include <GCPnts_AbscissaPoint.hxx>
@@ -19,6 +18,7 @@
 #include <TopExp_Explorer.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
+#include <TopoDS_Compound.hxx>
 #include <TopoDS_Vertex.hxx>
 #include <TopoDS_Wire.hxx>
 #include <algorithm>
@@ -158,11 +158,9 @@ Face make_face(const TopoDS_Face& input, const std::string& name) {
     double su0, su1, sv0, sv1;
     geom->Bounds(su0, su1, sv0, sv1);
     // Closed in a direction (periodic, or a closed B-spline) and the face spans the whole period.
-    if ((geom->IsUPeriodic() || geom->IsUClosed()) && std::isfinite(su1 - su0) &&
-        u1 - u0 > (1 - 1e-9) * (su1 - su0))
+    if ((geom->IsUPeriodic() || geom->IsUClosed()) && std::isfinite(su1 - su0) && u1 - u0 > (1 - 1e-9) * (su1 - su0))
       impl->periods.x() = geom->IsUPeriodic() ? geom->UPeriod() : su1 - su0;
-    if ((geom->IsVPeriodic() || geom->IsVClosed()) && std::isfinite(sv1 - sv0) &&
-        v1 - v0 > (1 - 1e-9) * (sv1 - sv0))
+    if ((geom->IsVPeriodic() || geom->IsVClosed()) && std::isfinite(sv1 - sv0) && v1 - v0 > (1 - 1e-9) * (sv1 - sv0))
       impl->periods.y() = geom->IsVPeriodic() ? geom->VPeriod() : sv1 - sv0;
 
     TopTools_IndexedMapOfShape edge_map;
@@ -229,8 +227,7 @@ Face make_face(const TopoDS_Face& input, const std::string& name) {
   } catch (const Standard_Failure& e) {
     throw GeometryError("face '" + name + "': OpenCASCADE failed: " + e.GetMessageString());
   }
-  if (!(impl->area > 0.0) || !std::isfinite(impl->area))
-    throw GeometryError("face '" + name + "' has no area");
+  if (!(impl->area > 0.0) || !std::isfinite(impl->area)) throw GeometryError("face '" + name + "' has no area");
   return Face(impl);
 }
 

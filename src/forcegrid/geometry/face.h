@@ -60,7 +60,7 @@ class Face {
   Vec3 edge_point(int loop, int k, double t) const;
   Vec2 edge_uv(int loop, int k, double t) const;
 
-  double area() const;      //!< surface area [m^2]
+  double area() const;  //!< surface area [m^2]
   Box3 bounding_box() const;
 
   const Impl& impl() const { return *impl_; }

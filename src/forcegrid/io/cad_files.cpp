@@ -1,6 +1,11 @@
 #include "forcegrid/io/cad_files.h"
 
+#include <fcntl.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <BRepAdaptor_Surface.hxx>
+#include <BRepBuilderAPI_Transform.hxx>
 #include <BRepTools.hxx>
 #include <BRep_Builder.hxx>
 #include <IFSelect_ReturnStatus.hxx>
@@ -17,19 +22,14 @@
 #include <Standard_Failure.hxx>
 #include <Standard_OutOfMemory.hxx>
 #include <TopExp.hxx>
-#include <BRepBuilderAPI_Transform.hxx>
 #include <TopTools_IndexedMapOfShape.hxx>
 #include <TopoDS.hxx>
 #include <XSControl_Reader.hxx>
-#include <sys/resource.h>
-#include <fcntl.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
-#include <cstdlib>
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -81,7 +81,8 @@ rlim_t reader_seconds(const std::string& path, const char* kind) {
 //! Memory a STEP or IGES file may take to read: half the machine, at most 16 GiB
 //! (FORCEGRID_READER_MEMORY_MB sets it, for tests).
 rlim_t reader_memory() {
-  if (const char* mb = std::getenv("FORCEGRID_READER_MEMORY_MB"); mb && std::atol(mb) > 0) return rlim_t(std::atol(mb)) << 20;
+  if (const char* mb = std::getenv("FORCEGRID_READER_MEMORY_MB"); mb && std::atol(mb) > 0)
+    return rlim_t(std::atol(mb)) << 20;
   const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
   const rlim_t half = pages > 0 && page > 0 ? rlim_t(pages) * rlim_t(page) / 2 : rlim_t(8) << 30;
   return std::min(half, rlim_t(16) << 30);
@@ -165,19 +166,23 @@ TopoDS_Shape read_isolated(const std::string& path, const char* kind, const std:
   if (WIFSIGNALED(status) || !reported) {
     const int sig = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
     if (sig == SIGXCPU || sig == SIGKILL)
-      throw InvalidInput(what + "reading it took more than " + std::to_string(reader_seconds(path, kind)) + " s of CPU time; the file is too large or damaged");
+      throw InvalidInput(what + "reading it took more than " + std::to_string(reader_seconds(path, kind)) +
+                         " s of CPU time; the file is too large or damaged");
     const std::string how = sig ? "signal " + std::to_string(sig) : "exit " + std::to_string(WEXITSTATUS(status));
-    throw InvalidInput(what + "the " + kind + " reader (OpenCASCADE) crashed on it (" + how + "): the file is damaged, not a " + kind + " file, or too large for " +
+    throw InvalidInput(what + "the " + kind + " reader (OpenCASCADE) crashed on it (" + how +
+                       "): the file is damaged, not a " + kind + " file, or too large for " +
                        std::to_string(reader_memory() >> 20) + " MiB");
   }
   const int code = reported_code;
   if (code == 2) throw GeometryError(message);
   if (code == 3)
-    throw InvalidInput(what + "reading it needs more than " + std::to_string(reader_memory() >> 20) + " MiB of memory; the file is too large or damaged");
+    throw InvalidInput(what + "reading it needs more than " + std::to_string(reader_memory() >> 20) +
+                       " MiB of memory; the file is too large or damaged");
   if (code != 0) throw std::runtime_error(what + "reading it failed: " + message);
   TopoDS_Shape shape;
   BRep_Builder builder;
-  if (!BRepTools::Read(shape, shape_file, builder)) throw std::runtime_error(what + "the shape read could not be passed back");
+  if (!BRepTools::Read(shape, shape_file, builder))
+    throw std::runtime_error(what + "the shape read could not be passed back");
   return shape;
 }
 
@@ -265,17 +270,28 @@ std::vector<TopoDS_Face> faces_of(const TopoDS_Shape& shape) {
 
 std::string surface_type(const Face& face) {
   switch (BRepAdaptor_Surface(occt_face(face)).GetType()) {
-    case GeomAbs_Plane: return "plane";
-    case GeomAbs_Cylinder: return "cylinder";
-    case GeomAbs_Cone: return "cone";
-    case GeomAbs_Sphere: return "sphere";
-    case GeomAbs_Torus: return "torus";
-    case GeomAbs_BezierSurface: return "bezier";
-    case GeomAbs_BSplineSurface: return "bspline";
-    case GeomAbs_SurfaceOfRevolution: return "revolution";
-    case GeomAbs_SurfaceOfExtrusion: return "extrusion";
-    case GeomAbs_OffsetSurface: return "offset";
-    default: return "other";
+    case GeomAbs_Plane:
+      return "plane";
+    case GeomAbs_Cylinder:
+      return "cylinder";
+    case GeomAbs_Cone:
+      return "cone";
+    case GeomAbs_Sphere:
+      return "sphere";
+    case GeomAbs_Torus:
+      return "torus";
+    case GeomAbs_BezierSurface:
+      return "bezier";
+    case GeomAbs_BSplineSurface:
+      return "bspline";
+    case GeomAbs_SurfaceOfRevolution:
+      return "revolution";
+    case GeomAbs_SurfaceOfExtrusion:
+      return "extrusion";
+    case GeomAbs_OffsetSurface:
+      return "offset";
+    default:
+      return "other";
   }
 }
 
@@ -340,8 +356,8 @@ Face load_surface(const std::string& spec, Progress* progress) {
   if (faces.empty()) throw GeometryError("'" + path + "' holds no surface (no face)");
   if (index == 0) {
     if (faces.size() > 1)
-      throw InvalidInput("'" + path + "' has " + std::to_string(faces.size()) +
-                         " faces: pick one as '" + path + "#N' (see 'forcegrid surfaces " + path + "')");
+      throw InvalidInput("'" + path + "' has " + std::to_string(faces.size()) + " faces: pick one as '" + path +
+                         "#N' (see 'forcegrid surfaces " + path + "')");
     index = 1;
   }
   if (index > static_cast<int>(faces.size()))
@@ -361,8 +377,7 @@ void export_surface(const Face& face, const std::string& path) {
       Interface_Static::SetCVal("xstep.cascade.unit", "M");
       Interface_Static::SetCVal("write.step.unit", "M");
       STEPControl_Writer writer;
-      ok = writer.Transfer(f, STEPControl_AsIs) == IFSelect_RetDone &&
-           writer.Write(path.c_str()) == IFSelect_RetDone;
+      ok = writer.Transfer(f, STEPControl_AsIs) == IFSelect_RetDone && writer.Write(path.c_str()) == IFSelect_RetDone;
     } else if (ext == ".igs" || ext == ".iges") {
       IGESControl_Controller::Init();
       Interface_Static::SetCVal("xstep.cascade.unit", "M");

@@ -11,16 +11,16 @@ namespace forcegrid {
 
 //! One boundary edge as a project file selects it (`edges = [i]`, `loops = [l]`).
 struct EdgeInfo {
-  int index = 0;   //!< BoundaryEdge::edge_index
-  int loop = 0;    //!< 0 the outer loop
+  int index = 0;  //!< BoundaryEdge::edge_index
+  int loop = 0;   //!< 0 the outer loop
   double length_m = 0;
   Vec3 start = Vec3::Zero(), end = Vec3::Zero();
   bool seam = false, degenerate = false;
 };
 
 struct FaceInfo {
-  int index = 0;          //!< 1-based, as in "file.step#2"
-  std::string surface;    //!< surface type: plane, bspline, revolution, ...
+  int index = 0;        //!< 1-based, as in "file.step#2"
+  std::string surface;  //!< surface type: plane, bspline, revolution, ...
   double area_m2 = 0;
   Box3 box;
   int loops = 0, holes = 0;

@@ -39,11 +39,16 @@ std::vector<Section> read_catalogue(const std::string& path) {
     const std::string type = cell("type");
     Section s;
     try {
-      if (type == "rhs") s = rhs(mm("b_mm"), mm("h_mm"), mm("t_mm"));
-      else if (type == "chs") s = chs(mm("b_mm"), mm("t_mm"));
-      else if (type == "rect") s = solid_rectangle(mm("b_mm"), mm("h_mm"));
-      else if (type == "round") s = solid_round(mm("b_mm"));
-      else lines.fail("'type' = '" + type + "' must be rhs, chs, rect or round");
+      if (type == "rhs")
+        s = rhs(mm("b_mm"), mm("h_mm"), mm("t_mm"));
+      else if (type == "chs")
+        s = chs(mm("b_mm"), mm("t_mm"));
+      else if (type == "rect")
+        s = solid_rectangle(mm("b_mm"), mm("h_mm"));
+      else if (type == "round")
+        s = solid_round(mm("b_mm"));
+      else
+        lines.fail("'type' = '" + type + "' must be rhs, chs, rect or round");
     } catch (const InvalidInput& e) {
       const std::string what = e.what();
       if (what.rfind(path, 0) == 0) throw;

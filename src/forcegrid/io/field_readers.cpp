@@ -19,7 +19,8 @@ PrincipalDirections read_principal_directions(const std::string& path) {
   size_t at[9];
   for (int k = 0; k < 9; ++k) {
     auto it = column.find(needed[k]);
-    if (it == column.end()) lines.fail(std::string("no column '") + needed[k] + "' (needs x,y,z,d1x,d1y,d1z,d2x,d2y,d2z)");
+    if (it == column.end())
+      lines.fail(std::string("no column '") + needed[k] + "' (needs x,y,z,d1x,d1y,d1z,d2x,d2y,d2z)");
     at[k] = it->second;
   }
   auto iso = column.find("isotropic");

@@ -14,7 +14,8 @@
 namespace forcegrid {
 namespace {
 
-template <class T> T parse(std::istringstream& s, Lines& lines, const char* what) {
+template <class T>
+T parse(std::istringstream& s, Lines& lines, const char* what) {
   T value;
   if (!(s >> value)) lines.fail(std::string("expected ") + what);
   if constexpr (std::is_floating_point_v<T>)
@@ -96,8 +97,10 @@ Grid read_obj(const std::string& path) {
         std::vector<int> sorted = ids;
         std::sort(sorted.begin(), sorted.end());
         if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) lines.fail("a face repeats a vertex");
-        if (ids.size() == 3) tris.push_back({ids[0], ids[1], ids[2]});
-        else polygons.push_back(std::move(ids));
+        if (ids.size() == 3)
+          tris.push_back({ids[0], ids[1], ids[2]});
+        else
+          polygons.push_back(std::move(ids));
       } else {
         if (ids.size() < 2) lines.fail("a line needs at least 2 vertices");
         for (size_t k = 0; k + 1 < ids.size(); ++k)

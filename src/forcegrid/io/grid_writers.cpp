@@ -9,7 +9,6 @@
 namespace forcegrid {
 namespace {
 
-
 double rod_length(const Grid& g, size_t i) { return (g.xyz[g.rods[i][1]] - g.xyz[g.rods[i][0]]).norm(); }
 
 }  // namespace
@@ -33,11 +32,14 @@ void write_vtu(const Grid& grid, const std::filesystem::path& path) {
   std::FILE* f = out.f;
   const size_t panels = grid.triangles.size() + grid.polygons.size();
   const size_t cells = panels + grid.rods.size();
-  std::fprintf(f, "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n");
-  std::fprintf(f, "<UnstructuredGrid>\n<Piece NumberOfPoints=\"%d\" NumberOfCells=\"%zu\">\n", grid.node_count(), cells);
+  std::fprintf(
+      f, "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n");
+  std::fprintf(f, "<UnstructuredGrid>\n<Piece NumberOfPoints=\"%d\" NumberOfCells=\"%zu\">\n", grid.node_count(),
+               cells);
   std::fprintf(f, "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n");
   for (const auto& p : grid.xyz) std::fprintf(f, "%.17g %.17g %.17g\n", p.x(), p.y(), p.z());
-  std::fprintf(f, "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n");
+  std::fprintf(f,
+               "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n");
   for (const auto& t : grid.triangles) std::fprintf(f, "%d %d %d\n", t[0], t[1], t[2]);
   for (const auto& p : grid.polygons) {
     for (int v : p) std::fprintf(f, "%d ", v);
@@ -63,7 +65,8 @@ void write_vtu(const Grid& grid, const std::filesystem::path& path) {
   std::fprintf(f, "</DataArray>\n<DataArray type=\"Float64\" Name=\"length_m\" format=\"ascii\">\n");
   for (size_t i = 0; i < panels; ++i) std::fprintf(f, "0\n");
   for (size_t i = 0; i < grid.rods.size(); ++i) std::fprintf(f, "%.9g\n", rod_length(grid, i));
-  std::fprintf(f, "</DataArray>\n</CellData>\n<PointData>\n<DataArray type=\"Int32\" Name=\"valence\" format=\"ascii\">\n");
+  std::fprintf(
+      f, "</DataArray>\n</CellData>\n<PointData>\n<DataArray type=\"Int32\" Name=\"valence\" format=\"ascii\">\n");
   for (int v : node_valence(grid)) std::fprintf(f, "%d\n", v);
   std::fprintf(f, "</DataArray>\n</PointData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n");
 }
@@ -76,8 +79,8 @@ void write_nodes_csv(const Grid& grid, const std::filesystem::path& path) {
   for (int i = 0; i < grid.node_count(); ++i) {
     const Vec3& p = grid.xyz[i];
     Vec2 uv = i < static_cast<int>(grid.uv.size()) ? grid.uv[i] : Vec2(NAN, NAN);
-    std::fprintf(out.f, "%d,%.12g,%.12g,%.12g,%.12g,%.12g,%d,%d\n", i, p.x(), p.y(), p.z(), uv.x(),
-                 uv.y(), boundary[i], valence[i]);
+    std::fprintf(out.f, "%d,%.12g,%.12g,%.12g,%.12g,%.12g,%d,%d\n", i, p.x(), p.y(), p.z(), uv.x(), uv.y(), boundary[i],
+                 valence[i]);
   }
 }
 
@@ -96,14 +99,15 @@ void write_dxf(const Grid& grid, const std::filesystem::path& path) {
   for (size_t i = 0; i < grid.rods.size(); ++i) {
     const Vec3 &a = grid.xyz[grid.rods[i][0]], &b = grid.xyz[grid.rods[i][1]];
     std::string layer = "RODS_" + std::string(to_string(grid.rod_tags[i]));
-    std::fprintf(f, "0\nLINE\n8\n%s\n10\n%.12g\n20\n%.12g\n30\n%.12g\n11\n%.12g\n21\n%.12g\n31\n%.12g\n",
-                 layer.c_str(), a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
+    std::fprintf(f, "0\nLINE\n8\n%s\n10\n%.12g\n20\n%.12g\n30\n%.12g\n11\n%.12g\n21\n%.12g\n31\n%.12g\n", layer.c_str(),
+                 a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
   }
   // 3DFACE has 3 or 4 corners: quads as they are, other panels as fans of triangles.
   std::vector<std::vector<int>> faces;
   for (const auto& t : grid.triangles) faces.push_back({t[0], t[1], t[2]});
   for (const auto& p : grid.polygons) {
-    if (p.size() == 4) faces.push_back(p);
+    if (p.size() == 4)
+      faces.push_back(p);
     else
       for (size_t k = 1; k + 1 < p.size(); ++k) faces.push_back({p[0], p[k], p[k + 1]});
   }
@@ -127,7 +131,8 @@ void write_msh(const Grid& grid, const std::filesystem::path& path) {
   std::vector<std::array<int, 3>> triangles = grid.triangles;
   std::vector<const std::vector<int>*> quads;
   for (const auto& p : grid.polygons) {
-    if (p.size() == 4) quads.push_back(&p);
+    if (p.size() == 4)
+      quads.push_back(&p);
     else
       for (size_t k = 1; k + 1 < p.size(); ++k) triangles.push_back({p[0], p[k], p[k + 1]});
   }

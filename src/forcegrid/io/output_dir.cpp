@@ -33,8 +33,9 @@ void StagedOutput::commit() {
   for (const auto& entry : fs::directory_iterator(staging_)) {
     std::error_code ec;
     fs::rename(entry.path(), dir_ / entry.path().filename(), ec);
-    if (ec) throw InvalidInput("cannot move '" + entry.path().filename().string() + "' into '" +
-                               dir_.string() + "': " + ec.message());
+    if (ec)
+      throw InvalidInput("cannot move '" + entry.path().filename().string() + "' into '" + dir_.string() +
+                         "': " + ec.message());
   }
   committed_ = true;
 }

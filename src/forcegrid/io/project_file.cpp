@@ -1,10 +1,10 @@
 #include "forcegrid/io/project_file.h"
 
+#include <toml++/toml.h>
 #include <algorithm>
 #include <filesystem>
 #include <set>
 #include <sstream>
-#include <toml++/toml.h>
 
 #include "forcegrid/core/errors.h"
 #include "forcegrid/frame/section.h"
@@ -27,8 +27,7 @@ class Reader {
 
   void only(const toml::table& t, const std::string& where, std::set<std::string> keys) const {
     for (const auto& [k, v] : t)
-      if (!keys.count(std::string(k.str())))
-        fail(&v, "unknown key '" + std::string(k.str()) + "' in " + where);
+      if (!keys.count(std::string(k.str()))) fail(&v, "unknown key '" + std::string(k.str()) + "' in " + where);
   }
 
   double number(const toml::table& t, const char* key, double fallback, const std::string& where) const {
@@ -117,7 +116,8 @@ class Reader {
     std::string keys;
     if (const toml::node* w = t.get("where")) keys += "where = \"" + *w->value<std::string>() + "\"";
     if (s.all_nodes) keys += " over all nodes";
-    if (!s.points.empty()) keys += std::string(keys.empty() ? "" : ", ") + "points (" + std::to_string(s.points.size()) + ")";
+    if (!s.points.empty())
+      keys += std::string(keys.empty() ? "" : ", ") + "points (" + std::to_string(s.points.size()) + ")";
     for (auto [key, list] : {std::pair{"loops", &s.loops}, {"edges", &s.edges}}) {
       if (list->empty()) continue;
       keys += std::string(keys.empty() ? "" : ", ") + key + " = [";
@@ -174,8 +174,9 @@ Project read_table(const toml::table& root, const std::string& path) {
   Reader r(path);
   Project p;
   p.path = path;
-  r.only(root, "the project", {"surface", "grid", "material", "support", "load", "combination",
-                               "trajectories", "frame", "quadgrid", "output", "fem"});
+  r.only(root, "the project",
+         {"surface", "grid", "material", "support", "load", "combination", "trajectories", "frame", "quadgrid",
+          "output", "fem"});
 
   const toml::table* surface = table(root, "surface", r);
   if (!surface) throw InvalidInput(path + ": missing [surface] with source = \"file.step#1\" or \"builtin:NAME\"");
@@ -190,7 +191,8 @@ Project read_table(const toml::table& root, const std::string& path) {
       known |= b.name == name;
       names += (names.empty() ? "" : ", ") + b.name;
     }
-    if (!known) r.fail(surface->get("source"), "surface.source: no built-in surface '" + name + "' (built-ins: " + names + ")");
+    if (!known)
+      r.fail(surface->get("source"), "surface.source: no built-in surface '" + name + "' (built-ins: " + names + ")");
   } else {
     if (std::filesystem::path(p.surface).is_relative())
       p.surface = (std::filesystem::path(path).parent_path() / p.surface).string();
@@ -265,7 +267,8 @@ Project read_table(const toml::table& root, const std::string& path) {
   const std::vector<const toml::table*> load_tables = array_of_tables("load");
   for (const toml::table* l : load_tables) {
     std::string where = path + ":" + std::to_string(l->source().begin.line) + " [[load]]";
-    r.only(*l, "[[load]]", {"name", "type", "value", "direction", "vector", "point", "radial", "where", "loops", "edges"});
+    r.only(*l, "[[load]]",
+           {"name", "type", "value", "direction", "vector", "point", "radial", "where", "loops", "edges"});
     LoadSpec spec;
     spec.describe = where;
     spec.type = r.text(*l, "type", "", "load");
@@ -274,7 +277,8 @@ Project read_table(const toml::table& root, const std::string& path) {
     spec.name = r.text(*l, "name", spec.type, "load");
     spec.value = r.number(*l, "value", 0.0, "load");
     spec.direction = r.vec3(*l, "direction", Vec3::UnitX(), "load");
-    if (spec.type == "wind" && spec.direction.norm() == 0) r.fail(l->get("direction"), "load.direction must not be zero");
+    if (spec.type == "wind" && spec.direction.norm() == 0)
+      r.fail(l->get("direction"), "load.direction must not be zero");
     spec.vector = r.vec3(*l, "vector", Vec3::Zero(), "load");
     spec.point = r.vec3(*l, "point", Vec3::Zero(), "load");
     spec.radial = r.number(*l, "radial", 0.0, "load");
@@ -310,7 +314,8 @@ Project read_table(const toml::table& root, const std::string& path) {
     p.trajectory_spacing = r.number(*t, "spacing", 0.0, "trajectories");
     if (p.trajectory_spacing < 0) r.fail(t->get("spacing"), "trajectories.spacing must be positive");
     static const std::set<std::string> families{"n1", "n2", "dominant", "both"};
-    if (!families.count(p.trajectory_family)) r.fail(t->get("family"), "trajectories.family must be n1, n2, dominant or both");
+    if (!families.count(p.trajectory_family))
+      r.fail(t->get("family"), "trajectories.family must be n1, n2, dominant or both");
     // seeds = [[x, y, z], ...] and seeds_uv = [[u, v], ...]
     auto points = [&](const char* key, size_t dim, const char* form, auto add) {
       const toml::node* s = t->get(key);
@@ -334,8 +339,9 @@ Project read_table(const toml::table& root, const std::string& path) {
     points("seeds_uv", 2, "[u, v]", [&](const Vec3& v) { p.trajectory_seeds_uv.emplace_back(v.x(), v.y()); });
   }
   if (const toml::table* f = table(root, "frame", r)) {
-    r.only(*f, "[frame]", {"design_strength", "yield_strength", "catalogue", "boundary_catalogue", "orientation",
-                           "load_transfer", "self_weight", "reference_section"});
+    r.only(*f, "[frame]",
+           {"design_strength", "yield_strength", "catalogue", "boundary_catalogue", "orientation", "load_transfer",
+            "self_weight", "reference_section"});
     FrameSpec& fs = p.frame;
     fs.design_strength = r.number(*f, "design_strength", fs.design_strength, "frame");
     fs.yield_strength = r.number(*f, "yield_strength", fs.yield_strength, "frame");
@@ -371,12 +377,15 @@ Project read_table(const toml::table& root, const std::string& path) {
     }
   }
   if (const toml::table* q = table(root, "quadgrid", r)) {
-    r.only(*q, "[quadgrid]", {"spacing", "spacing_across", "cell", "flattening", "lattice", "fit_spacing",
-                              "triangulate", "guide_lines", "guide_lines_uv"});
+    r.only(*q, "[quadgrid]",
+           {"spacing", "spacing_across", "cell", "flattening", "lattice", "fit_spacing", "triangulate", "guide_lines",
+            "guide_lines_uv"});
     QuadGridSpec& qs = p.quadgrid;
-    for (auto [key, value] : {std::pair{"spacing", &qs.spacing}, {"spacing_across", &qs.spacing_across}, {"cell", &qs.cell}}) {
+    for (auto [key, value] :
+         {std::pair{"spacing", &qs.spacing}, {"spacing_across", &qs.spacing_across}, {"cell", &qs.cell}}) {
       *value = r.number(*q, key, 0.0, "quadgrid");
-      if (q->get(key) && !(*value > 0)) r.fail(q->get(key), std::string("quadgrid.") + key + " must be a positive length [m]");
+      if (q->get(key) && !(*value > 0))
+        r.fail(q->get(key), std::string("quadgrid.") + key + " must be a positive length [m]");
     }
     qs.flattening = r.text(*q, "flattening", qs.flattening, "quadgrid");
     if (qs.flattening != "rigid" && qs.flattening != "area" && qs.flattening != "conformal")
@@ -399,7 +408,8 @@ Project read_table(const toml::table& root, const std::string& path) {
         qs.guide_trajectories = true;
         return;
       }
-      const std::string what = std::string("quadgrid.") + key + " must be two polylines of at least two " + form + " points";
+      const std::string what =
+          std::string("quadgrid.") + key + " must be two polylines of at least two " + form + " points";
       const toml::array* a = n->as_array();
       if (!a || a->size() != 2) r.fail(n, what);
       for (size_t line = 0; line < 2; ++line) {

@@ -32,8 +32,8 @@ struct SupportSpec {
 
 struct LoadSpec {
   std::string name;
-  std::string type;  //!< self_weight | snow | wind | point | line
-  double value = 0;  //!< [kN/m^2] for area loads
+  std::string type;                //!< self_weight | snow | wind | point | line
+  double value = 0;                //!< [kN/m^2] for area loads
   Vec3 direction = Vec3::UnitX();  //!< wind: blowing toward
   Vec3 vector = Vec3::Zero();      //!< point [kN], line [kN/m]
   Vec3 point = Vec3::Zero();       //!< point load position [m]
@@ -44,23 +44,23 @@ struct LoadSpec {
 
 //! The [frame] table: how the grid's rods are analysed and sized (docs/frame.md).
 struct FrameSpec {
-  double design_strength = 310e3;     //!< f_d [kN/m^2] (Q345)
-  double yield_strength = 345e3;      //!< f_y for the slenderness [kN/m^2]
-  std::string catalogue = "rhs";      //!< "rhs" (the seed's) or a CSV path, resolved against the project
-  std::string boundary_catalogue;     //!< boundary members' own catalogue (a ring beam); empty: the same
-  std::string orientation = "width_normal";  //!< width_normal (seed) | height_normal
-  std::string load_transfer = "nodes";       //!< nodes (tributary lumping) | rods (line loads on the rods)
-  bool self_weight = true;            //!< the members' own weight, steel 7850 kg/m^3
+  double design_strength = 310e3;              //!< f_d [kN/m^2] (Q345)
+  double yield_strength = 345e3;               //!< f_y for the slenderness [kN/m^2]
+  std::string catalogue = "rhs";               //!< "rhs" (the seed's) or a CSV path, resolved against the project
+  std::string boundary_catalogue;              //!< boundary members' own catalogue (a ring beam); empty: the same
+  std::string orientation = "width_normal";    //!< width_normal (seed) | height_normal
+  std::string load_transfer = "nodes";         //!< nodes (tributary lumping) | rods (line loads on the rods)
+  bool self_weight = true;                     //!< the members' own weight, steel 7850 kg/m^3
   std::string reference_section = "60x180x6";  //!< uniform RHS b x h x t [mm] of the comparison
 };
 
 //! The [quadgrid] table: the quadrilateral grid of seed 2 (docs/quadgrid.md).
 struct QuadGridSpec {
-  double spacing = 0;             //!< s [m]; 0: the grid's h
-  double spacing_across = 0;      //!< s2 [m]; 0: s
-  double cell = 0;                //!< cells of the discrete surface [m]; 0: s / 3
-  std::string flattening = "rigid";    //!< rigid | area | conformal
-  std::string lattice = "rectangular"; //!< rectangular | offset
+  double spacing = 0;                   //!< s [m]; 0: the grid's h
+  double spacing_across = 0;            //!< s2 [m]; 0: s
+  double cell = 0;                      //!< cells of the discrete surface [m]; 0: s / 3
+  std::string flattening = "rigid";     //!< rigid | area | conformal
+  std::string lattice = "rectangular";  //!< rectangular | offset
   bool fit_spacing = true;
   bool triangulate = false;
   //! Two guide lines, as (u,v) polylines (`guide_lines_uv`) or 3D polylines (`guide_lines`), or
@@ -72,13 +72,13 @@ struct QuadGridSpec {
 };
 
 struct Project {
-  std::string path;                 //!< the file itself
-  std::string surface;              //!< surface spec, relative paths resolved against the file
+  std::string path;     //!< the file itself
+  std::string surface;  //!< surface spec, relative paths resolved against the file
   SizeField grid{2.0, 1.5, 3.0, {}};
   //! Front priority rho = v + l + n R of the guided grid (seed 1, eq. 5): v of segments advanced
   //! from a trajectory and from the boundary, and R [m].
   double trajectory_priority = 0.0, boundary_priority = 10.0, layer_factor = 10.0;
-  double fe_size = 0;               //!< h_fe [m]; 0: h / 2
+  double fe_size = 0;  //!< h_fe [m]; 0: h / 2
   ShellSection material;
   std::vector<SupportSpec> supports;
   std::vector<LoadSpec> loads;
@@ -86,7 +86,7 @@ struct Project {
   //! it does not name has factor 0 (see loads_left_out).
   std::map<std::string, double> combination;
   std::string trajectory_family = "dominant";
-  double trajectory_spacing = 0;    //!< [m]; 0: 8 h
+  double trajectory_spacing = 0;          //!< [m]; 0: 8 h
   std::vector<Vec3> trajectory_seeds;     //!< manual seeds [m] (`seeds`); none: automatic
   std::vector<Vec2> trajectory_seeds_uv;  //!< manual seeds in (u,v) (`seeds_uv`)
   FrameSpec frame;

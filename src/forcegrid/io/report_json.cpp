@@ -12,8 +12,8 @@ nlohmann::json grid_section(const GridQuality& q, const QualityOptions& o) {
   j["rods"] = q.rods;
   j["triangles"] = q.triangles;
   j["size_m"] = {{"target", o.h}, {"min", o.h_min}, {"max", o.h_max}};
-  j["rod_length_m"] = {{"mean", q.rod_length.mean}, {"cv", q.rod_length.cv},
-                       {"min", q.rod_length.min}, {"max", q.rod_length.max}};
+  j["rod_length_m"] = {
+      {"mean", q.rod_length.mean}, {"cv", q.rod_length.cv}, {"min", q.rod_length.min}, {"max", q.rod_length.max}};
   j["rods_in_range"] = q.rods_in_range;
   j["rods_below_min"] = q.rods_below_min;
   j["rods_above_max"] = q.rods_above_max;

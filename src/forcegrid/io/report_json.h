@@ -1,7 +1,7 @@
 #pragma once
 // report.json sections (schema in docs/report-json.md).
-#include <nlohmann/json.hpp>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "forcegrid/core/progress.h"
 #include "forcegrid/geometry/face.h"

@@ -5,11 +5,10 @@
 #include "forcegrid/io/text_file.h"
 
 namespace forcegrid {
-const char* family_name(Family f) {
-  return f == Family::n1 ? "n1" : f == Family::n2 ? "n2" : "dominant";
-}
+const char* family_name(Family f) { return f == Family::n1 ? "n1" : f == Family::n2 ? "n2" : "dominant"; }
 
-void write_trajectories_csv(const Face& face, const std::vector<SurfaceCurve>& curves, const std::filesystem::path& path) {
+void write_trajectories_csv(const Face& face, const std::vector<SurfaceCurve>& curves,
+                            const std::filesystem::path& path) {
   TextFile out(path);
   std::fprintf(out.f, "curve,family,closed,x,y,z,u,v\n");
   for (size_t c = 0; c < curves.size(); ++c)
@@ -40,12 +39,14 @@ void write_trajectories_vtu(const std::vector<SurfaceCurve>& curves, const std::
   std::FILE* f = out.f;
   size_t points = 0;
   for (const auto& c : curves) points += c.xyz.size();
-  std::fprintf(f, "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n");
+  std::fprintf(
+      f, "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n");
   std::fprintf(f, "<UnstructuredGrid>\n<Piece NumberOfPoints=\"%zu\" NumberOfCells=\"%zu\">\n", points, curves.size());
   std::fprintf(f, "<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n");
   for (const auto& c : curves)
     for (const auto& p : c.xyz) std::fprintf(f, "%.12g %.12g %.12g\n", p.x(), p.y(), p.z());
-  std::fprintf(f, "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n");
+  std::fprintf(f,
+               "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">\n");
   for (size_t i = 0; i < points; ++i) std::fprintf(f, "%zu\n", i);
   std::fprintf(f, "</DataArray>\n<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">\n");
   size_t offset = 0;

@@ -25,8 +25,7 @@ double orient(const Vec2& a, const Vec2& b, const Vec2& c) {
 //! Proper crossing of segments pq and rs in the plane (touching at an end does not count).
 bool segments_cross(const Vec2& p, const Vec2& q, const Vec2& r, const Vec2& s, double eps) {
   double o1 = orient(p, q, r), o2 = orient(p, q, s), o3 = orient(r, s, p), o4 = orient(r, s, q);
-  return ((o1 > eps && o2 < -eps) || (o1 < -eps && o2 > eps)) &&
-         ((o3 > eps && o4 < -eps) || (o3 < -eps && o4 > eps));
+  return ((o1 > eps && o2 < -eps) || (o1 < -eps && o2 > eps)) && ((o3 > eps && o4 < -eps) || (o3 < -eps && o4 > eps));
 }
 
 double point_segment_distance(const Vec3& p, const Vec3& a, const Vec3& b) {
@@ -40,22 +39,32 @@ double point_segment_distance(const Vec3& p, const Vec3& a, const Vec3& b) {
 class UvBins {
  public:
   UvBins(const Vec2& lo, const Vec2& hi, int nu, int nv)
-      : lo_(lo), nu_(nu), nv_(nv), inv_(nu / std::max(hi.x() - lo.x(), 1e-300),
-                                        nv / std::max(hi.y() - lo.y(), 1e-300)),
-        nodes_(nu * nv), segments_(nu * nv) {}
+      : lo_(lo),
+        nu_(nu),
+        nv_(nv),
+        inv_(nu / std::max(hi.x() - lo.x(), 1e-300), nv / std::max(hi.y() - lo.y(), 1e-300)),
+        nodes_(nu * nv),
+        segments_(nu * nv) {}
 
   void add_node(int id, const Vec2& p) { nodes_[cell(ix(p.x()), iy(p.y()))].push_back(id); }
   void add_segment(int id, const Vec2& p, const Vec2& q) {
     for_cells(p.cwiseMin(q), p.cwiseMax(q), [&](int c) { segments_[c].push_back(id); });
   }
-  template <class F> void nodes_in(const Vec2& lo, const Vec2& hi, F&& f) const {
-    for_cells(lo, hi, [&](int c) { for (int id : nodes_[c]) f(id); });
+  template <class F>
+  void nodes_in(const Vec2& lo, const Vec2& hi, F&& f) const {
+    for_cells(lo, hi, [&](int c) {
+      for (int id : nodes_[c]) f(id);
+    });
   }
-  template <class F> void segments_in(const Vec2& lo, const Vec2& hi, F&& f) const {
-    for_cells(lo, hi, [&](int c) { for (int id : segments_[c]) f(id); });
+  template <class F>
+  void segments_in(const Vec2& lo, const Vec2& hi, F&& f) const {
+    for_cells(lo, hi, [&](int c) {
+      for (int id : segments_[c]) f(id);
+    });
   }
   //! Drops ids for which dead(id) holds from every bucket (amortised clean-up).
-  template <class F> void compact_segments(F&& dead) {
+  template <class F>
+  void compact_segments(F&& dead) {
     for (auto& v : segments_) v.erase(std::remove_if(v.begin(), v.end(), dead), v.end());
   }
 
@@ -67,7 +76,8 @@ class UvBins {
   int ix(double u) const { return std::clamp(static_cast<int>((u - lo_.x()) * inv_.x()), 0, nu_ - 1); }
   int iy(double v) const { return std::clamp(static_cast<int>((v - lo_.y()) * inv_.y()), 0, nv_ - 1); }
   int cell(int i, int j) const { return j * nu_ + i; }
-  template <class F> void for_cells(const Vec2& lo, const Vec2& hi, F&& f) const {
+  template <class F>
+  void for_cells(const Vec2& lo, const Vec2& hi, F&& f) const {
     int i0 = ix(lo.x()), i1 = ix(hi.x()), j0 = iy(lo.y()), j1 = iy(hi.y());
     for (int j = j0; j <= j1; ++j)
       for (int i = i0; i <= i1; ++i) f(cell(i, j));
@@ -85,15 +95,14 @@ struct Segment {
 
 struct Candidate {
   double quality;
-  int node;   //!< existing node, or -1 for the new point
+  int node;  //!< existing node, or -1 for the new point
   Vec2 uv;
   Vec3 xyz;
 };
 
 class Front {
  public:
-  Front(const Face& face, std::vector<Vec2> uv, std::vector<Vec3> xyz,
-        const AdvancingFrontOptions& options)
+  Front(const Face& face, std::vector<Vec2> uv, std::vector<Vec3> xyz, const AdvancingFrontOptions& options)
       : face_(face), opt_(options), bins_(make_bins(face, options)) {
     mesh_.uv = std::move(uv);
     mesh_.xyz = std::move(xyz);
@@ -143,8 +152,7 @@ class Front {
         if (++segments_[id].retries > 4) {
           const Vec3& p = mesh_.xyz[segments_[id].a];
           std::ostringstream msg;
-          msg << "advancing front could not close near (" << p.x() << ", " << p.y() << ", "
-              << p.z() << ")";
+          msg << "advancing front could not close near (" << p.x() << ", " << p.y() << ", " << p.z() << ")";
           throw MeshingError(msg.str());
         }
         segments_[id].rho += 1000.0;
@@ -173,14 +181,12 @@ class Front {
   std::vector<int> front_count_;
   std::vector<std::uint8_t> in_bins_;
   std::vector<Vec3> normal_;  //!< surface normal at each node (zero at a pole)
-  std::priority_queue<std::pair<double, int>, std::vector<std::pair<double, int>>,
-                      std::greater<>> queue_;
+  std::priority_queue<std::pair<double, int>, std::vector<std::pair<double, int>>, std::greater<>> queue_;
   int alive_ = 0, dead_ = 0;
   double uv_eps_ = 0.0;
 
   static std::uint64_t pair_key(int a, int b) {
-    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) |
-           static_cast<std::uint32_t>(b);
+    return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
   }
 
   static UvBins make_bins(const Face& face, const AdvancingFrontOptions& o) {
@@ -301,8 +307,8 @@ class Front {
   }
 
   //! True when triangle (a, b, c) with c at uv_c can be added to the front's region.
-  bool valid(int a, int b, int c, const Vec2& uv_c, const Vec3& xyz_c, bool new_point, double d,
-             bool degenerate_base, double min_cos) const {
+  bool valid(int a, int b, int c, const Vec2& uv_c, const Vec3& xyz_c, bool new_point, double d, bool degenerate_base,
+             double min_cos) const {
     const Vec2 &ua = mesh_.uv[a], &ub = mesh_.uv[b];
     double area2 = orient(ua, ub, uv_c);
     if (!(area2 > uv_eps_)) return false;
@@ -378,8 +384,8 @@ class Front {
         const double radius = (pass == 0 ? opt_.search_radius : 3.0) * d;
         const Vec3 mid = 0.5 * (xa + xb);
         Vec2 lo, hi;
-        uv_box(degenerate && !candidates.empty() ? candidates[0].uv : 0.5 * (mesh_.uv[s.a] + mesh_.uv[s.b]),
-               radius, lo, hi);
+        uv_box(degenerate && !candidates.empty() ? candidates[0].uv : 0.5 * (mesh_.uv[s.a] + mesh_.uv[s.b]), radius, lo,
+               hi);
         bins_.nodes_in(lo, hi, [&](int n) {
           if (front_count_[n] == 0 || n == s.a || n == s.b) return;
           if ((mesh_.xyz[n] - mid).norm() > radius) return;

@@ -5,9 +5,9 @@
 // The front is a set of directed segments with the unmeshed region on their left in (u,v). The base
 // segment is the one of least priority rho = v + l + min(n, n_cap) R (seed eq. 5 with n_cap = inf):
 // v the kind of the segment (0 advanced from a trajectory, 10 from the boundary), l its 3D length
-// [m], n its layer (generations from the starting front), R an amplification factor. From the base a triangle is made with either
-// a new node, placed so that its two new rods have the target length on the surface, or an existing
-// front node, whichever makes the better element by the seed's E(T); then the front is updated.
+// [m], n its layer (generations from the starting front), R an amplification factor. From the base a triangle is made
+// with either a new node, placed so that its two new rods have the target length on the surface, or an existing front
+// node, whichever makes the better element by the seed's E(T); then the front is updated.
 #include <array>
 #include <vector>
 
@@ -18,9 +18,9 @@
 namespace forcegrid {
 
 struct FrontSegment {
-  int a = 0, b = 0;   //!< node indices; the unmeshed region is to the left of a -> b in (u,v)
-  double kind = 10.0; //!< v in rho = v + l + n R
-  int layer = 0;      //!< n in rho
+  int a = 0, b = 0;    //!< node indices; the unmeshed region is to the left of a -> b in (u,v)
+  double kind = 10.0;  //!< v in rho = v + l + n R
+  int layer = 0;       //!< n in rho
   //! A constraint (trajectory) segment: give it in both directions with both_sides set, so that
   //! the pair does not cancel and both sides are meshed.
   bool both_sides = false;
@@ -36,9 +36,9 @@ struct AdvancingFrontOptions {
 };
 
 struct FrontMesh {
-  std::vector<Vec2> uv;                      //!< #nodes
-  std::vector<Vec3> xyz;                     //!< #nodes [m]
-  std::vector<std::array<int, 3>> triangles; //!< #triangles, counter-clockwise in (u,v)
+  std::vector<Vec2> uv;                       //!< #nodes
+  std::vector<Vec3> xyz;                      //!< #nodes [m]
+  std::vector<std::array<int, 3>> triangles;  //!< #triangles, counter-clockwise in (u,v)
 };
 
 //! Meshes the region enclosed by front. uv, xyz: the #nodes the segments refer to (kept in the

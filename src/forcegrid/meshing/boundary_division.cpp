@@ -10,8 +10,7 @@ namespace {
 //! Integral of ds / h along the samples: #samples cumulative values.
 std::vector<double> size_weighted_length(const std::vector<Vec3>& x, const std::vector<double>& h) {
   std::vector<double> s(x.size(), 0.0);
-  for (size_t i = 1; i < x.size(); ++i)
-    s[i] = s[i - 1] + (x[i] - x[i - 1]).norm() * 2.0 / (h[i] + h[i - 1]);
+  for (size_t i = 1; i < x.size(); ++i) s[i] = s[i - 1] + (x[i] - x[i - 1]).norm() * 2.0 / (h[i] + h[i - 1]);
   return s;
 }
 
@@ -158,8 +157,10 @@ BoundaryDivision divide_boundary(const Face& face, const SizeField& size, const 
         std::vector<std::pair<int, size_t>> pin_break;  // (pin, break index); SIZE_MAX: the end
         for (auto [tp, p] : on_edge) {
           double sp = weighted_at(t, s, tp);
-          if (sp - break_s.back() < 0.5) pin_break.push_back({p, breaks.size() - 1});
-          else if (s.back() - sp < 0.5) pin_break.push_back({p, SIZE_MAX});
+          if (sp - break_s.back() < 0.5)
+            pin_break.push_back({p, breaks.size() - 1});
+          else if (s.back() - sp < 0.5)
+            pin_break.push_back({p, SIZE_MAX});
           else {
             breaks.push_back(tp);
             break_s.push_back(sp);

@@ -17,7 +17,7 @@ struct BoundaryNode {
   double t = 0.0;          //!< parameter on that edge
   bool at_vertex = false;  //!< the first node of its edge: a vertex of the face, never moved
   bool on_degenerate = false;
-  bool pinned = false;     //!< a required point (where a trajectory meets the boundary): never moved
+  bool pinned = false;  //!< a required point (where a trajectory meets the boundary): never moved
   //! Position in the loop of an edge shorter than half h_min merged into this corner node (its
   //! other end dropped, so that it makes no rod), or -1.
   int merged_edge = -1;
@@ -31,9 +31,9 @@ struct BoundaryPin {
 };
 
 struct BoundaryDivision {
-  std::vector<BoundaryNode> nodes;       //!< #nodes
-  std::vector<std::vector<int>> loops;   //!< per loop, node indices in loop order (closed implicitly)
-  std::vector<int> pin_nodes;            //!< #pins: the node each pin became
+  std::vector<BoundaryNode> nodes;      //!< #nodes
+  std::vector<std::vector<int>> loops;  //!< per loop, node indices in loop order (closed implicitly)
+  std::vector<int> pin_nodes;           //!< #pins: the node each pin became
 };
 
 //! Divides every loop of face so that each segment is about size.at(x) long in 3D. Each pin splits
@@ -41,8 +41,7 @@ struct BoundaryDivision {
 //! pin becomes that node. An edge shorter than half of size.h_min (a CAD sliver) makes no segment of
 //! its own: one of its end nodes is dropped and the other stands for both corners (merged_edge),
 //! unless both ends are fixed (a pin, a seam's or a pole's end), when it stays.
-BoundaryDivision divide_boundary(const Face& face, const SizeField& size,
-                                 const std::vector<BoundaryPin>& pins = {});
+BoundaryDivision divide_boundary(const Face& face, const SizeField& size, const std::vector<BoundaryPin>& pins = {});
 
 //! Divides one curve, given by samples of its parameter t, 3D point and size, into n segments of
 //! equal size-weighted arc length. Returns the n+1 parameters, first and last included.

@@ -63,7 +63,8 @@ size_t nearest_sample(const List& list, Metric&& metric) {
 template <class List>
 double sample_step(const List& list, size_t i) {
   double dt = 0;
-  if (i > 0 && list[i - 1].loop == list[i].loop && list[i - 1].edge == list[i].edge) dt = std::abs(list[i].t - list[i - 1].t);
+  if (i > 0 && list[i - 1].loop == list[i].loop && list[i - 1].edge == list[i].edge)
+    dt = std::abs(list[i].t - list[i - 1].t);
   if (i + 1 < list.size() && list[i + 1].loop == list[i].loop && list[i + 1].edge == list[i].edge)
     dt = std::max(dt, std::abs(list[i + 1].t - list[i].t));
   return dt;

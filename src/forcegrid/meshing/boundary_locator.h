@@ -12,7 +12,7 @@ struct BoundaryHit {
   double t = 0.0;            //!< edge curve parameter
   Vec3 xyz = Vec3::Zero();
   Vec2 uv = Vec2::Zero();
-  double distance = 1e300;   //!< [m] in 3D, or in (u,v) for nearest_on_seam
+  double distance = 1e300;  //!< [m] in 3D, or in (u,v) for nearest_on_seam
 };
 
 class BoundaryLocator {

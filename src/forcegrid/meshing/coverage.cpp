@@ -33,7 +33,8 @@ double chordal_deficit(const Face& face, const Grid& g) {
     const Vec3 &a = g.xyz[t[0]], &b = g.xyz[t[1]], &c = g.xyz[t[2]];
     const Vec3 ab = midpoint(t[0], t[1]), bc = midpoint(t[1], t[2]), ca = midpoint(t[2], t[0]);
     const double a0 = triangle_area(a, b, c);
-    const double a1 = triangle_area(a, ab, ca) + triangle_area(ab, b, bc) + triangle_area(ca, bc, c) + triangle_area(ab, bc, ca);
+    const double a1 =
+        triangle_area(a, ab, ca) + triangle_area(ab, b, bc) + triangle_area(ca, bc, c) + triangle_area(ab, bc, ca);
     flat += a0;
     missed += std::max(0.0, a1 - a0) * 4.0 / 3.0;
   }
@@ -45,7 +46,8 @@ double chordal_deficit(const Face& face, const Grid& g) {
 Coverage measure_coverage(const Face& face, const Grid& grid, double tol) {
   Coverage c;
   c.face_area_m2 = face.area();
-  for (const auto& t : panel_triangles(grid)) c.grid_area_m2 += triangle_area(grid.xyz[t[0]], grid.xyz[t[1]], grid.xyz[t[2]]);
+  for (const auto& t : panel_triangles(grid))
+    c.grid_area_m2 += triangle_area(grid.xyz[t[0]], grid.xyz[t[1]], grid.xyz[t[2]]);
   c.area_ratio = c.face_area_m2 > 0 ? c.grid_area_m2 / c.face_area_m2 : 1;
   c.chordal_deficit = chordal_deficit(face, grid);
   c.area_tolerance = std::max(0.005, 3 * c.chordal_deficit);

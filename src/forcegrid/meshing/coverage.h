@@ -10,13 +10,13 @@ namespace forcegrid {
 
 struct Coverage {
   double grid_area_m2 = 0, face_area_m2 = 0;
-  double area_ratio = 1;        //!< grid area / face area
+  double area_ratio = 1;  //!< grid area / face area
   //! Estimated share of the face's area that flat panels miss on the curved surface: each panel
   //! against its four halves mapped onto the surface, extrapolated (Richardson, error ~ h^2).
   double chordal_deficit = 0;
   //! The largest |area_ratio - 1| that is no cause for concern: max(0.005, 3 chordal_deficit).
   double area_tolerance = 0.005;
-  int gap_nodes = 0;            //!< boundary nodes of the grid farther than tol from the face's boundary
+  int gap_nodes = 0;              //!< boundary nodes of the grid farther than tol from the face's boundary
   Vec3 first_gap = Vec3::Zero();  //!< one of them [m]
   bool area_ok() const { return std::abs(area_ratio - 1) <= area_tolerance; }
 };

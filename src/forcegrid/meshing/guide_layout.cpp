@@ -18,7 +18,7 @@ constexpr double kMergeDistance = 0.5;      //!< fixed points closer than this m
 struct Piece {
   std::vector<Vec2> uv;
   std::vector<Vec3> xyz;
-  bool closed = false;   //!< the samples go round (the last sample is not repeated)
+  bool closed = false;  //!< the samples go round (the last sample is not repeated)
   int start_pin = -1, end_pin = -1;
 };
 
@@ -149,10 +149,14 @@ std::vector<Piece> cut_piece(const Piece& piece, std::vector<char> keep, OnCutEn
     Piece s;
     s.uv.assign(p.uv.begin() + a, p.uv.begin() + b + 1);
     s.xyz.assign(p.xyz.begin() + a, p.xyz.begin() + b + 1);
-    if (a == 0) s.start_pin = p.start_pin;
-    else if (b > a) on_cut_end(s, p, a, a + 1, true);
-    if (b + 1 == keep.size()) s.end_pin = p.end_pin;
-    else if (b > a) on_cut_end(s, p, b, b - 1, false);
+    if (a == 0)
+      s.start_pin = p.start_pin;
+    else if (b > a)
+      on_cut_end(s, p, a, a + 1, true);
+    if (b + 1 == keep.size())
+      s.end_pin = p.end_pin;
+    else if (b > a)
+      on_cut_end(s, p, b, b - 1, false);
     out.push_back(std::move(s));
     a = b + 1;
   }
@@ -201,7 +205,8 @@ class SegmentBuckets {
       auto lo = index(a.cwiseMin(b)), hi = index(a.cwiseMax(b));
       for (long i = lo[0]; i <= hi[0]; ++i)
         for (long j = lo[1]; j <= hi[1]; ++j)
-          for (long l = lo[2]; l <= hi[2]; ++l) cells_[key({i, j, l})].push_back(static_cast<int>(segments_.size()) - 1);
+          for (long l = lo[2]; l <= hi[2]; ++l)
+            cells_[key({i, j, l})].push_back(static_cast<int>(segments_.size()) - 1);
     }
   }
   //! Whether x (with tangent t) runs within distance d of a kept segment at less than 30 degrees to it.
@@ -402,7 +407,8 @@ GuideLayout lay_out_guides(const Face& face, const SizeField& size, const std::v
     std::vector<FixedPoint> f = fixed[i];
     std::sort(f.begin(), f.end(), [](const FixedPoint& a, const FixedPoint& b) { return a.at < b.at; });
     std::vector<double> s = weighted_length(p, size);
-    const double closing = p.closed ? (p.xyz.back() - p.xyz.front()).norm() * 2.0 / (size.at(p.xyz.back()) + size.at(p.xyz.front())) : 0.0;
+    const double closing =
+        p.closed ? (p.xyz.back() - p.xyz.front()).norm() * 2.0 / (size.at(p.xyz.back()) + size.at(p.xyz.front())) : 0.0;
     auto s_at = [&](double at) {
       size_t k = std::min(static_cast<size_t>(at), n - 1);
       double w = at - double(k);
@@ -433,11 +439,15 @@ GuideLayout lay_out_guides(const Face& face, const SizeField& size, const std::v
       auto s_round = [&](double at) { return at >= double(n) ? s_at(at - double(n)) + total : s_at(at); };
       std::vector<FixedPoint> kept{f.front()};
       for (size_t k = 1; k < f.size(); ++k) {
-        if (s_round(f[k].at) - s_round(kept.back().at) < kMergeDistance) layout.join(kept.back().node, f[k].node);
-        else kept.push_back(f[k]);
+        if (s_round(f[k].at) - s_round(kept.back().at) < kMergeDistance)
+          layout.join(kept.back().node, f[k].node);
+        else
+          kept.push_back(f[k]);
       }
-      if (kept.size() == 1) kept.push_back(back);
-      else kept.back().node = back.node;
+      if (kept.size() == 1)
+        kept.push_back(back);
+      else
+        kept.back().node = back.node;
       chain.push_back(kept.front().node);
       for (size_t k = 0; k + 1 < kept.size(); ++k) {
         layout.divide_span(p, kept[k], kept[k + 1], chain);
@@ -448,7 +458,8 @@ GuideLayout lay_out_guides(const Face& face, const SizeField& size, const std::v
     }
     FixedPoint start{0.0, p.start_pin >= 0 ? layout.pin_node(p.start_pin, p, 0) : layout.new_node(p.uv[0], p.xyz[0]),
                      p.start_pin < 0};
-    FixedPoint end{double(n - 1), p.end_pin >= 0 ? layout.pin_node(p.end_pin, p, n - 1) : layout.new_node(p.uv[n - 1], p.xyz[n - 1]),
+    FixedPoint end{double(n - 1),
+                   p.end_pin >= 0 ? layout.pin_node(p.end_pin, p, n - 1) : layout.new_node(p.uv[n - 1], p.xyz[n - 1]),
                    p.end_pin < 0};
     f.insert(f.begin(), start);
     f.push_back(end);

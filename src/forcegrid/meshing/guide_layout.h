@@ -23,13 +23,13 @@ struct GuideNode {
 };
 
 struct GuideLayout {
-  std::vector<BoundaryPin> pins;          //!< required points of the boundary division
+  std::vector<BoundaryPin> pins;  //!< required points of the boundary division
   std::vector<GuideNode> nodes;
   //! Per piece of a guide curve inside the domain: its nodes in order; a closed piece repeats its
   //! first node at the end. Consecutive nodes are one rod apart.
   std::vector<std::vector<int>> chains;
-  int crossings = 0;        //!< crossings of two curves made shared nodes
-  int dropped_pieces = 0;   //!< pieces left out: shorter than 0.75 h, or crossing an earlier piece
+  int crossings = 0;       //!< crossings of two curves made shared nodes
+  int dropped_pieces = 0;  //!< pieces left out: shorter than 0.75 h, or crossing an earlier piece
 };
 
 GuideLayout lay_out_guides(const Face& face, const SizeField& size, const std::vector<GuideCurve>& curves);

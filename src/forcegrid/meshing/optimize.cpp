@@ -158,8 +158,7 @@ class Optimizer {
   Vec3 edge_tangent(const SlidingNode& n) const {
     const auto& e = face_.loops()[n.loop].edges[n.edge];
     double dt = 1e-6 * std::abs(e.t_end - e.t_start);
-    return (face_.edge_point(n.loop, n.edge, n.t + dt) - face_.edge_point(n.loop, n.edge, n.t - dt)) /
-           (2 * dt);
+    return (face_.edge_point(n.loop, n.edge, n.t + dt) - face_.edge_point(n.loop, n.edge, n.t - dt)) / (2 * dt);
   }
   double edge_clamp(const SlidingNode& n, double t) const {
     const auto& e = face_.loops()[n.loop].edges[n.edge];
@@ -252,9 +251,8 @@ class Optimizer {
             double angle = local_min_angle(i);
             // E(T) decreases (seed 1, 4.4); or the worst angle around a poor node opens up
             // while the local E(T) stays within a small margin.
-            bool accept = after < best ||
-                          (best_angle < kPoorAngle && angle > best_angle + kAngleGain &&
-                           after < (1.0 + kEtMargin) * before);
+            bool accept = after < best || (best_angle < kPoorAngle && angle > best_angle + kAngleGain &&
+                                           after < (1.0 + kEtMargin) * before);
             if (accept) {
               best = std::min(best, after);
               best_angle = angle;
@@ -330,8 +328,8 @@ class Optimizer {
     std::map<Edge, std::array<int, 2>> edge_tris;
     for (int t = 0; t < static_cast<int>(m_.triangles.size()); ++t)
       for (int k = 0; k < 3; ++k) {
-        auto [it, inserted] = edge_tris.try_emplace(
-            edge_key(m_.triangles[t][k], m_.triangles[t][(k + 1) % 3]), std::array<int, 2>{t, -1});
+        auto [it, inserted] = edge_tris.try_emplace(edge_key(m_.triangles[t][k], m_.triangles[t][(k + 1) % 3]),
+                                                    std::array<int, 2>{t, -1});
         if (!inserted) it->second[1] = t;
       }
     std::vector<std::uint8_t> touched(m_.triangles.size(), 0);
@@ -353,8 +351,7 @@ class Optimizer {
       if (edge_tris.count(cd)) continue;
       std::array<int, 3> n1{c, a, d}, n2{d, b, c};
       if (!upright(n1) || !upright(n2)) continue;
-      int dv = cost(a, -1) + cost(b, -1) + cost(c, 1) + cost(d, 1) - cost(a, 0) - cost(b, 0) -
-               cost(c, 0) - cost(d, 0);
+      int dv = cost(a, -1) + cost(b, -1) + cost(c, 1) + cost(d, 1) - cost(a, 0) - cost(b, 0) - cost(c, 0) - cost(d, 0);
       double q1 = tri_quality(t1), q2 = tri_quality(t2);
       double p1 = tri_quality(n1), p2 = tri_quality(n2);
       double old_max = std::max(q1, q2), new_max = std::max(p1, p2);

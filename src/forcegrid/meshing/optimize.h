@@ -35,8 +35,8 @@ struct SlidingNode {
 };
 
 struct MeshConstraints {
-  std::vector<std::uint8_t> fixed;              //!< #nodes flags (or empty): nodes that must not move
-  std::vector<std::array<int, 2>> locked_edges; //!< node pairs that must stay rods (trajectories)
+  std::vector<std::uint8_t> fixed;               //!< #nodes flags (or empty): nodes that must not move
+  std::vector<std::array<int, 2>> locked_edges;  //!< node pairs that must stay rods (trajectories)
   //! #nodes (or empty): boundary nodes that may move along their edge. Other boundary nodes, and
   //! poles, are fixed whatever `fixed` says.
   std::vector<SlidingNode> sliding;

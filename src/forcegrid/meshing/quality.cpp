@@ -9,8 +9,7 @@ namespace forcegrid {
 double element_quality(const Vec3& a, const Vec3& b, const Vec3& c, double h) {
   const double l[3] = {(b - a).norm(), (c - b).norm(), (a - c).norm()};
   const double area = 0.5 * (b - a).cross(c - a).norm();
-  if (!(area > 0.0) || l[0] == 0 || l[1] == 0 || l[2] == 0)
-    return std::numeric_limits<double>::infinity();
+  if (!(area > 0.0) || l[0] == 0 || l[1] == 0 || l[2] == 0) return std::numeric_limits<double>::infinity();
   const double perimeter = l[0] + l[1] + l[2];
   double e = std::sqrt(3.0) / 36.0 * perimeter * perimeter / area;
   for (double li : l) e += li / h + h / li - 2.0;

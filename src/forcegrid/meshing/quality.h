@@ -24,9 +24,9 @@ struct LengthStats {
 struct GridQuality {
   int nodes = 0, rods = 0, triangles = 0;
   LengthStats rod_length;
-  double rods_in_range = 0;            //!< share of rods with length in [h_min, h_max]
+  double rods_in_range = 0;                    //!< share of rods with length in [h_min, h_max]
   int rods_below_min = 0, rods_above_max = 0;  //!< counts of rods outside [h_min, h_max]
-  double et_mean = 0, et_max = 0;      //!< E(T) with the target h
+  double et_mean = 0, et_max = 0;              //!< E(T) with the target h
   double et_total = 0;
   double min_angle_deg = 0;
   double irregular_valence_share = 0;  //!< interior nodes whose valence is not 6

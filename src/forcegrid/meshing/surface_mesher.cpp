@@ -54,8 +54,7 @@ void check_size(const Face& face, const SizeField& s) {
     bad("min", s.h_min, "would need more than 20 million triangles on this face");
 }
 
-std::vector<int> merge_coincident_nodes(FrontMesh& mesh, const std::vector<int>& candidates,
-                                        double tol) {
+std::vector<int> merge_coincident_nodes(FrontMesh& mesh, const std::vector<int>& candidates, double tol) {
   const int n = static_cast<int>(mesh.xyz.size());
   std::vector<int> rep(n);
   std::iota(rep.begin(), rep.end(), 0);
@@ -200,7 +199,8 @@ SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, const Bou
       constraints.sliding[merged[i]] = {node.loop, node.edge, node.t};
     }
     for (int i : node_of) constraints.fixed[merged[i]] = 1;
-    for (const auto& s : guide.segments) constraints.locked_edges.push_back({merged[node_of[s[0]]], merged[node_of[s[1]]]});
+    for (const auto& s : guide.segments)
+      constraints.locked_edges.push_back({merged[node_of[s[0]]], merged[node_of[s[1]]]});
     OptimizeOptions oo;
     oo.size = options.size;
     oo.rounds = options.optimize_rounds;

@@ -69,7 +69,6 @@ void check_size(const SizeField& size);
 
 //! Merges nodes that coincide in 3D (within tol [m]) and drops the triangles that collapse.
 //! Returns the old-to-new node map.
-std::vector<int> merge_coincident_nodes(FrontMesh& mesh, const std::vector<int>& candidates,
-                                        double tol);
+std::vector<int> merge_coincident_nodes(FrontMesh& mesh, const std::vector<int>& candidates, double tol);
 
 }  // namespace forcegrid

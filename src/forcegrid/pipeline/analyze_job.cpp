@@ -2,8 +2,8 @@
 
 #include <chrono>
 #include <cmath>
-#include <sstream>
 #include <set>
+#include <sstream>
 
 #include "forcegrid/core/errors.h"
 #include "forcegrid/fem/loads.h"
@@ -72,7 +72,7 @@ Analysis analyze(const Project& p, const Face& face, Progress& progress) {
     for (int node : nodes) {
       if (!s.dofs.empty()) {
         static const std::map<std::string, Dof> by_name{{"ux", ux}, {"uy", uy}, {"uz", uz},
-                                                         {"rx", rx}, {"ry", ry}, {"rz", rz}};
+                                                        {"rx", rx}, {"ry", ry}, {"rz", rz}};
         for (const auto& d : s.dofs) m.fix(node, by_name.at(d));
       } else if (s.type == "roller") {
         // Normal to the exact surface (the mesh's averaged normal would leave a spurious restraint).
@@ -92,9 +92,12 @@ Analysis analyze(const Project& p, const Face& face, Progress& progress) {
   for (const auto& l : p.loads) {
     const double factor = load_factor(p, l);
     Eigen::VectorXd f = Eigen::VectorXd::Zero(6 * m.node_count());
-    if (l.type == "self_weight") add_self_weight(m, l.value, f);
-    else if (l.type == "snow") add_snow(m, l.value, f);
-    else if (l.type == "wind") add_wind(m, l.value, l.direction, f);
+    if (l.type == "self_weight")
+      add_self_weight(m, l.value, f);
+    else if (l.type == "snow")
+      add_snow(m, l.value, f);
+    else if (l.type == "wind")
+      add_wind(m, l.value, l.direction, f);
     else if (l.type == "point") {
       int best = 0;
       for (int i = 1; i < m.node_count(); ++i)
@@ -116,8 +119,8 @@ Analysis analyze(const Project& p, const Face& face, Progress& progress) {
     m.load += factor * f;
     Vec3 total = Vec3::Zero();
     for (int i = 0; i < m.node_count(); ++i) total += f.segment<3>(6 * i);
-    cases.push_back({{"name", l.name}, {"type", l.type}, {"factor", factor},
-                     {"resultant_kn", {total.x(), total.y(), total.z()}}});
+    cases.push_back(
+        {{"name", l.name}, {"type", l.type}, {"factor", factor}, {"resultant_kn", {total.x(), total.y(), total.z()}}});
   }
 
   // The scale membrane forces are judged against: the loads' magnitude spread over the surface,
@@ -146,8 +149,9 @@ Analysis analyze(const Project& p, const Face& face, Progress& progress) {
   }
   a.membrane_free = !(largest > kMembraneFloor * a.load_scale) || a.load_scale == 0;
   if (a.load_scale == 0) {
-    progress.warn("no load acts on the shell (the loads of the combination sum to zero): there is no force flow to "
-                  "follow; the guided grid is the plain grid");
+    progress.warn(
+        "no load acts on the shell (the loads of the combination sum to zero): there is no force flow to "
+        "follow; the guided grid is the plain grid");
   } else if (a.membrane_free) {
     std::ostringstream msg;
     msg << "the shell carries its loads without membrane forces (largest |N| " << largest << " kN/m against a load "

@@ -16,17 +16,17 @@ namespace forcegrid {
 class StagedOutput;
 
 struct Analysis {
-  SurfaceMesh fe;                     //!< the FE mesh
-  ShellModel model;                   //!< supports and combined loads applied
+  SurfaceMesh fe;    //!< the FE mesh
+  ShellModel model;  //!< supports and combined loads applied
   ShellSolution solution;
-  std::vector<NodalStress> nodal;     //!< #FE nodes
+  std::vector<NodalStress> nodal;  //!< #FE nodes
   //! The loads' magnitude spread over the surface, sum |f_i| / sqrt(area) [kN/m]: membrane forces
   //! and their differences are judged against it.
   double load_scale = 0;
   //! No membrane force worth the name: max |N| <= kMembraneFloor load_scale (a plate under normal
   //! load) or no load at all. The principal directions are then round-off and are not traced.
   bool membrane_free = false;
-  nlohmann::json report;              //!< the "fem" section
+  nlohmann::json report;  //!< the "fem" section
 };
 
 //! A node is isotropic where N1 - N2 <= kIsotropicTolerance max(|N1|, |N2|) ...

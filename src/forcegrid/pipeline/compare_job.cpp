@@ -4,12 +4,12 @@
 #include <cmath>
 
 #include "forcegrid/io/cad_files.h"
-#include "forcegrid/pipeline/project_surface.h"
 #include "forcegrid/io/frame_writers.h"
 #include "forcegrid/io/grid_readers.h"
 #include "forcegrid/io/output_dir.h"
 #include "forcegrid/io/report_json.h"
 #include "forcegrid/pipeline/mesh_job.h"
+#include "forcegrid/pipeline/project_surface.h"
 #include "forcegrid/pipeline/report_files.h"
 
 namespace forcegrid {
@@ -90,7 +90,8 @@ nlohmann::json run_compare_job(const Project& p, const std::string& other_path, 
   for (const char* k : {"steel_kg", "steel_above_floor_kg", "members", "nodes", "m_max_knm", "max_utilisation",
                         "buckling_factor", "max_displacement_m"})
     r[k] = ratio(F[k], O[k]);
-  for (const char* k : {"compliance_knm", "bending_energy_share", "max_displacement_m", "max_utilisation", "buckling_factor"})
+  for (const char* k :
+       {"compliance_knm", "bending_energy_share", "max_displacement_m", "max_utilisation", "buckling_factor"})
     r[std::string("reference_") + k] = ratio(F["reference"][k], O["reference"][k]);
   c["rules"] = {{"loads", "the project's, identical for both grids"},
                 {"load_transfer", p.frame.load_transfer},

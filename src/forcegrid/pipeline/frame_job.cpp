@@ -48,7 +48,8 @@ FrameFigures figures_of(const FrameModel& m, const FrameSolution& s, const std::
   f.compliance_knm = s.external_work;
   const double energy = s.bending_energy + s.axial_energy + s.torsion_energy;
   f.bending_energy_share = energy > 0 ? s.bending_energy / energy : 0.0;
-  for (int i = 0; i < m.node_count(); ++i) f.max_displacement_m = std::max(f.max_displacement_m, s.u.segment<3>(6 * i).norm());
+  for (int i = 0; i < m.node_count(); ++i)
+    f.max_displacement_m = std::max(f.max_displacement_m, s.u.segment<3>(6 * i).norm());
   f.n_max_kn = -std::numeric_limits<double>::infinity();
   f.n_min_kn = std::numeric_limits<double>::infinity();
   for (const auto& mf : s.members) {
@@ -63,10 +64,14 @@ FrameFigures figures_of(const FrameModel& m, const FrameSolution& s, const std::
 
 nlohmann::json figures_json(const FrameFigures& f) {
   auto finite_or_null = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
-  return {{"compliance_knm", f.compliance_knm},         {"bending_energy_share", f.bending_energy_share},
-          {"max_displacement_m", f.max_displacement_m}, {"max_utilisation", f.max_utilisation},
-          {"buckling_factor", finite_or_null(f.buckling_factor)}, {"n_max_kn", f.n_max_kn},
-          {"n_min_kn", f.n_min_kn},                     {"m_max_knm", f.m_max_knm}};
+  return {{"compliance_knm", f.compliance_knm},
+          {"bending_energy_share", f.bending_energy_share},
+          {"max_displacement_m", f.max_displacement_m},
+          {"max_utilisation", f.max_utilisation},
+          {"buckling_factor", finite_or_null(f.buckling_factor)},
+          {"n_max_kn", f.n_max_kn},
+          {"n_min_kn", f.n_min_kn},
+          {"m_max_knm", f.m_max_knm}};
 }
 
 }  // namespace
@@ -136,7 +141,8 @@ FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int
   for (const SupportSpec& s : p.supports)
     for (int node : select_nodes(grid, node_loop, node_edges, s.select)) {
       if (!s.dofs.empty()) {
-        static const std::map<std::string, int> by_name{{"ux", 0}, {"uy", 1}, {"uz", 2}, {"rx", 3}, {"ry", 4}, {"rz", 5}};
+        static const std::map<std::string, int> by_name{{"ux", 0}, {"uy", 1}, {"uz", 2},
+                                                        {"rx", 3}, {"ry", 4}, {"rz", 5}};
         for (const auto& d : s.dofs) m.fixed[6 * node + by_name.at(d)] = 1;
       } else if (s.type == "roller") {
         m.skew.push_back({node, normal[node].norm() > 0 ? normal[node] : Vec3(Vec3::UnitZ())});
@@ -161,7 +167,9 @@ FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int
     const double factor = load_factor(p, l);
     std::vector<Vec3> nodal(m.node_count(), Vec3::Zero());
     if (l.type == "self_weight" || l.type == "snow" || l.type == "wind") {
-      const AreaLoad type = l.type == "self_weight" ? AreaLoad::self_weight : l.type == "snow" ? AreaLoad::snow : AreaLoad::wind;
+      const AreaLoad type = l.type == "self_weight" ? AreaLoad::self_weight
+                            : l.type == "snow"      ? AreaLoad::snow
+                                                    : AreaLoad::wind;
       std::vector<Vec3> per_triangle = triangle_forces(grid.xyz, panel_parts, type, l.value, l.direction);
       if (spec.load_transfer == "nodes") {
         nodal = lump_to_nodes(panel_parts, per_triangle, grid.xyz.size());
@@ -180,7 +188,10 @@ FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int
         }
         Vec3 total = Vec3::Zero();
         for (const auto& f : per_triangle) total += f;
-        cases.push_back({{"name", l.name}, {"type", l.type}, {"factor", factor}, {"resultant_kn", {total.x(), total.y(), total.z()}}});
+        cases.push_back({{"name", l.name},
+                         {"type", l.type},
+                         {"factor", factor},
+                         {"resultant_kn", {total.x(), total.y(), total.z()}}});
         continue;
       }
     } else if (l.type == "point") {
@@ -202,7 +213,8 @@ FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int
       m.load.segment<3>(6 * i) += factor * nodal[i];
       total += nodal[i];
     }
-    cases.push_back({{"name", l.name}, {"type", l.type}, {"factor", factor}, {"resultant_kn", {total.x(), total.y(), total.z()}}});
+    cases.push_back(
+        {{"name", l.name}, {"type", l.type}, {"factor", factor}, {"resultant_kn", {total.x(), total.y(), total.z()}}});
   }
   for (size_t i = 0; i < m.members.size(); ++i) m.members[i].load = member_load[i];
 
@@ -263,7 +275,8 @@ FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int
        {"failing_members", failing},
        {"max_displacement_m", r.sized.max_displacement_m},
        {"max_utilisation", r.sized.max_utilisation},
-       {"buckling_factor", std::isfinite(r.buckling.factor) ? nlohmann::json(r.buckling.factor) : nlohmann::json(nullptr)},
+       {"buckling_factor",
+        std::isfinite(r.buckling.factor) ? nlohmann::json(r.buckling.factor) : nlohmann::json(nullptr)},
        {"compliance_knm", r.sized.compliance_knm},
        {"bending_energy_share", r.sized.bending_energy_share},
        {"orientation", spec.orientation},

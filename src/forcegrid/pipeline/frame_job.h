@@ -26,20 +26,20 @@ void boundary_tags(const Face& face, const Grid& grid, double tol, std::vector<i
 
 //! Figures of a frame analysis that compare two grids.
 struct FrameFigures {
-  double compliance_knm = 0;         //!< external work f . u
-  double bending_energy_share = 0;   //!< bending part of the strain energy
+  double compliance_knm = 0;        //!< external work f . u
+  double bending_energy_share = 0;  //!< bending part of the strain energy
   double max_displacement_m = 0;
   double max_utilisation = 0;
-  double buckling_factor = 0;        //!< lambda_cr (infinity: nothing in compression)
+  double buckling_factor = 0;  //!< lambda_cr (infinity: nothing in compression)
   double n_max_kn = 0, n_min_kn = 0, m_max_knm = 0;
 };
 
 struct FrameRun {
-  FrameModel model;         //!< members in the grid's rod order, sections sized
+  FrameModel model;  //!< members in the grid's rod order, sections sized
   SizingResult sizing;
   BucklingResult buckling;
   FrameFigures sized, reference;  //!< with the sized sections, and with the uniform reference section
-  nlohmann::json report;    //!< the "frame" section
+  nlohmann::json report;          //!< the "frame" section
 };
 
 //! Analyses and sizes grid (on face) under the project's supports and loads.

@@ -3,11 +3,11 @@
 #include <chrono>
 
 #include "forcegrid/io/cad_files.h"
-#include "forcegrid/pipeline/project_surface.h"
 #include "forcegrid/io/frame_writers.h"
 #include "forcegrid/io/output_dir.h"
 #include "forcegrid/io/report_json.h"
 #include "forcegrid/pipeline/mesh_job.h"
+#include "forcegrid/pipeline/project_surface.h"
 #include "forcegrid/pipeline/report_files.h"
 
 namespace forcegrid {
@@ -70,22 +70,28 @@ GridRun grid_project(const Project& p, const Face& face, Progress& progress) {
   grid["face_area_m2"] = face.area();
   grid.update(check_grid(face, g, qo, progress));
   grid["method"] = plain ? "advancing_front" : "trajectory_guided_advancing_front";
-  grid["priority"] = {{"trajectory_v", p.trajectory_priority}, {"boundary_v", p.boundary_priority},
+  grid["priority"] = {{"trajectory_v", p.trajectory_priority},
+                      {"boundary_v", p.boundary_priority},
                       {"layer_factor_r_m", p.layer_factor}};
-  grid["optimization"] = {{"et_total_before", opt.et_total_before}, {"et_total_after", opt.et_total_after},
+  grid["optimization"] = {{"et_total_before", opt.et_total_before},
+                          {"et_total_after", opt.et_total_after},
                           {"et_mean_before", opt.et_total_before / triangles},
                           {"et_mean_after", opt.et_total_after / triangles},
-                          {"moves", opt.moves}, {"swaps", opt.swaps}};
+                          {"moves", opt.moves},
+                          {"swaps", opt.swaps}};
   grid["aligned_share_10deg"] = r.alignment.aligned_share_10deg;
   grid["mean_alignment_deg"] = r.alignment.mean_alignment_deg;
-  grid["trajectory"] = {{"chains", r.guided.curve_nodes.size()}, {"segments", chain_segments},
-                        {"rods", trajectory_rods}, {"boundary_ends", r.guided.boundary_pins},
-                        {"crossings", r.guided.crossings}, {"dropped_pieces", r.guided.dropped_pieces}};
+  grid["trajectory"] = {{"chains", r.guided.curve_nodes.size()},
+                        {"segments", chain_segments},
+                        {"rods", trajectory_rods},
+                        {"boundary_ends", r.guided.boundary_pins},
+                        {"crossings", r.guided.crossings},
+                        {"dropped_pieces", r.guided.dropped_pieces}};
   const auto& t = r.guided.mesh.timings;
   r.report["timings"] = nlohmann::json::object();
   r.report["timings"]["grid_s"] = grid_s;
-  r.report["timings"]["grid_stages_s"] = {{"divide", t.divide_s}, {"front", t.front_s}, {"merge", t.merge_s},
-                                          {"optimize", t.optimize_s}};
+  r.report["timings"]["grid_stages_s"] = {
+      {"divide", t.divide_s}, {"front", t.front_s}, {"merge", t.merge_s}, {"optimize", t.optimize_s}};
   return r;
 }
 

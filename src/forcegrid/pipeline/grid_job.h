@@ -20,7 +20,7 @@ struct GridRun {
   GridQuality quality;
   AlignmentStats alignment;
   std::optional<FrameRun> frame;  //!< when the run went on to the frame
-  nlohmann::json report;  //!< the whole report.json
+  nlohmann::json report;          //!< the whole report.json
 };
 
 //! The principal directions at the FE nodes of an analysis.

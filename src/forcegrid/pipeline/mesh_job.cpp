@@ -31,13 +31,14 @@ nlohmann::json check_grid(const Face& face, const Grid& grid, const QualityOptio
     return std::string(s);
   };
   if (!c.area_ok())
-    progress.warn("the grid's panels cover " + num(100 * c.area_ratio, "%.1f") + " % of the face's area (flat panels on " +
-                  "this curvature explain " + num(100 * c.chordal_deficit, "%.2f") + " % less): parts are left " +
-                  "uncovered or covered twice");
+    progress.warn("the grid's panels cover " + num(100 * c.area_ratio, "%.1f") +
+                  " % of the face's area (flat panels on " + "this curvature explain " +
+                  num(100 * c.chordal_deficit, "%.2f") + " % less): parts are left " + "uncovered or covered twice");
   if (c.gap_nodes > 0)
-    progress.warn(std::to_string(c.gap_nodes) + " boundary node(s) of the grid lie on no boundary of the face (one at (" +
-                  num(c.first_gap.x(), "%.3f") + ", " + num(c.first_gap.y(), "%.3f") + ", " + num(c.first_gap.z(), "%.3f") +
-                  ")): the grid leaves a gap or a T-junction there");
+    progress.warn(std::to_string(c.gap_nodes) +
+                  " boundary node(s) of the grid lie on no boundary of the face (one at (" +
+                  num(c.first_gap.x(), "%.3f") + ", " + num(c.first_gap.y(), "%.3f") + ", " +
+                  num(c.first_gap.z(), "%.3f") + ")): the grid leaves a gap or a T-junction there");
   double shortest = 1e300;
   int below_half = 0;
   for (const auto& r : grid.rods) {
@@ -85,8 +86,8 @@ MeshJobResult run_mesh_job(const MeshJob& job, Progress& progress) {
                                     {"moves", r.mesh.optimization.moves},
                                     {"swaps", r.mesh.optimization.swaps}};
   const auto& t = r.mesh.timings;
-  report["timings"] = {{"load_s", load_s},       {"divide_s", t.divide_s}, {"front_s", t.front_s},
-                       {"optimize_s", t.optimize_s}, {"merge_s", t.merge_s}, {"write_s", write_s},
+  report["timings"] = {{"load_s", load_s},           {"divide_s", t.divide_s}, {"front_s", t.front_s},
+                       {"optimize_s", t.optimize_s}, {"merge_s", t.merge_s},   {"write_s", write_s},
                        {"total_s", seconds(t_start)}};
   add_warnings(report, progress);
   write_json(report, out.path("report.json"));

@@ -28,7 +28,7 @@ void check_selection(const Face& face, const BoundarySelection& sel) {
   for (int l : sel.loops)
     if (l >= static_cast<int>(loops.size()))
       throw InvalidInput(where + ".loops: loop " + std::to_string(l) + " does not exist (the face has " +
-                         (loops.empty()        ? std::string("no boundary: select by points or by where over all nodes")
+                         (loops.empty()       ? std::string("no boundary: select by points or by where over all nodes")
                           : loops.size() == 1 ? std::string("loop 0 only")
                                               : "loops 0 to " + std::to_string(loops.size() - 1)) +
                          "; see 'forcegrid surfaces')");
@@ -60,7 +60,8 @@ std::vector<int> select_nodes(const Grid& grid, const std::vector<int>& node_loo
     if (sel.where && (on_boundary[i] || sel.all_nodes)) chosen[i] |= (*sel.where)(grid.xyz[i]);
     if (!on_boundary[i]) continue;
     for (int l : sel.loops) chosen[i] |= node_loop[i] == l;
-    for (int e : sel.edges) chosen[i] |= std::find(node_edges[i].begin(), node_edges[i].end(), e) != node_edges[i].end();
+    for (int e : sel.edges)
+      chosen[i] |= std::find(node_edges[i].begin(), node_edges[i].end(), e) != node_edges[i].end();
   }
   double farthest = 0;
   for (const Vec3& x : sel.points) {
@@ -79,11 +80,12 @@ std::vector<int> select_nodes(const Grid& grid, const std::vector<int>& node_loo
   for (int i = 0; i < grid.node_count(); ++i)
     if (chosen[i]) out.push_back(i);
   if (out.empty())
-    throw InvalidInput(sel.describe + (sel.all_nodes        ? ": selects no node of the surface"
-                                       : sel.key == "support" ? ": selects no boundary node of the surface (nodes = \"all\" "
-                                                                "lets where choose among all nodes; points = [[x, y, z]] "
-                                                                "picks the nearest)"
-                                                              : ": selects no boundary node of the surface"));
+    throw InvalidInput(sel.describe + (sel.all_nodes ? ": selects no node of the surface"
+                                       : sel.key == "support"
+                                           ? ": selects no boundary node of the surface (nodes = \"all\" "
+                                             "lets where choose among all nodes; points = [[x, y, z]] "
+                                             "picks the nearest)"
+                                           : ": selects no boundary node of the surface"));
   return out;
 }
 

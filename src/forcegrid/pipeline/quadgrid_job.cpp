@@ -5,12 +5,12 @@
 
 #include "forcegrid/core/errors.h"
 #include "forcegrid/io/cad_files.h"
-#include "forcegrid/pipeline/project_surface.h"
 #include "forcegrid/io/output_dir.h"
 #include "forcegrid/io/report_json.h"
 #include "forcegrid/meshing/surface_mesher.h"
 #include "forcegrid/pipeline/grid_job.h"
 #include "forcegrid/pipeline/mesh_job.h"
+#include "forcegrid/pipeline/project_surface.h"
 #include "forcegrid/pipeline/trace_job.h"
 
 namespace forcegrid {
@@ -24,8 +24,11 @@ nlohmann::json figures(const QuadGrid& q) {
   nlohmann::json j = quad_quality_section(q.quality);
   j["spacing_m"] = {q.spacing.x(), q.spacing.y()};
   j["folded_triangles"] = q.folded_triangles;
-  j["distortion"] = {{"area_mean", d.area_mean}, {"area_max", d.area_max}, {"angle_mean_deg", d.angle_mean_deg},
-                     {"angle_max_deg", d.angle_max_deg}, {"flipped_triangles", d.flipped}};
+  j["distortion"] = {{"area_mean", d.area_mean},
+                     {"area_max", d.area_max},
+                     {"angle_mean_deg", d.angle_mean_deg},
+                     {"angle_max_deg", d.angle_max_deg},
+                     {"flipped_triangles", d.flipped}};
   return j;
 }
 
@@ -37,9 +40,14 @@ double reduction(double flattened, double unflattened) {
 }  // namespace
 
 nlohmann::json quad_quality_section(const QuadQuality& m) {
-  return {{"nodes", m.nodes}, {"rods", m.rods}, {"quads", m.quads}, {"other_cells", m.other_cells},
-          {"shape_index_mean_deg", m.shape_index_mean_deg}, {"shape_index_max_deg", m.shape_index_max_deg},
-          {"rod_length_mean_m", m.rod_length_mean}, {"rod_length_deviation", m.rod_length_deviation},
+  return {{"nodes", m.nodes},
+          {"rods", m.rods},
+          {"quads", m.quads},
+          {"other_cells", m.other_cells},
+          {"shape_index_mean_deg", m.shape_index_mean_deg},
+          {"shape_index_max_deg", m.shape_index_max_deg},
+          {"rod_length_mean_m", m.rod_length_mean},
+          {"rod_length_deviation", m.rod_length_deviation},
           {"planarity", m.planarity}};
 }
 
@@ -85,7 +93,8 @@ QuadGridRun quadgrid_project(const Project& p, const Face& face, Progress& progr
       for (const SurfaceCurve& c : trace.curves)
         if (c.family == family && c.uv.size() >= 2 && (!longest || c.length() > longest->length())) longest = &c;
       if (!longest)
-        throw InvalidInput(p.path + ": quadgrid.guide_lines = \"trajectories\": the analysis gave no trajectory of family " +
+        throw InvalidInput(p.path +
+                           ": quadgrid.guide_lines = \"trajectories\": the analysis gave no trajectory of family " +
                            std::string(k == 0 ? "n1" : "n2"));
       o.guides_uv[k] = longest->uv;
     }
@@ -96,13 +105,14 @@ QuadGridRun quadgrid_project(const Project& p, const Face& face, Progress& progr
   r.unflattened = make_quad_grid(face, surface, o);
   progress.end();
   if (r.flattened.grid.polygons.empty() && r.flattened.grid.triangles.empty())
-    throw MeshingError("the lattice left no cell on the surface: spacing " + std::to_string(s) + " m is too large for it");
+    throw MeshingError("the lattice left no cell on the surface: spacing " + std::to_string(s) +
+                       " m is too large for it");
 
   nlohmann::json& q = r.report;
   q["method"] = "flattening_guide_lines";
   q["flattening"] = p.quadgrid.flattening;
   q["lattice"] = p.quadgrid.lattice;
-  q["guide_lines"] = p.quadgrid.guide_trajectories    ? "trajectories"
+  q["guide_lines"] = p.quadgrid.guide_trajectories        ? "trajectories"
                      : !p.quadgrid.guide_lines.empty()    ? "3d"
                      : !p.quadgrid.guide_lines_uv.empty() ? "uv"
                                                           : "middle_iso_lines";
@@ -113,14 +123,18 @@ QuadGridRun quadgrid_project(const Project& p, const Face& face, Progress& progr
   q["grid"].update(check_grid(face, r.flattened.grid, {s, 0.75 * s, 1.5 * s}, progress));
   q["unflattened"] = figures(r.unflattened);
   q["reduction_percent"] = {
-      {"shape_index_mean", reduction(r.flattened.quality.shape_index_mean_deg, r.unflattened.quality.shape_index_mean_deg)},
-      {"rod_length_deviation", reduction(r.flattened.quality.rod_length_deviation, r.unflattened.quality.rod_length_deviation)},
+      {"shape_index_mean",
+       reduction(r.flattened.quality.shape_index_mean_deg, r.unflattened.quality.shape_index_mean_deg)},
+      {"rod_length_deviation",
+       reduction(r.flattened.quality.rod_length_deviation, r.unflattened.quality.rod_length_deviation)},
       {"planarity_excess", reduction(r.flattened.quality.planarity - 1, r.unflattened.quality.planarity - 1)}};
-  q["timings"] = {{"discrete_surface_s", surface_s}, {"flatten_s", r.flattened.flatten_s}, {"lattice_s", r.flattened.lattice_s}};
+  q["timings"] = {
+      {"discrete_surface_s", surface_s}, {"flatten_s", r.flattened.flatten_s}, {"lattice_s", r.flattened.lattice_s}};
   return r;
 }
 
-QuadGridRun run_quadgrid_job(const Project& p, const std::filesystem::path& out_dir, Progress& progress, bool with_frame) {
+QuadGridRun run_quadgrid_job(const Project& p, const std::filesystem::path& out_dir, Progress& progress,
+                             bool with_frame) {
   const auto t_start = Clock::now();
   Face face = load_project_surface(p, progress);
   StagedOutput out(out_dir);

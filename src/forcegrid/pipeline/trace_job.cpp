@@ -4,10 +4,10 @@
 
 #include "forcegrid/core/errors.h"
 #include "forcegrid/io/cad_files.h"
-#include "forcegrid/pipeline/project_surface.h"
 #include "forcegrid/io/output_dir.h"
 #include "forcegrid/io/report_json.h"
 #include "forcegrid/io/trajectory_writers.h"
+#include "forcegrid/pipeline/project_surface.h"
 
 namespace forcegrid {
 
@@ -25,11 +25,16 @@ TraceRun trace_project(const Project& p, const Face& face, Progress& progress) {
   field.build_neighbours();
 
   std::vector<Family> families;
-  if (p.trajectory_family == "n1") families = {Family::n1};
-  else if (p.trajectory_family == "n2") families = {Family::n2};
-  else if (p.trajectory_family == "both") families = {Family::n1, Family::n2};
-  else if (p.trajectory_family == "dominant") families = {Family::dominant};
-  else throw InvalidInput(p.path + ": trajectories.family must be n1, n2, dominant or both");
+  if (p.trajectory_family == "n1")
+    families = {Family::n1};
+  else if (p.trajectory_family == "n2")
+    families = {Family::n2};
+  else if (p.trajectory_family == "both")
+    families = {Family::n1, Family::n2};
+  else if (p.trajectory_family == "dominant")
+    families = {Family::dominant};
+  else
+    throw InvalidInput(p.path + ": trajectories.family must be n1, n2, dominant or both");
 
   const double h_fe = fe_mesh_size(p);
   TraceOptions o;

@@ -102,8 +102,10 @@ SurfaceLocator::SurfaceLocator(const DiscreteSurface& surface, const Vec2& perio
   for (size_t t = 0; t < s_.triangles.size(); ++t) {
     Vec2 a = Vec2::Constant(1e300), b = Vec2::Constant(-1e300);
     for (int v : s_.triangles[t]) a = a.cwiseMin(s_.uv[v]), b = b.cwiseMax(s_.uv[v]);
-    const int i0 = std::clamp(int((a.x() - lo_.x()) / cell_.x()), 0, nx_ - 1), i1 = std::clamp(int((b.x() - lo_.x()) / cell_.x()), 0, nx_ - 1);
-    const int j0 = std::clamp(int((a.y() - lo_.y()) / cell_.y()), 0, ny_ - 1), j1 = std::clamp(int((b.y() - lo_.y()) / cell_.y()), 0, ny_ - 1);
+    const int i0 = std::clamp(int((a.x() - lo_.x()) / cell_.x()), 0, nx_ - 1),
+              i1 = std::clamp(int((b.x() - lo_.x()) / cell_.x()), 0, nx_ - 1);
+    const int j0 = std::clamp(int((a.y() - lo_.y()) / cell_.y()), 0, ny_ - 1),
+              j1 = std::clamp(int((b.y() - lo_.y()) / cell_.y()), 0, ny_ - 1);
     for (int i = i0; i <= i1; ++i)
       for (int j = j0; j <= j1; ++j) buckets_[size_t(i) * ny_ + j].push_back(static_cast<int>(t));
   }
@@ -120,7 +122,9 @@ int SurfaceLocator::locate_once(const Vec2& uv, Vec3& bary) const {
     const Vec2 &a = s_.uv[tri[0]], &b = s_.uv[tri[1]], &c = s_.uv[tri[2]];
     const double area = (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
     if (area == 0) continue;
-    auto cross = [](const Vec2& p, const Vec2& q, const Vec2& r) { return (q - p).x() * (r - p).y() - (q - p).y() * (r - p).x(); };
+    auto cross = [](const Vec2& p, const Vec2& q, const Vec2& r) {
+      return (q - p).x() * (r - p).y() - (q - p).y() * (r - p).x();
+    };
     Vec3 w(cross(uv, b, c) / area, cross(a, uv, c) / area, cross(a, b, uv) / area);
     if (w.minCoeff() > best_min) best_min = w.minCoeff(), best = t, bary = w;
   }

@@ -12,9 +12,9 @@
 namespace forcegrid {
 
 struct DiscreteSurface {
-  std::vector<Vec3> xyz;  //!< #vertices [m]
-  std::vector<Vec2> uv;   //!< #vertices, unwrapped: a vertex on a seam has one copy per side
-  std::vector<int> node;  //!< #vertices: the mesh node each copy comes from (seam copies share it)
+  std::vector<Vec3> xyz;                      //!< #vertices [m]
+  std::vector<Vec2> uv;                       //!< #vertices, unwrapped: a vertex on a seam has one copy per side
+  std::vector<int> node;                      //!< #vertices: the mesh node each copy comes from (seam copies share it)
   std::vector<std::array<int, 3>> triangles;  //!< counter-clockwise in (u,v)
   //! #vertices: 1 where the vertex lies on a real boundary edge of the face (not a seam, not a pole).
   std::vector<std::uint8_t> on_boundary;

@@ -1,7 +1,7 @@
 #include "forcegrid/quadgrid/flatten.h"
 
-#include <Eigen/SparseCholesky>
 #include <Eigen/SVD>
+#include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -219,7 +219,8 @@ FlatSurface flatten(const DiscreteSurface& s, Flattening method, int iterations)
   f.distortion = measure_distortion(s, f.xy);
   // Where the surface is far from developable a triangle can still be turned over (the iterations
   // pass through such states): go on, up to four times as long, until none is.
-  for (int extra = 0; method != Flattening::conformal && f.distortion.flipped > 0 && extra < 3 * iterations; extra += 20) {
+  for (int extra = 0; method != Flattening::conformal && f.distortion.flipped > 0 && extra < 3 * iterations;
+       extra += 20) {
     local_global(s, t, method, 20, f.xy);
     f.distortion = measure_distortion(s, f.xy);
   }

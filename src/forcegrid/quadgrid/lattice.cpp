@@ -32,7 +32,8 @@ class Builder {
     s_min_ = std::min(o.s1, o.s2);
     for (size_t t = 0; t < s_.triangles.size(); ++t)
       for (int k = 0; k < 3; ++k) {
-        auto& sides = edge_triangles_.try_emplace(key(s_.triangles[t][k], s_.triangles[t][(k + 1) % 3]), Edge{-1, -1}).first->second;
+        auto& sides = edge_triangles_.try_emplace(key(s_.triangles[t][k], s_.triangles[t][(k + 1) % 3]), Edge{-1, -1})
+                          .first->second;
         (sides[0] < 0 ? sides[0] : sides[1]) = static_cast<int>(t);
       }
     for (size_t l = 0; l < s_.loops.size(); ++l) {
@@ -69,7 +70,7 @@ class Builder {
   LatticeOptions o_;
   double s_min_ = 1;
   std::map<Edge, Edge> edge_triangles_;
-  std::map<Edge, std::array<int, 2>> boundary_edge_;  // edge -> (loop, position)
+  std::map<Edge, std::array<int, 2>> boundary_edge_;            // edge -> (loop, position)
   std::map<std::pair<int, int>, std::array<int, 2>> by_nodes_;  // directed mesh-node pair -> (loop, position)
   std::array<std::vector<double>, 2> field_;
   std::vector<SurfacePoint> nodes_;
@@ -127,7 +128,8 @@ class Builder {
 
   void count_folds() {
     for (const auto& t : s_.triangles) {
-      const Vec2 a(field_[0][t[0]], field_[1][t[0]]), b(field_[0][t[1]], field_[1][t[1]]), c(field_[0][t[2]], field_[1][t[2]]);
+      const Vec2 a(field_[0][t[0]], field_[1][t[0]]), b(field_[0][t[1]], field_[1][t[1]]),
+          c(field_[0][t[2]], field_[1][t[2]]);
       const double plane_area = cross2(xy_[t[1]] - xy_[t[0]], xy_[t[2]] - xy_[t[0]]);
       const double phi_area = cross2(b - a, c - a);
       // Where the two families run parallel the image of the triangle is (nearly) flat.
@@ -242,9 +244,11 @@ class Builder {
       const double g0 = value(g, points[k]), g1 = value(g, points[k + 1]);
       std::vector<long> whole;
       if (g1 > g0)
-        for (long j = static_cast<long>(std::floor(g0)) + 1; j <= static_cast<long>(std::floor(g1)); ++j) whole.push_back(j);
+        for (long j = static_cast<long>(std::floor(g0)) + 1; j <= static_cast<long>(std::floor(g1)); ++j)
+          whole.push_back(j);
       else
-        for (long j = static_cast<long>(std::ceil(g0)) - 1; j >= static_cast<long>(std::ceil(g1)); --j) whole.push_back(j);
+        for (long j = static_cast<long>(std::ceil(g0)) - 1; j >= static_cast<long>(std::ceil(g1)); --j)
+          whole.push_back(j);
       for (long j : whole) {
         const double lambda = std::clamp((double(j) - g0) / (g1 - g0), 0.0, 1.0);
         SurfacePoint p;
@@ -349,14 +353,16 @@ class Builder {
         kept.push_back(e);
       }
       if (kept.size() > 3 && mergeable(kept.front(), kept.back())) {
-        if (nodes_[kept.back().node].kind == SurfacePoint::corner && nodes_[kept.front().node].kind != SurfacePoint::corner) {
+        if (nodes_[kept.back().node].kind == SurfacePoint::corner &&
+            nodes_[kept.front().node].kind != SurfacePoint::corner) {
           merged_.push_back({kept.back().node, kept.front().node});
           kept.front() = kept.back();
         } else {
           merged_.push_back({kept.front().node, kept.back().node});
         }
         kept.pop_back();
-        std::sort(kept.begin(), kept.end(), [](const BoundaryEntry& a, const BoundaryEntry& b) { return a.pos < b.pos; });
+        std::sort(kept.begin(), kept.end(),
+                  [](const BoundaryEntry& a, const BoundaryEntry& b) { return a.pos < b.pos; });
       }
       // Long stretches without a line (the boundary running along the lattice) get nodes about s apart.
       std::vector<BoundaryEntry> filled;
@@ -367,22 +373,26 @@ class Builder {
         filled.push_back(a);
         double end = b.pos <= a.pos ? b.pos + n : b.pos;
         bool seam_between = a.seam || b.seam;
-        for (int k = static_cast<int>(std::floor(a.pos)); k < end && !seam_between; ++k) seam_between = is_seam(int(l), k % n);
+        for (int k = static_cast<int>(std::floor(a.pos)); k < end && !seam_between; ++k)
+          seam_between = is_seam(int(l), k % n);
         if (seam_between) continue;
         std::vector<double> arc{0};
         std::vector<double> at{a.pos};
         for (double p = std::floor(a.pos) + 1; p < end; p += 1) at.push_back(p);
         at.push_back(end);
         for (size_t r = 1; r < at.size(); ++r)
-          arc.push_back(arc.back() + (loop_point(int(l), std::fmod(at[r], n)) - loop_point(int(l), std::fmod(at[r - 1], n))).norm());
+          arc.push_back(arc.back() +
+                        (loop_point(int(l), std::fmod(at[r], n)) - loop_point(int(l), std::fmod(at[r - 1], n))).norm());
         const int pieces = static_cast<int>(std::round(arc.back() / s_min_));
         for (int piece = 1; piece < pieces && arc.back() > 1.5 * s_min_; ++piece) {
           const double want = arc.back() * piece / pieces;
           size_t r = 1;
           while (r + 1 < arc.size() && arc[r] < want) ++r;
-          const double pos = at[r - 1] + (at[r] - at[r - 1]) * (want - arc[r - 1]) / std::max(1e-300, arc[r] - arc[r - 1]);
+          const double pos =
+              at[r - 1] + (at[r] - at[r - 1]) * (want - arc[r - 1]) / std::max(1e-300, arc[r] - arc[r - 1]);
           const double wrapped = std::fmod(pos, n);
-          filled.push_back({int(l), add_node(loop_surface_point(int(l), wrapped, SurfacePoint::boundary)), wrapped, false});
+          filled.push_back(
+              {int(l), add_node(loop_surface_point(int(l), wrapped, SurfacePoint::boundary)), wrapped, false});
         }
       }
       for (size_t q = 0; q < filled.size(); ++q) {

@@ -21,15 +21,15 @@ struct SurfacePoint {
 
 struct Lattice {
   std::vector<SurfacePoint> nodes;
-  std::vector<std::array<int, 2>> rods;    //!< a < b
-  std::vector<std::vector<int>> cells;     //!< counter-clockwise in the plane
-  int folded_triangles = 0;                //!< triangles where the two line families run parallel or fold
+  std::vector<std::array<int, 2>> rods;  //!< a < b
+  std::vector<std::vector<int>> cells;   //!< counter-clockwise in the plane
+  int folded_triangles = 0;              //!< triangles where the two line families run parallel or fold
 };
 
 struct LatticeOptions {
-  double s1 = 1.0, s2 = 1.0;  //!< spacing of the lines offset from guide 1, from guide 2 [plane units]
-  int boundary_relaxation = 0;   //!< rounds that even out the boundary rods (0: nodes where the lines end)
-  double merge = 0.5;         //!< boundary points closer than merge * min(s1, s2) become one node
+  double s1 = 1.0, s2 = 1.0;    //!< spacing of the lines offset from guide 1, from guide 2 [plane units]
+  int boundary_relaxation = 0;  //!< rounds that even out the boundary rods (0: nodes where the lines end)
+  double merge = 0.5;           //!< boundary points closer than merge * min(s1, s2) become one node
 };
 
 //! Lays the lattice out. xy: the surface's vertices in the plane; guides: two polylines in it.

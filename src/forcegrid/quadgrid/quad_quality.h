@@ -6,9 +6,9 @@
 namespace forcegrid {
 
 struct QuadQuality {
-  int nodes = 0, rods = 0, quads = 0, other_cells = 0;  //!< other: triangles and polygons that are not quads
+  int nodes = 0, rods = 0, quads = 0, other_cells = 0;       //!< other: triangles and polygons that are not quads
   double shape_index_mean_deg = 0, shape_index_max_deg = 0;  //!< mean, max over quad corners of |angle - 90|
-  double rod_length_mean = 0, rod_length_deviation = 0;     //!< mean [m], std / mean
+  double rod_length_mean = 0, rod_length_deviation = 0;      //!< mean [m], std / mean
   double planarity = 1;  //!< 1 + mean over quads of (mean corner distance to the best-fit plane) / (half perimeter)
 };
 

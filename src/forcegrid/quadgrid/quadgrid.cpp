@@ -18,8 +18,8 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 //! points off the surface (a hole, a trimmed corner) are left out and the line joins across. Where
 //! it leaves or enters the surface, the crossing is found by bisection, so the line reaches the
 //! boundary.
-std::vector<Vec2> guide_in_plane(const std::vector<Vec2>& uv, const SurfaceLocator& locate,
-                                 const DiscreteSurface& s, const std::vector<Vec2>& xy) {
+std::vector<Vec2> guide_in_plane(const std::vector<Vec2>& uv, const SurfaceLocator& locate, const DiscreteSurface& s,
+                                 const std::vector<Vec2>& xy) {
   auto plane = [&](const Vec2& p, Vec2& out) {
     Vec3 w;
     const int t = locate.locate(p, w);
@@ -57,7 +57,8 @@ std::vector<int> merge_close(std::vector<Vec3>& xyz, double tol) {
   std::vector<int> order(n), rep(n);
   std::iota(order.begin(), order.end(), 0);
   std::iota(rep.begin(), rep.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return xyz[a].x() != xyz[b].x() ? xyz[a].x() < xyz[b].x() : a < b; });
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return xyz[a].x() != xyz[b].x() ? xyz[a].x() < xyz[b].x() : a < b; });
   for (int i = 0; i < n; ++i) {
     const int a = order[i];
     if (rep[a] != a) continue;
@@ -144,8 +145,10 @@ void triangulate_quads(Grid& g) {
   for (const auto& p : g.polygons) {
     if (p.size() == 4) {
       const bool ac = (g.xyz[p[0]] - g.xyz[p[2]]).norm() <= (g.xyz[p[1]] - g.xyz[p[3]]).norm();
-      if (ac) g.triangles.push_back({p[0], p[1], p[2]}), g.triangles.push_back({p[0], p[2], p[3]});
-      else g.triangles.push_back({p[0], p[1], p[3]}), g.triangles.push_back({p[1], p[2], p[3]});
+      if (ac)
+        g.triangles.push_back({p[0], p[1], p[2]}), g.triangles.push_back({p[0], p[2], p[3]});
+      else
+        g.triangles.push_back({p[0], p[1], p[3]}), g.triangles.push_back({p[1], p[2], p[3]});
     } else {
       for (size_t k = 1; k + 1 < p.size(); ++k) g.triangles.push_back({p[0], p[int(k)], p[int(k) + 1]});
     }
@@ -215,8 +218,10 @@ QuadGrid make_quad_grid(const Face& face, const DiscreteSurface& s, const QuadGr
     for (int v : cell)
       if (c.empty() || c.back() != index[v]) c.push_back(index[v]);
     while (c.size() > 1 && c.front() == c.back()) c.pop_back();
-    if (c.size() == 3) g.triangles.push_back({c[0], c[1], c[2]});
-    else if (c.size() > 3) g.polygons.push_back(std::move(c));
+    if (c.size() == 3)
+      g.triangles.push_back({c[0], c[1], c[2]});
+    else if (c.size() > 3)
+      g.polygons.push_back(std::move(c));
   }
   rebuild_rods(g);
   r.quality = measure_quad_quality(g);

@@ -13,9 +13,9 @@
 namespace forcegrid {
 
 struct QuadGridOptions {
-  double spacing = 2.0;         //!< s: between the lines that run along guide line 1 [m]
-  double spacing_across = 0;    //!< s2: between the lines along guide line 2 [m]; 0: s
-  bool flatten = true;          //!< false: the lattice directly in (u,v), scaled to metres
+  double spacing = 2.0;       //!< s: between the lines that run along guide line 1 [m]
+  double spacing_across = 0;  //!< s2: between the lines along guide line 2 [m]; 0: s
+  bool flatten = true;        //!< false: the lattice directly in (u,v), scaled to metres
   Flattening flattening = Flattening::rigid;
   int iterations = 60;
   //! rectangular: a lattice of squares (s by s2) in the plane, along guide line 1's mean direction
@@ -24,17 +24,17 @@ struct QuadGridOptions {
   bool offset_lines = false;
   //! rectangular lattice: s and s2 changed a little so that whole cells span the guide lines.
   bool fit_spacing = true;
-  bool triangulate = false;     //!< split each quad along its shorter diagonal
+  bool triangulate = false;  //!< split each quad along its shorter diagonal
   //! Two guide lines as (u,v) polylines; empty: the face's middle iso-lines (u = mid, v = mid).
   std::array<std::vector<Vec2>, 2> guides_uv;
 };
 
 struct QuadGrid {
-  Grid grid;                       //!< quads (and boundary polygons) as Grid::polygons, or triangles
-  QuadQuality quality;             //!< of the quad grid (before any triangulation)
-  FlatteningDistortion distortion; //!< of the plane the lattice was laid out in
+  Grid grid;                        //!< quads (and boundary polygons) as Grid::polygons, or triangles
+  QuadQuality quality;              //!< of the quad grid (before any triangulation)
+  FlatteningDistortion distortion;  //!< of the plane the lattice was laid out in
   int folded_triangles = 0;
-  Vec2 spacing{0, 0};              //!< s and s2 as laid out (after fitting) [m]
+  Vec2 spacing{0, 0};  //!< s and s2 as laid out (after fitting) [m]
   double flatten_s = 0, lattice_s = 0;
 };
 

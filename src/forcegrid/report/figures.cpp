@@ -1,10 +1,10 @@
 #include "forcegrid/report/figures.h"
 
 #include <algorithm>
-#include <cmath>
-#include <filesystem>
 #include <atomic>
+#include <cmath>
 #include <exception>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <thread>
@@ -24,7 +24,7 @@ std::map<std::pair<int, int>, size_t> rod_index(const Grid& g) {
 }
 
 Rgb categorical(int k) {
-  static const std::vector<Rgb> c{{0.12, 0.47, 0.71}, {1.0, 0.5, 0.05}, {0.17, 0.63, 0.17}, {0.84, 0.15, 0.16},
+  static const std::vector<Rgb> c{{0.12, 0.47, 0.71}, {1.0, 0.5, 0.05},   {0.17, 0.63, 0.17}, {0.84, 0.15, 0.16},
                                   {0.58, 0.4, 0.74},  {0.55, 0.34, 0.29}, {0.89, 0.47, 0.76}, {0.5, 0.5, 0.5},
                                   {0.74, 0.74, 0.13}, {0.09, 0.75, 0.81}};
   return c[k % c.size()];
@@ -49,11 +49,13 @@ std::vector<Figure> write_figures(const FigureData& d, const std::string& dir) {
     RodTag t = g.rod_tags[rod_of(a, b)];
     return t == RodTag::trajectory ? kTrajectory : t == RodTag::boundary ? kBoundary : kInterior;
   };
-  const std::vector<std::pair<std::string, Rgb>> tags{{"trajectory rod", kTrajectory}, {"boundary rod", kBoundary},
-                                                     {"interior rod", kInterior}};
+  const std::vector<std::pair<std::string, Rgb>> tags{
+      {"trajectory rod", kTrajectory}, {"boundary rod", kBoundary}, {"interior rod", kInterior}};
   for (View v : {View::plan(), View::elevation(), View::perspective()}) {
     v.title = "grid, " + v.title + " (" + std::to_string(g.rods.size()) + " rods)";
-    std::string name = v.elevation_deg == 90 ? "grid_plan.png" : v.elevation_deg == 0 ? "grid_elevation.png" : "grid_3d.png";
+    std::string name = v.elevation_deg == 90  ? "grid_plan.png"
+                       : v.elevation_deg == 0 ? "grid_elevation.png"
+                                              : "grid_3d.png";
     add(name, v.title, [&, v](const std::string& path) {
       Picture p(W, H, v, g.xyz, true);
       p.surface(g.xyz, g.triangles, {}, tag_colour, 1.2);
@@ -66,7 +68,8 @@ std::vector<Figure> write_figures(const FigureData& d, const std::string& dir) {
     add("quality_et.png", "element quality E(T)", [&](const std::string& path) {
       ColourScale s{1.0, 1.3, false, "E(T), 1: ideal"};
       Picture p(W, H, {-35, 30, "element quality E(T)"}, g.xyz, true);
-      p.surface(g.xyz, g.triangles, [&](size_t t) { return s.at(d.triangle_et[t]); }, {}, 1.0);
+      p.surface(
+          g.xyz, g.triangles, [&](size_t t) { return s.at(d.triangle_et[t]); }, {}, 1.0);
       p.legend(s);
       p.caption("seed 1, eq. (6); colour clipped at 1.3");
       p.write_png(path);
@@ -74,59 +77,75 @@ std::vector<Figure> write_figures(const FigureData& d, const std::string& dir) {
   add("rod_lengths.png", "rod lengths", [&](const std::string& path) {
     std::vector<double> lengths;
     for (const auto& r : g.rods) lengths.push_back((g.xyz[r[1]] - g.xyz[r[0]]).norm());
-    histogram_png(lengths, d.h_min, d.h_max, "rod length [m]", "rod lengths (target " + std::to_string(d.h).substr(0, 4) + " m)", path);
+    histogram_png(lengths, d.h_min, d.h_max, "rod length [m]",
+                  "rod lengths (target " + std::to_string(d.h).substr(0, 4) + " m)", path);
   });
-  if (!d.fe_force.empty()) add("trajectories.png", "trajectories over the principal-force field", [&](const std::string& path) {
-    ColourScale s{0, *std::max_element(d.fe_force.begin(), d.fe_force.end()), false, "max(|N1|, |N2|) [kN/m]"};
-    Picture p(W, H, {-35, 30, "principal stress trajectories over the membrane force"}, d.fe_xyz, true);
-    p.surface(d.fe_xyz, d.fe_triangles, [&](size_t t) {
-      const auto& tri = d.fe_triangles[t];
-      return s.at((d.fe_force[tri[0]] + d.fe_force[tri[1]] + d.fe_force[tri[2]]) / 3.0);
-    }, {}, 1.0);
-    std::vector<std::array<Vec3, 2>> lines;
-    for (const auto& c : d.trajectories)
-      for (size_t i = 1; i < c.size(); ++i) lines.push_back({c[i - 1], c[i]});
-    p.segments(lines, std::vector<Rgb>(lines.size(), Rgb{0.05, 0.05, 0.05}), 2.5);
-    p.legend(s);
-    p.caption(std::to_string(d.trajectories.size()) + " trajectories (black) on the shell analysis");
-    p.write_png(path);
-  });
+  if (!d.fe_force.empty())
+    add("trajectories.png", "trajectories over the principal-force field", [&](const std::string& path) {
+      ColourScale s{0, *std::max_element(d.fe_force.begin(), d.fe_force.end()), false, "max(|N1|, |N2|) [kN/m]"};
+      Picture p(W, H, {-35, 30, "principal stress trajectories over the membrane force"}, d.fe_xyz, true);
+      p.surface(
+          d.fe_xyz, d.fe_triangles,
+          [&](size_t t) {
+            const auto& tri = d.fe_triangles[t];
+            return s.at((d.fe_force[tri[0]] + d.fe_force[tri[1]] + d.fe_force[tri[2]]) / 3.0);
+          },
+          {}, 1.0);
+      std::vector<std::array<Vec3, 2>> lines;
+      for (const auto& c : d.trajectories)
+        for (size_t i = 1; i < c.size(); ++i) lines.push_back({c[i - 1], c[i]});
+      p.segments(lines, std::vector<Rgb>(lines.size(), Rgb{0.05, 0.05, 0.05}), 2.5);
+      p.legend(s);
+      p.caption(std::to_string(d.trajectories.size()) + " trajectories (black) on the shell analysis");
+      p.write_png(path);
+    });
   // The frame's pictures: the grid in 3D on a pale surface, each rod in the colour of its member.
   auto frame_picture = [&](const std::string& path, const std::string& title, const std::function<Rgb(size_t)>& colour,
                            const std::function<void(Picture&)>& legend) {
     Picture p(W, H, {-35, 30, title}, g.xyz, true);
-    p.surface(g.xyz, g.triangles, [](size_t) { return Rgb{0.95, 0.95, 0.95}; },
-              [&](int a, int b) { return colour(rod_of(a, b)); }, 2.0);
+    p.surface(
+        g.xyz, g.triangles,
+        [](size_t) {
+          return Rgb{0.95, 0.95, 0.95};
+        },
+        [&](int a, int b) { return colour(rod_of(a, b)); }, 2.0);
     legend(p);
     p.write_png(path);
   };
-  if (d.rod_axial_kn.size() == g.rods.size() && !g.rods.empty()) add("frame_axial.png", "rods by axial force", [&](const std::string& path) {
-    auto [lo, hi] = std::minmax_element(d.rod_axial_kn.begin(), d.rod_axial_kn.end());
-    ColourScale s{*lo, *hi, true, "N [kN], tension +"};
-    frame_picture(path, "rods by axial force", [&](size_t r) { return s.at(d.rod_axial_kn[r]); },
-                  [&](Picture& p) { p.legend(s); });
-  });
-  if (d.rod_utilisation.size() == g.rods.size() && !g.rods.empty()) add("frame_utilisation.png", "rods by utilisation", [&](const std::string& path) {
-    double top = std::max(1.0, *std::max_element(d.rod_utilisation.begin(), d.rod_utilisation.end()));
-    ColourScale s{0, top, false, "utilisation u"};
-    frame_picture(path, "rods by utilisation", [&](size_t r) { return s.at(d.rod_utilisation[r]); },
-                  [&](Picture& p) { p.legend(s); });
-  });
-  if (d.rod_section.size() == g.rods.size() && !g.rods.empty()) add("frame_sections.png", "rods by section", [&](const std::string& path) {
-    // Sections in use, most used first, each its colour.
-    std::map<int, int> used;
-    for (int s : d.rod_section) ++used[s];
-    std::vector<std::pair<int, int>> by_use(used.begin(), used.end());
-    std::stable_sort(by_use.begin(), by_use.end(), [](auto a, auto b) { return a.second > b.second; });
-    std::map<int, Rgb> colour;
-    std::vector<std::pair<std::string, Rgb>> key;
-    for (size_t k = 0; k < by_use.size(); ++k) {
-      colour[by_use[k].first] = categorical(static_cast<int>(k));
-      key.push_back({d.section_names.at(by_use[k].first) + " (" + std::to_string(by_use[k].second) + ")", colour[by_use[k].first]});
-    }
-    frame_picture(path, "rods by section", [&](size_t r) { return colour.at(d.rod_section[r]); },
-                  [&](Picture& p) { p.key(key); });
-  });
+  if (d.rod_axial_kn.size() == g.rods.size() && !g.rods.empty())
+    add("frame_axial.png", "rods by axial force", [&](const std::string& path) {
+      auto [lo, hi] = std::minmax_element(d.rod_axial_kn.begin(), d.rod_axial_kn.end());
+      ColourScale s{*lo, *hi, true, "N [kN], tension +"};
+      frame_picture(
+          path, "rods by axial force", [&](size_t r) { return s.at(d.rod_axial_kn[r]); },
+          [&](Picture& p) { p.legend(s); });
+    });
+  if (d.rod_utilisation.size() == g.rods.size() && !g.rods.empty())
+    add("frame_utilisation.png", "rods by utilisation", [&](const std::string& path) {
+      double top = std::max(1.0, *std::max_element(d.rod_utilisation.begin(), d.rod_utilisation.end()));
+      ColourScale s{0, top, false, "utilisation u"};
+      frame_picture(
+          path, "rods by utilisation", [&](size_t r) { return s.at(d.rod_utilisation[r]); },
+          [&](Picture& p) { p.legend(s); });
+    });
+  if (d.rod_section.size() == g.rods.size() && !g.rods.empty())
+    add("frame_sections.png", "rods by section", [&](const std::string& path) {
+      // Sections in use, most used first, each its colour.
+      std::map<int, int> used;
+      for (int s : d.rod_section) ++used[s];
+      std::vector<std::pair<int, int>> by_use(used.begin(), used.end());
+      std::stable_sort(by_use.begin(), by_use.end(), [](auto a, auto b) { return a.second > b.second; });
+      std::map<int, Rgb> colour;
+      std::vector<std::pair<std::string, Rgb>> key;
+      for (size_t k = 0; k < by_use.size(); ++k) {
+        colour[by_use[k].first] = categorical(static_cast<int>(k));
+        key.push_back({d.section_names.at(by_use[k].first) + " (" + std::to_string(by_use[k].second) + ")",
+                       colour[by_use[k].first]});
+      }
+      frame_picture(
+          path, "rods by section", [&](size_t r) { return colour.at(d.rod_section[r]); },
+          [&](Picture& p) { p.key(key); });
+    });
 
   // Draw: as many threads as cores (at most 4); the first failure is rethrown here.
   const unsigned workers = std::clamp(std::thread::hardware_concurrency(), 1u, 4u);

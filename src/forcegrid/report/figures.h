@@ -17,7 +17,7 @@ struct FigureData {
   // The shell analysis (or empty): FE mesh and the larger principal force magnitude at its nodes.
   std::vector<Vec3> fe_xyz;
   std::vector<std::array<int, 3>> fe_triangles;
-  std::vector<double> fe_force;     //!< #FE nodes max(|N1|, |N2|) [kN/m]
+  std::vector<double> fe_force;  //!< #FE nodes max(|N1|, |N2|) [kN/m]
   std::vector<std::vector<Vec3>> trajectories;
   // The frame (or empty): per rod of grid.
   std::vector<double> rod_axial_kn, rod_utilisation;

@@ -41,10 +41,14 @@ std::string slurp(const std::string& path) {
 std::string escape(const std::string& s) {
   std::string out;
   for (char c : s) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else out += c;
+    if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '&')
+      out += "&amp;";
+    else
+      out += c;
   }
   return out;
 }
@@ -70,8 +74,10 @@ std::string cell(const nlohmann::json& v) {
   if (v.is_number()) {
     char buf[32];
     double x = v.get<double>();
-    if (std::abs(x) >= 1e4) std::snprintf(buf, sizeof buf, "%.0f", x);
-    else std::snprintf(buf, sizeof buf, std::abs(x) < 1e-3 && x != 0 ? "%.3e" : "%.4g", x);
+    if (std::abs(x) >= 1e4)
+      std::snprintf(buf, sizeof buf, "%.0f", x);
+    else
+      std::snprintf(buf, sizeof buf, std::abs(x) < 1e-3 && x != 0 ? "%.3e" : "%.4g", x);
     return buf;
   }
   if (v.is_boolean()) return v.get<bool>() ? "yes" : "no";
@@ -103,13 +109,22 @@ std::string table(const std::string& title, const nlohmann::json& section,
 std::string compare_table(const nlohmann::json& c) {
   if (!c.is_object()) return "";
   const std::vector<std::pair<std::string, std::string>> rows{
-      {"members", "members (NE)"}, {"nodes", "nodes (NP)"}, {"n_max_kn", "N max [kN]"}, {"n_min_kn", "N min [kN]"},
-      {"m_max_knm", "M max [kN m]"}, {"width_mm", "width [mm]"}, {"height_mm", "height [mm]"}, {"steel_kg", "steel [kg]"},
-      {"steel_above_floor_kg", "steel above the floor [kg]"}, {"max_utilisation", "max utilisation"},
-      {"buckling_factor", "buckling factor"}, {"reference.compliance_knm", "reference: compliance [kN m]"},
+      {"members", "members (NE)"},
+      {"nodes", "nodes (NP)"},
+      {"n_max_kn", "N max [kN]"},
+      {"n_min_kn", "N min [kN]"},
+      {"m_max_knm", "M max [kN m]"},
+      {"width_mm", "width [mm]"},
+      {"height_mm", "height [mm]"},
+      {"steel_kg", "steel [kg]"},
+      {"steel_above_floor_kg", "steel above the floor [kg]"},
+      {"max_utilisation", "max utilisation"},
+      {"buckling_factor", "buckling factor"},
+      {"reference.compliance_knm", "reference: compliance [kN m]"},
       {"reference.bending_energy_share", "reference: bending energy share"},
       {"reference.max_displacement_m", "reference: max displacement [m]"},
-      {"reference.max_utilisation", "reference: max utilisation"}, {"reference.buckling_factor", "reference: buckling factor"}};
+      {"reference.max_utilisation", "reference: max utilisation"},
+      {"reference.buckling_factor", "reference: buckling factor"}};
   std::string s = "<div><h2>Comparison</h2>\n<table>\n<tr><th></th><th>forcegrid</th><th>" +
                   escape(c["other"].value("source", "other")) + "</th></tr>\n";
   auto get = [](const nlohmann::json& row, const std::string& key) {
@@ -118,8 +133,10 @@ std::string compare_table(const nlohmann::json& c) {
     return row.value(key.substr(0, dot), nlohmann::json::object()).value(key.substr(dot + 1), nlohmann::json());
   };
   for (const auto& [key, label] : rows)
-    s += "<tr><th>" + label + "</th><td>" + cell(get(c["forcegrid"], key)) + "</td><td>" + cell(get(c["other"], key)) + "</td></tr>\n";
-  return s + "</table>\n<p>steel ratio (forcegrid &divide; other): " + cell(c.value("steel_ratio", nlohmann::json())) + "</p></div>\n";
+    s += "<tr><th>" + label + "</th><td>" + cell(get(c["forcegrid"], key)) + "</td><td>" + cell(get(c["other"], key)) +
+         "</td></tr>\n";
+  return s + "</table>\n<p>steel ratio (forcegrid &divide; other): " + cell(c.value("steel_ratio", nlohmann::json())) +
+         "</p></div>\n";
 }
 
 const char* kStyle = R"(
@@ -274,28 +291,59 @@ void write_html_report(const FigureData& d, const std::vector<Figure>& figures, 
     o << "</ul></div>\n";
   }
   o << "<div id=\"viewer\"><canvas id=\"view\"></canvas><div id=\"layers\"></div><div id=\"legend\"></div></div>\n";
-  o << "<p>Drag to orbit, scroll to zoom, right-drag to pan; the boxes toggle the layers.</p>\n<div class=\"tables\">\n";
-  o << table("Surface", surface, {{"source", "source"}, {"area_m2", "area [m&sup2;]"}, {"loops", "boundary loops"},
-                                  {"holes", "holes"}, {"seam", "seam"}, {"pole", "pole"}});
+  o << "<p>Drag to orbit, scroll to zoom, right-drag to pan; the boxes toggle the layers.</p>\n<div "
+       "class=\"tables\">\n";
+  o << table("Surface", surface,
+             {{"source", "source"},
+              {"area_m2", "area [m&sup2;]"},
+              {"loops", "boundary loops"},
+              {"holes", "holes"},
+              {"seam", "seam"},
+              {"pole", "pole"}});
   o << table("Grid", report.value("grid", nlohmann::json()),
-             {{"method", "method"}, {"nodes", "nodes"}, {"rods", "rods"}, {"triangles", "triangles"},
-              {"size_m.target", "target length h [m]"}, {"rods_in_range", "rods in [h_min, h_max]"},
-              {"rod_length_m.mean", "mean rod length [m]"}, {"rod_length_m.cv", "rod-length cv"},
-              {"et_mean", "mean E(T)"}, {"et_max", "max E(T)"}, {"min_angle_deg", "min angle [&deg;]"},
-              {"irregular_valence_share", "irregular valence"}, {"aligned_share_10deg", "aligned share (10&deg;)"},
-              {"mean_alignment_deg", "mean alignment [&deg;]"}, {"trajectory.rods", "trajectory rods"},
-              {"optimization.et_mean_before", "E(T) before optimisation"}, {"optimization.et_mean_after", "E(T) after"}});
+             {{"method", "method"},
+              {"nodes", "nodes"},
+              {"rods", "rods"},
+              {"triangles", "triangles"},
+              {"size_m.target", "target length h [m]"},
+              {"rods_in_range", "rods in [h_min, h_max]"},
+              {"rod_length_m.mean", "mean rod length [m]"},
+              {"rod_length_m.cv", "rod-length cv"},
+              {"et_mean", "mean E(T)"},
+              {"et_max", "max E(T)"},
+              {"min_angle_deg", "min angle [&deg;]"},
+              {"irregular_valence_share", "irregular valence"},
+              {"aligned_share_10deg", "aligned share (10&deg;)"},
+              {"mean_alignment_deg", "mean alignment [&deg;]"},
+              {"trajectory.rods", "trajectory rods"},
+              {"optimization.et_mean_before", "E(T) before optimisation"},
+              {"optimization.et_mean_after", "E(T) after"}});
   o << table("Trajectories", report.value("trajectories", nlohmann::json()),
-             {{"family", "family"}, {"count", "curves"}, {"total_length_m", "length [m]"},
-              {"target_spacing_m", "target spacing [m]"}, {"spacing_m.mean", "mean spacing [m]"}, {"closed", "closed"}});
+             {{"family", "family"},
+              {"count", "curves"},
+              {"total_length_m", "length [m]"},
+              {"target_spacing_m", "target spacing [m]"},
+              {"spacing_m.mean", "mean spacing [m]"},
+              {"closed", "closed"}});
   o << table("Frame", report.value("frame", nlohmann::json()),
-             {{"members", "members"}, {"nodes", "nodes"}, {"steel_kg", "steel [kg]"},
-              {"steel_floor_kg", "steel, all at the lightest section [kg]"}, {"steel_above_floor_kg", "steel above it [kg]"},
-              {"members_above_floor", "members above the lightest"}, {"width_mm", "width [mm]"}, {"height_mm", "height [mm]"},
-              {"n_max_kn", "N max [kN]"}, {"n_min_kn", "N min [kN]"}, {"m_max_knm", "M max [kN m]"},
-              {"max_utilisation", "max utilisation"}, {"failing_members", "failing members"},
-              {"buckling_factor", "buckling factor &lambda;<sub>cr</sub>"}, {"max_displacement_m", "max displacement [m]"},
-              {"iterations", "sizing iterations"}, {"orientation", "section orientation"}, {"load_transfer", "load transfer"}});
+             {{"members", "members"},
+              {"nodes", "nodes"},
+              {"steel_kg", "steel [kg]"},
+              {"steel_floor_kg", "steel, all at the lightest section [kg]"},
+              {"steel_above_floor_kg", "steel above it [kg]"},
+              {"members_above_floor", "members above the lightest"},
+              {"width_mm", "width [mm]"},
+              {"height_mm", "height [mm]"},
+              {"n_max_kn", "N max [kN]"},
+              {"n_min_kn", "N min [kN]"},
+              {"m_max_knm", "M max [kN m]"},
+              {"max_utilisation", "max utilisation"},
+              {"failing_members", "failing members"},
+              {"buckling_factor", "buckling factor &lambda;<sub>cr</sub>"},
+              {"max_displacement_m", "max displacement [m]"},
+              {"iterations", "sizing iterations"},
+              {"orientation", "section orientation"},
+              {"load_transfer", "load transfer"}});
   o << compare_table(report.value("compare", nlohmann::json())) << "</div>\n<h2>Pictures</h2>\n";
   for (const Figure& f : figures)
     o << "<figure><img alt=\"" << escape(f.title) << "\" src=\"data:image/png;base64,"
@@ -307,21 +355,40 @@ void write_html_report(const FigureData& d, const std::vector<Figure>& figures, 
   auto xyz = [](const Vec3& p) { return std::array<double, 3>{p.x(), p.y(), p.z()}; };
   array(o, d.grid.xyz, xyz, "%.3f");
   o << ",\"triangles\":";
-  array(o, d.grid.triangles, [](const std::array<int, 3>& t) { return std::array<double, 3>{double(t[0]), double(t[1]), double(t[2])}; }, "%.0f");
+  array(
+      o, d.grid.triangles,
+      [](const std::array<int, 3>& t) {
+        return std::array<double, 3>{double(t[0]), double(t[1]), double(t[2])};
+      },
+      "%.0f");
   o << ",\"rods\":";
-  array(o, d.grid.rods, [](const std::array<int, 2>& r) { return std::array<double, 2>{double(r[0]), double(r[1])}; }, "%.0f");
+  array(
+      o, d.grid.rods,
+      [](const std::array<int, 2>& r) {
+        return std::array<double, 2>{double(r[0]), double(r[1])};
+      },
+      "%.0f");
   o << ",\"tags\":";
-  array(o, d.grid.rod_tags, [](RodTag t) { return std::array<double, 1>{double(static_cast<int>(t))}; }, "%.0f");
+  array(
+      o, d.grid.rod_tags, [](RodTag t) { return std::array<double, 1>{double(static_cast<int>(t))}; }, "%.0f");
   o << ",\"axial\":";
-  array(o, d.rod_axial_kn, [](double v) { return std::array<double, 1>{v}; }, "%.2f");
+  array(
+      o, d.rod_axial_kn, [](double v) { return std::array<double, 1>{v}; }, "%.2f");
   o << ",\"utilisation\":";
-  array(o, d.rod_utilisation, [](double v) { return std::array<double, 1>{v}; }, "%.3f");
+  array(
+      o, d.rod_utilisation, [](double v) { return std::array<double, 1>{v}; }, "%.3f");
   o << ",\"fe\":{\"nodes\":";
   array(o, d.fe_xyz, xyz, "%.3f");
   o << ",\"triangles\":";
-  array(o, d.fe_triangles, [](const std::array<int, 3>& t) { return std::array<double, 3>{double(t[0]), double(t[1]), double(t[2])}; }, "%.0f");
+  array(
+      o, d.fe_triangles,
+      [](const std::array<int, 3>& t) {
+        return std::array<double, 3>{double(t[0]), double(t[1]), double(t[2])};
+      },
+      "%.0f");
   o << ",\"force\":";
-  array(o, d.fe_force, [](double v) { return std::array<double, 1>{v}; }, "%.2f");
+  array(
+      o, d.fe_force, [](double v) { return std::array<double, 1>{v}; }, "%.2f");
   o << "},\"trajectories\":[";
   for (size_t c = 0; c < d.trajectories.size(); ++c) {
     o << (c ? "," : "");

@@ -33,10 +33,13 @@ constexpr int kLegendWidth = 190;
 }  // namespace
 
 Rgb ColourScale::at(double value) const {
-  static const std::vector<Rgb> viridis{{0.267, 0.005, 0.329}, {0.229, 0.322, 0.546}, {0.128, 0.567, 0.551},
-                                        {0.369, 0.789, 0.383}, {0.993, 0.906, 0.144}};
-  static const std::vector<Rgb> blue_red{{0.13, 0.30, 0.70}, {0.55, 0.70, 0.95}, {0.93, 0.93, 0.93},
-                                          {0.98, 0.60, 0.45}, {0.75, 0.10, 0.12}};
+  static const std::vector<Rgb> viridis{{0.267, 0.005, 0.329},
+                                        {0.229, 0.322, 0.546},
+                                        {0.128, 0.567, 0.551},
+                                        {0.369, 0.789, 0.383},
+                                        {0.993, 0.906, 0.144}};
+  static const std::vector<Rgb> blue_red{
+      {0.13, 0.30, 0.70}, {0.55, 0.70, 0.95}, {0.93, 0.93, 0.93}, {0.98, 0.60, 0.45}, {0.75, 0.10, 0.12}};
   if (diverging) {
     const double m = std::max({std::abs(lo), std::abs(hi), 1e-300});
     return ramp(blue_red, 0.5 + 0.5 * value / m);
@@ -58,7 +61,8 @@ struct Picture::Impl {
   }
   void colour(const Rgb& c) { cairo_set_source_rgb(cr, c.r, c.g, c.b); }
   void text(double x, double y, const std::string& s, double size, bool bold = false) {
-    cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
+                           bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);
     cairo_set_font_size(cr, size);
     cairo_move_to(cr, x, y);
     cairo_show_text(cr, s.c_str());
@@ -104,7 +108,8 @@ Picture::~Picture() {
 }
 
 void Picture::surface(const std::vector<Vec3>& xyz, const std::vector<std::array<int, 3>>& triangles,
-                      const std::function<Rgb(size_t)>& fill, const std::function<Rgb(int, int)>& edge, double line_px) {
+                      const std::function<Rgb(size_t)>& fill, const std::function<Rgb(int, int)>& edge,
+                      double line_px) {
   Impl& m = *impl_;
   std::vector<Vec3> p(xyz.size());
   for (size_t i = 0; i < xyz.size(); ++i) p[i] = m.project(xyz[i]);
@@ -125,7 +130,8 @@ void Picture::surface(const std::vector<Vec3>& xyz, const std::vector<std::array
     cairo_line_to(m.cr, p[tri[2]].x(), p[tri[2]].y());
     cairo_close_path(m.cr);
     m.colour(c);
-    if (edge) cairo_fill(m.cr);
+    if (edge)
+      cairo_fill(m.cr);
     else {
       cairo_fill_preserve(m.cr);
       cairo_set_line_width(m.cr, 0.6);
@@ -149,7 +155,8 @@ void Picture::segments(const std::vector<std::array<Vec3, 2>>& lines, const std:
   for (size_t i = 0; i < lines.size(); ++i) p[i] = {m.project(lines[i][0]), m.project(lines[i][1])};
   std::vector<size_t> order(lines.size());
   std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return p[a][0].z() + p[a][1].z() < p[b][0].z() + p[b][1].z(); });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](size_t a, size_t b) { return p[a][0].z() + p[a][1].z() < p[b][0].z() + p[b][1].z(); });
   cairo_set_line_width(m.cr, line_px);
   for (size_t i : order) {
     m.colour(colours[i]);
@@ -194,7 +201,8 @@ void Picture::key(const std::vector<std::pair<std::string, Rgb>>& entries) {
     m.text(m.plot_width + 44, y, entries[i].first, 12);
     y += 18;
   }
-  if (shown < entries.size()) m.text(m.plot_width + 20, y, "... " + std::to_string(entries.size() - shown) + " more", 12);
+  if (shown < entries.size())
+    m.text(m.plot_width + 20, y, "... " + std::to_string(entries.size() - shown) + " more", 12);
 }
 
 void Picture::caption(const std::string& text) {

@@ -40,7 +40,8 @@ void finish(const TensorField& f, const Trajectory& c, const std::vector<double>
   for (size_t k = 1; k + 1 < s.xyz.size(); ++k) {
     const Vec3 a = s.xyz[k] - s.xyz[k - 1], b = s.xyz[k + 1] - s.xyz[k];
     if (a.norm() > 1e-12 && b.norm() > 1e-12)
-      s.max_turn_deg = std::max(s.max_turn_deg, std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180 / M_PI);
+      s.max_turn_deg =
+          std::max(s.max_turn_deg, std::acos(std::clamp(a.normalized().dot(b.normalized()), -1.0, 1.0)) * 180 / M_PI);
   }
   auto undefined = [](StopReason r) { return r == StopReason::sharp_turn || r == StopReason::isotropic; };
   for (size_t k = 1; k < s.xyz.size(); ++k) {

@@ -21,8 +21,8 @@ void TensorField::build_neighbours() {
     }
 }
 
-bool principal_direction(const TensorField& f, int t, const Vec3& b, Family family, double tol,
-                         Vec3& direction, double* n1, double* n2) {
+bool principal_direction(const TensorField& f, int t, const Vec3& b, Family family, double tol, Vec3& direction,
+                         double* n1, double* n2) {
   const auto& tri = f.triangles[t];
   Eigen::Matrix3d T = b(0) * f.N[tri[0]] + b(1) * f.N[tri[1]] + b(2) * f.N[tri[2]];
   const Vec3 &a = f.xyz[tri[0]], &p = f.xyz[tri[1]], &c = f.xyz[tri[2]];

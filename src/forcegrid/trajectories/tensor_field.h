@@ -30,8 +30,7 @@ struct TensorField {
 //! The principal values of the field in triangle t at barycentric point b, in the triangle's
 //! plane, and the unit direction of the chosen family there (sign arbitrary). Returns false where
 //! the field is isotropic: N1 - N2 <= max(isotropic_tolerance * max(|N1|, |N2|), f.isotropic_floor).
-bool principal_direction(const TensorField& f, int t, const Vec3& b, Family family,
-                         double isotropic_tolerance, Vec3& direction, double* n1 = nullptr,
-                         double* n2 = nullptr);
+bool principal_direction(const TensorField& f, int t, const Vec3& b, Family family, double isotropic_tolerance,
+                         Vec3& direction, double* n1 = nullptr, double* n2 = nullptr);
 
 }  // namespace forcegrid

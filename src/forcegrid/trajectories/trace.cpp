@@ -129,8 +129,8 @@ struct Walker {
 
   //! Walks from (t, b) along +-dir until a stop; appends points (not the start) to out.
   //! avoid: triangles of the other half of the curve, where this walk stops as a revisit.
-  StopReason walk(int t, Vec3 b, Vec3 dir, int start_tri, const Vec3& start_xyz, Trajectory& out,
-                  bool may_close, const std::set<int>* avoid = nullptr) const {
+  StopReason walk(int t, Vec3 b, Vec3 dir, int start_tri, const Vec3& start_xyz, Trajectory& out, bool may_close,
+                  const std::set<int>* avoid = nullptr) const {
     std::set<int> visited{t};
     Vec3 p = point_of(f, t, b);
     Vec3 entry_dir = dir;
@@ -236,13 +236,20 @@ PointGrid grid_of(const std::vector<Trajectory>& curves, double cell) {
 
 std::string to_string(StopReason r) {
   switch (r) {
-    case StopReason::boundary: return "boundary";
-    case StopReason::sharp_turn: return "sharp_turn";
-    case StopReason::revisit: return "revisit";
-    case StopReason::isotropic: return "isotropic";
-    case StopReason::length: return "length";
-    case StopReason::near_curve: return "near_curve";
-    case StopReason::closed: return "closed";
+    case StopReason::boundary:
+      return "boundary";
+    case StopReason::sharp_turn:
+      return "sharp_turn";
+    case StopReason::revisit:
+      return "revisit";
+    case StopReason::isotropic:
+      return "isotropic";
+    case StopReason::length:
+      return "length";
+    case StopReason::near_curve:
+      return "near_curve";
+    case StopReason::closed:
+      return "closed";
   }
   return "unknown";
 }
@@ -356,7 +363,8 @@ std::vector<Trajectory> trace_family(const TensorField& f, const TraceOptions& o
         if (grid.nearest(c, o.spacing) >= o.spacing) break;
       }
       if (scan >= f.triangles.size()) break;
-      queue.push_back({static_cast<int>(scan), Vec3::Constant(1.0 / 3), point_of(f, static_cast<int>(scan), Vec3::Constant(1.0 / 3))});
+      queue.push_back({static_cast<int>(scan), Vec3::Constant(1.0 / 3),
+                       point_of(f, static_cast<int>(scan), Vec3::Constant(1.0 / 3))});
       ++scan;
     }
     MeshPoint m = queue.front();

@@ -11,14 +11,14 @@ namespace forcegrid {
 
 struct TraceOptions {
   Family family = Family::dominant;
-  double spacing = 16.0;           //!< L between neighbouring trajectories [m]
-  double step = 0.25;              //!< integration step [m] (about a quarter of the FE edge)
-  double max_turn_deg = 30.0;      //!< stop (1): direction changes more than this between elements
+  double spacing = 16.0;              //!< L between neighbouring trajectories [m]
+  double step = 0.25;                 //!< integration step [m] (about a quarter of the FE edge)
+  double max_turn_deg = 30.0;         //!< stop (1): direction changes more than this between elements
   double isotropic_tolerance = 0.05;  //!< stop: |N1 - N2| <= this share of max(|N1|, |N2|)
-  double max_length = 1e4;         //!< stop: length limit [m]
-  double stop_ratio = 0.5;         //!< stop: closer than stop_ratio * L to another curve of the family
+  double max_length = 1e4;            //!< stop: length limit [m]
+  double stop_ratio = 0.5;            //!< stop: closer than stop_ratio * L to another curve of the family
   int max_curves = 500;
-  std::vector<Vec3> seeds;         //!< manual seeds (3D points); empty: automatic seeding
+  std::vector<Vec3> seeds;  //!< manual seeds (3D points); empty: automatic seeding
 };
 
 enum class StopReason { boundary, sharp_turn, revisit, isotropic, length, near_curve, closed };

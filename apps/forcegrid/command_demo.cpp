@@ -1,4 +1,4 @@
-// forcegrid demo [--out DIR]: `run` on the built-in Sun Valley with the seed's settings, from the
+// forcegrid demo [--out DIR]: `run` on the built-in Sun Valley with the stress-trajectory paper's settings, from the
 // project file examples/sun_valley.toml compiled into the binary.
 #include <cstdio>
 

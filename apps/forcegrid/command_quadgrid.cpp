@@ -1,4 +1,4 @@
-// forcegrid quadgrid PROJECT.toml: the quadrilateral grid of seed 2 (flattening and guide lines),
+// forcegrid quadgrid PROJECT.toml: the quadrilateral grid of the flattening paper (flattening and guide lines),
 // compared with the same lattice laid out directly in (u,v); --frame goes on to the frame sizing.
 #include <cstdio>
 #include <memory>

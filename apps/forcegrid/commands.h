@@ -35,7 +35,7 @@ struct ProjectArgs {
   std::string out_dir(const std::string& project_default) const { return out.empty() ? project_default : out; }
 };
 
-//! Adds --size/--min/--max to a command; defaults h = 2.0 in [1.5, 3.0] (seed 1, section 4.3.1).
+//! Adds --size/--min/--max to a command; defaults h = 2.0 in [1.5, 3.0] (the stress-trajectory paper, §4.3.1).
 struct SizeFlags {
   double h = 2.0, h_min = -1, h_max = -1;
   void add(CLI::App& cmd);

@@ -1,4 +1,4 @@
-// Shell benchmarks with published reference values (../shared/DESIGN.md), on structured meshes.
+// Shell benchmarks with published reference values (docs/references.md), on structured meshes.
 #include <gtest/gtest.h>
 
 #include <cmath>

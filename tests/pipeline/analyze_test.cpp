@@ -98,7 +98,7 @@ TEST(Analyze, MissingSupportsNameTheFreeMotion) {
 namespace forcegrid {
 namespace {
 
-// Seed 1, Fig. 8: on the Sun Valley under self-weight and wind, the dominant principal force flows
+// The stress-trajectory paper, Fig. 8: on the Sun Valley under self-weight and wind, the dominant principal force flows
 // vertically (along the meridians) low down and horizontally (along the hoops) near the rim.
 TEST(Analyze, SunValleyFlowsVerticallyLowAndHorizontallyHigh) {
   Project p = read_project(std::string(FORCEGRID_SOURCE_DIR) + "/examples/sun_valley.toml");

@@ -1,4 +1,4 @@
-// The trajectory-guided grid of the Sun Valley from its project file (issue 5's bar): rods in the
+// The trajectory-guided grid of the Sun Valley from its project file : rods in the
 // band, uniform lengths, good triangles, every trajectory segment a rod, the rods along the
 // trajectories aligned with the field, and the grid valid by every invariant.
 #include "forcegrid/pipeline/grid_job.h"

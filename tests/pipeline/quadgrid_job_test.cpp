@@ -1,4 +1,4 @@
-// The frame analysis and sizing of issue 9 on a quad grid (issue 6): every rod a sized member, the
+// The frame analysis and sizing on a quad grid: every rod a sized member, the
 // reactions balance the loads, and the quad panels carry the area loads as their own areas.
 #include "forcegrid/pipeline/quadgrid_job.h"
 

@@ -1,4 +1,4 @@
-// Trajectories of the Sun Valley's shell analysis, on the exact surface (seed 1, Fig. 8).
+// Trajectories of the Sun Valley's shell analysis, on the exact surface (the stress-trajectory paper, Fig. 8).
 #include "forcegrid/pipeline/trace_job.h"
 
 #include <gtest/gtest.h>

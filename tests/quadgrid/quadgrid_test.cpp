@@ -1,4 +1,4 @@
-// Quadrilateral grids by flattening and guide lines (issue 6, seed 2): flattening a developable
+// Quadrilateral grids by flattening and guide lines (the flattening paper): flattening a developable
 // surface keeps lengths and angles; each method keeps what it promises on a doubly curved one; the
 // lattice on a plane is squares; on curved faces the flattened method beats the lattice laid out
 // directly in (u,v); every grid is valid; OBJ and MSH keep the quads.
@@ -63,7 +63,7 @@ TEST(Flattening, EachMethodKeepsWhatItPromisesOnADoublyCurvedCanopy) {
   const FlatSurface area = flatten(b.surface, Flattening::area);
   for (const FlatSurface* f : {&conformal, &rigid, &area}) EXPECT_EQ(f->distortion.flipped, 0);
   EXPECT_LT(conformal.distortion.angle_mean_deg, 0.1);  // conformal: angles
-  EXPECT_LT(area.distortion.area_mean, 1e-3);           // area: areas (seed 2's principle)
+  EXPECT_LT(area.distortion.area_mean, 1e-3);           // area: areas (the flattening paper's principle)
   // Rigid sits between: less area change than conformal, less angle change than area.
   EXPECT_LT(rigid.distortion.area_mean, conformal.distortion.area_mean);
   EXPECT_LT(rigid.distortion.angle_mean_deg, area.distortion.angle_mean_deg);
@@ -109,7 +109,7 @@ TEST(QuadGrid, AVaultIsCutIntoSquaresOnTheSurface) {
 }
 
 TEST(QuadGrid, FlatteningBeatsTheLatticeInUV) {
-  // Seed 2's comparison: the same lattice rules with and without the flattening.
+  // The flattening paper's comparison: the same lattice rules with and without the flattening.
   // Known defect, docs/quadgrid.md: on the Sun Valley the comparison grid (the lattice in (u,v))
   // leaves one small gap where the seam meets the bottom ring, so it is not checked there.
   struct Case {

@@ -1,6 +1,6 @@
 #pragma once
 // Linear buckling: the lowest load factor lambda_cr with (K + lambda K_G) phi = 0, K_G the
-// geometric stiffness of the axial forces of a static solution (seed 1's grids are single-layer
+// geometric stiffness of the axial forces of a static solution (the stress-trajectory paper's grids are single-layer
 // shells, governed by stability). Solved as the largest eigenvalue mu = 1 / lambda of the standard
 // symmetric problem C^-1 (-K_G) C^-T z = mu z with K = C C^T (sparse Cholesky), by Spectra's
 // Lanczos iteration.

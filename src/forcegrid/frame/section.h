@@ -28,7 +28,7 @@ Section solid_rectangle(double b, double h);
 //! Solid round bar of diameter d [m].
 Section solid_round(double d);
 
-//! The seed's catalogue: RHS of width 40-100 mm in 5 mm steps and height 120-300 mm in 15 mm
+//! The stress-trajectory paper's catalogue: RHS of width 40-100 mm in 5 mm steps and height 120-300 mm in 15 mm
 //! steps, all with a 6 mm wall (the reference section 60 x 180 x 6); 169 sections, lightest first.
 std::vector<Section> default_rhs_catalogue();
 

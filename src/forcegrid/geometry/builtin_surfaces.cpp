@@ -28,7 +28,7 @@ namespace {
 
 constexpr double kTol = 1e-6;
 
-// Sun Valley of the Expo 2010 Axis (seed 1, section 5): a trumpet 41 m high whose horizontal
+// Sun Valley of the Expo 2010 Axis (the stress-trajectory paper, §5): a trumpet 41 m high whose horizontal
 // sections are ellipses, 21 x 15 m at the bottom and 90 x 70 m at the top. Profile: the semi-axes
 // grow as a(z) = a0 + (a1 - a0) s^3, b(z) likewise, s = z / 41: walls vertical at the foot, flaring
 // to about 22 degrees from the horizontal at the rim. Lofted (B-spline) through 9 ellipses.

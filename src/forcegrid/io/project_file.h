@@ -1,6 +1,6 @@
 #pragma once
 // The project file (TOML): one design — surface, grid size, shell material, supports, loads and
-// their combination, trajectories, frame, output. Keys are those of ../shared/DESIGN.md; an unknown
+// their combination, trajectories, frame, output. Keys: README.md and docs/; an unknown
 // key, a value of the wrong type or a missing file is InvalidInput naming file, line and key.
 #include <map>
 #include <optional>
@@ -44,9 +44,9 @@ struct LoadSpec {
 
 //! The [frame] table: how the grid's rods are analysed and sized (docs/frame.md).
 struct FrameSpec {
-  double design_strength = 310e3;              //!< f_d [kN/m^2] (Q345)
-  double yield_strength = 345e3;               //!< f_y for the slenderness [kN/m^2]
-  std::string catalogue = "rhs";               //!< "rhs" (the seed's) or a CSV path, resolved against the project
+  double design_strength = 310e3;  //!< f_d [kN/m^2] (Q345)
+  double yield_strength = 345e3;   //!< f_y for the slenderness [kN/m^2]
+  std::string catalogue = "rhs";  //!< "rhs" (the stress-trajectory paper's) or a CSV path, resolved against the project
   std::string boundary_catalogue;              //!< boundary members' own catalogue (a ring beam); empty: the same
   std::string orientation = "width_normal";    //!< width_normal (seed) | height_normal
   std::string load_transfer = "nodes";         //!< nodes (tributary lumping) | rods (line loads on the rods)
@@ -54,7 +54,7 @@ struct FrameSpec {
   std::string reference_section = "60x180x6";  //!< uniform RHS b x h x t [mm] of the comparison
 };
 
-//! The [quadgrid] table: the quadrilateral grid of seed 2 (docs/quadgrid.md).
+//! The [quadgrid] table: the quadrilateral grid of the flattening paper (docs/quadgrid.md).
 struct QuadGridSpec {
   double spacing = 0;                   //!< s [m]; 0: the grid's h
   double spacing_across = 0;            //!< s2 [m]; 0: s
@@ -75,7 +75,7 @@ struct Project {
   std::string path;     //!< the file itself
   std::string surface;  //!< surface spec, relative paths resolved against the file
   SizeField grid{2.0, 1.5, 3.0, {}};
-  //! Front priority rho = v + l + n R of the guided grid (seed 1, eq. 5): v of segments advanced
+  //! Front priority rho = v + l + n R of the guided grid (the stress-trajectory paper, eq. 5): v of segments advanced
   //! from a trajectory and from the boundary, and R [m].
   double trajectory_priority = 0.0, boundary_priority = 10.0, layer_factor = 10.0;
   double fe_size = 0;  //!< h_fe [m]; 0: h / 2

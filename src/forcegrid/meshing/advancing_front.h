@@ -1,13 +1,13 @@
 #pragma once
 // Advancing-front triangulation of a face in its parameter plane, with lengths measured on the
-// surface (seed 1, section 4.3.3; Lee & Hobbs 1998; Tristano, Owen & Canann 1998).
+// surface (the stress-trajectory paper, §4.3.3; Lee & Hobbs 1998; Tristano, Owen & Canann 1998).
 //
 // The front is a set of directed segments with the unmeshed region on their left in (u,v). The base
-// segment is the one of least priority rho = v + l + min(n, n_cap) R (seed eq. 5 with n_cap = inf):
-// v the kind of the segment (0 advanced from a trajectory, 10 from the boundary), l its 3D length
-// [m], n its layer (generations from the starting front), R an amplification factor. From the base a triangle is made
-// with either a new node, placed so that its two new rods have the target length on the surface, or an existing front
-// node, whichever makes the better element by the seed's E(T); then the front is updated.
+// segment is the one of least priority rho = v + l + min(n, n_cap) R (the stress-trajectory paper, eq. 5, with n_cap =
+// inf): v the kind of the segment (0 advanced from a trajectory, 10 from the boundary), l its 3D length [m], n its
+// layer (generations from the starting front), R an amplification factor. From the base a triangle is made with either
+// a new node, placed so that its two new rods have the target length on the surface, or an existing front node,
+// whichever makes the better element by the stress-trajectory paper's E(T); then the front is updated.
 #include <array>
 #include <vector>
 

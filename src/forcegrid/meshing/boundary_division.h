@@ -1,6 +1,6 @@
 #pragma once
 // Division of a face's boundary loops into front nodes by 3D arc length and the size field
-// (seed 1, section 4.3.2). A degenerate edge (a pole) gets as many (u,v) segments as the ring of
+// (the stress-trajectory paper, §4.3.2). A degenerate edge (a pole) gets as many (u,v) segments as the ring of
 // rods around the pole needs; its nodes are one point in 3D and are merged after meshing.
 #include <vector>
 
@@ -37,7 +37,7 @@ struct BoundaryDivision {
 };
 
 //! Divides every loop of face so that each segment is about size.at(x) long in 3D. Each pin splits
-//! its edge there (seed 1, section 4.3.2); a pin closer than half a size to a vertex or to another
+//! its edge there (the stress-trajectory paper, §4.3.2); a pin closer than half a size to a vertex or to another
 //! pin becomes that node. An edge shorter than half of size.h_min (a CAD sliver) makes no segment of
 //! its own: one of its end nodes is dropped and the other stands for both corners (merged_edge),
 //! unless both ends are fixed (a pin, a seam's or a pole's end), when it stays.

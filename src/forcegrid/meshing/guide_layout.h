@@ -1,5 +1,5 @@
 #pragma once
-// Guide curves (stress trajectories) laid out for the guided front (seed 1, section 4.3.2): cut
+// Guide curves (stress trajectories) laid out for the guided front (the stress-trajectory paper, §4.3.2): cut
 // where they cross a seam, trimmed where they come closer than 0.6 h to the boundary, ended on the
 // boundary where they run into it (the meeting point becomes a pin of the boundary division), their
 // crossings made nodes of both, and divided by 3D arc length into chains of about one size each.

@@ -40,7 +40,7 @@ GuidedMesh mesh_surface_guided(const Face& face, const GuidedMeshOptions& o, con
   }
 
   MeshOptions mo = o.mesh;
-  mo.layer_factor_per_h = o.layer_factor / o.mesh.size.h;  // R in metres, as the seed's R = 10
+  mo.layer_factor_per_h = o.layer_factor / o.mesh.size.h;  // R in metres, as the stress-trajectory paper's R = 10
   mo.layer_cap = 1 << 30;
   mo.boundary_kind = o.boundary_kind;
   GuidedMesh out;

@@ -1,5 +1,5 @@
 #pragma once
-// The trajectory-guided grid (seed 1, sections 4.3.2-4.4): guide curves (stress trajectories) laid
+// The trajectory-guided grid (the stress-trajectory paper, §4.3.2-4.4): guide curves (stress trajectories) laid
 // out by guide_layout.h become front on both of their sides with priority v = 0, the boundary with
 // v = 10, layered by n R (R = 10): the rods along the curves are made first and stay rods; their
 // nodes are held fixed by the optimisation.

@@ -249,7 +249,7 @@ class Optimizer {
           double after;
           if (normal_[i].squaredNorm() > 0 && local(i, after)) {
             double angle = local_min_angle(i);
-            // E(T) decreases (seed 1, 4.4); or the worst angle around a poor node opens up
+            // E(T) decreases (the stress-trajectory paper, §4.4); or the worst angle around a poor node opens up
             // while the local E(T) stays within a small margin.
             bool accept = after < best || (best_angle < kPoorAngle && angle > best_angle + kAngleGain &&
                                            after < (1.0 + kEtMargin) * before);

@@ -1,5 +1,5 @@
 #pragma once
-// Grid optimisation (seed 1, section 4.4) on the merged grid, so that it works across seams: Laplacian
+// Grid optimisation (the stress-trajectory paper, §4.4) on the merged grid, so that it works across seams: Laplacian
 // smoothing that accepts a move only when the local sum of E(T) decreases, the node re-projected
 // onto the surface; edge swaps where they improve valence without spoiling E(T), or improve E(T)
 // without spoiling valence. Orientation is judged in 3D against the surface normal, so triangles

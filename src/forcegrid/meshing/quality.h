@@ -6,8 +6,8 @@
 
 namespace forcegrid {
 
-//! Seed 1, eq. (6): E(T) = sqrt(3)/36 (sum l_i)^2 / A + sum (l_i/h + h/l_i - 2); 1 for an equilateral
-//! triangle of side h, infinite for a degenerate one. a, b, c: corners [m]; h: target length [m].
+//! The stress-trajectory paper, eq. (6): E(T) = sqrt(3)/36 (sum l_i)^2 / A + sum (l_i/h + h/l_i - 2); 1 for an
+//! equilateral triangle of side h, infinite for a degenerate one. a, b, c: corners [m]; h: target length [m].
 double element_quality(const Vec3& a, const Vec3& b, const Vec3& c, double h);
 
 //! Smallest interior angle of a triangle [rad].

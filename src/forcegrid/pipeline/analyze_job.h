@@ -1,5 +1,5 @@
 #pragma once
-// Shell pre-analysis of a project (seed 1, section 4.1): FE mesh of the face at h_fe (default h/2),
+// Shell pre-analysis of a project (the stress-trajectory paper, §4.1): FE mesh of the face at h_fe (default h/2),
 // supports and loads from the project, linear solve, membrane forces recovered at the nodes.
 #include <filesystem>
 
@@ -34,7 +34,7 @@ constexpr double kIsotropicTolerance = 0.05;
 //! ... or N1 - N2 <= kMembraneFloor load_scale: relative to the load, the field has no direction.
 constexpr double kMembraneFloor = 1e-4;
 
-//! h_fe: the project's [fem] size, or half the grid size (seed 1).
+//! h_fe: the project's [fem] size, or half the grid size (the stress-trajectory paper).
 double fe_mesh_size(const Project& p);
 
 //! Writes stress.vtu, stress.csv and fe_mesh.obj, and fills report's "fem" and "timings".

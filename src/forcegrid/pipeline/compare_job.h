@@ -1,7 +1,7 @@
 #pragma once
 // `forcegrid frame` (any grid file, sized under the project's loads and supports) and
 // `forcegrid compare` (forcegrid's trajectory-guided grid against another grid on the same face,
-// under identical loads, supports and rules: seed 1's Table 1, plus the figures of one uniform
+// under identical loads, supports and rules: Table 1 of the stress-trajectory paper, plus the figures of one uniform
 // reference section that do not hide behind the catalogue).
 #include <filesystem>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// The grid as a steel frame (issue 9, seed 1 section 5): rods become rigid-jointed beams, the
+// The grid as a steel frame (the stress-trajectory paper, §5): rods become rigid-jointed beams, the
 // project's supports hold the grid nodes they select, the project's loads reach the rods (lumped by
 // tributary area, or as line loads from the panels), the members' own weight is added, members are
 // sized from the catalogue by fully stressed design, and the lowest buckling factor is found; then

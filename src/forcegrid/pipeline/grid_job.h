@@ -1,5 +1,5 @@
 #pragma once
-// The St-Surmesh grid from one project (seed 1, sections 4-5): shell pre-analysis, principal stress
+// The St-Surmesh grid from one project (the stress-trajectory paper, §4-5): shell pre-analysis, principal stress
 // trajectories, then the trajectory-guided advancing front and its optimisation; the grid measured
 // for quality and for alignment with the principal directions. Behind `forcegrid grid`, `run` and
 // `demo`.

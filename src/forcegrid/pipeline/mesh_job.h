@@ -14,7 +14,7 @@
 namespace forcegrid {
 
 struct MeshJob {
-  std::string surface = "builtin:sun-valley";  //!< as in DESIGN.md: path.step#k, builtin:NAME, ...
+  std::string surface = "builtin:sun-valley";  //!< path.step#k, builtin:NAME, ...
   MeshOptions mesh;
   std::filesystem::path out = "out";
 };

@@ -1,5 +1,5 @@
 #pragma once
-// The quadrilateral grid of one project (issue 6, seed 2): the discrete surface, flattened, the
+// The quadrilateral grid of one project (the flattening paper): the discrete surface, flattened, the
 // lattice from the guide lines, mapped back; the same lattice laid out directly in (u,v) for
 // comparison; optionally the frame analysis and sizing on the quad grid. Behind `forcegrid quadgrid`.
 #include <filesystem>

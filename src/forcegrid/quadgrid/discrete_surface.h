@@ -1,5 +1,5 @@
 #pragma once
-// The discrete surface that seed 2 flattens: a fine triangulation of the face (forcegrid's own
+// The discrete surface that the flattening paper flattens: a fine triangulation of the face (forcegrid's own
 // surface mesher in (u,v), so trimmed faces, holes and poles come for free), cut open along seams
 // so that it is a disc (with holes) that can lie in the plane.
 #include <array>

@@ -1,5 +1,5 @@
 #pragma once
-// Flattening of the discrete surface into the plane (seed 2's "identical area" principle):
+// Flattening of the discrete surface into the plane (the flattening paper's "identical area" principle):
 // least-squares conformal map (Levy et al. 2002) as the start, then local/global iterations
 // (Liu et al. 2008) whose local step takes each triangle's map to the nearest rotation (rigid) or
 // to the nearest map that keeps its area (area). Non-developable surfaces cannot keep both areas

@@ -1,5 +1,5 @@
 #pragma once
-// The lattice of seed 2 laid out on a discrete surface that lies in a plane: grid lines advance
+// The lattice of the flattening paper laid out on a discrete surface that lies in a plane: grid lines advance
 // from two guide lines at spacings s1 and s2 (offset curves: level sets of the signed distance to
 // each guide line), meet in the nodes, and are trimmed at the boundary, where boundary rods run
 // between the points the lines reach. Along a seam, both sides get the nodes of both, so that the

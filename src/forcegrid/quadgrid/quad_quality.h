@@ -1,5 +1,5 @@
 #pragma once
-// Measures of a quadrilateral grid (seed 2 and docs/quadgrid.md): shape index (how far the quads'
+// Measures of a quadrilateral grid (the flattening paper and docs/quadgrid.md): shape index (how far the quads'
 // corners are from right angles), rod-length deviation, panel planarity, and the counts.
 #include "forcegrid/core/grid.h"
 

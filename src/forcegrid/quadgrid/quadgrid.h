@@ -1,5 +1,5 @@
 #pragma once
-// Quadrilateral grids by surface flattening and guide lines (seed 2): the discrete surface is
+// Quadrilateral grids by surface flattening and guide lines (the flattening paper): the discrete surface is
 // flattened (or, for comparison, its (u,v) parameters are used as the plane), the lattice is laid out
 // from two guide lines, and its nodes are mapped back to the exact surface.
 #include <array>
@@ -19,7 +19,7 @@ struct QuadGridOptions {
   Flattening flattening = Flattening::rigid;
   int iterations = 60;
   //! rectangular: a lattice of squares (s by s2) in the plane, along guide line 1's mean direction
-  //! and through the guide lines' crossing (seed 2); offset: the lines are offset curves of the
+  //! and through the guide lines' crossing (the flattening paper); offset: the lines are offset curves of the
   //! guide lines themselves, for curved guides.
   bool offset_lines = false;
   //! rectangular lattice: s and s2 changed a little so that whole cells span the guide lines.

@@ -71,7 +71,7 @@ std::vector<Figure> write_figures(const FigureData& d, const std::string& dir) {
       p.surface(
           g.xyz, g.triangles, [&](size_t t) { return s.at(d.triangle_et[t]); }, {}, 1.0);
       p.legend(s);
-      p.caption("seed 1, eq. (6); colour clipped at 1.3");
+      p.caption("E(T) of the stress-trajectory paper, eq. (6); colour clipped at 1.3");
       p.write_png(path);
     });
   add("rod_lengths.png", "rod lengths", [&](const std::string& path) {

@@ -1,7 +1,7 @@
 #pragma once
-// Trajectories carried from the FE mesh onto the exact surface (seed 1, eq. 3): each polyline mapped
-// to (u,v) through the mesh (barycentric), joined across the seam, faired (end points kept),
-// resampled by 3D arc length and evaluated on the surface, and cut where it turns sharply.
+// Trajectories carried from the FE mesh onto the exact surface (the stress-trajectory paper, eq. 3): each polyline
+// mapped to (u,v) through the mesh (barycentric), joined across the seam, faired (end points kept), resampled by 3D arc
+// length and evaluated on the surface, and cut where it turns sharply.
 #include <vector>
 
 #include "forcegrid/geometry/face.h"

@@ -1,5 +1,5 @@
 #pragma once
-// Principal stress trajectories (seed 1, section 4.2) traced over the FE mesh, evenly spaced in the
+// Principal stress trajectories (the stress-trajectory paper, §4.2) traced over the FE mesh, evenly spaced in the
 // manner of Jobard & Lefer (1997): a curve stops when it comes closer than half the spacing L to
 // another of its family; new seeds are placed at distance L beside the curves already drawn.
 #include <string>

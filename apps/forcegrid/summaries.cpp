@@ -13,9 +13,9 @@ void print_loads(const Project& p) {
     std::string& list = p.combination.empty() || p.combination.count(l.name) ? used : left;
     char item[160];
     if (&list == &used)
-      std::snprintf(item, sizeof item, "%s x%g (%s)", l.name.c_str(), factor, l.type.c_str());
+      std::snprintf(item, sizeof item, "%s x%g (%s)", l.name.c_str(), factor, name_of(l.type));
     else
-      std::snprintf(item, sizeof item, "%s (%s)", l.name.c_str(), l.type.c_str());
+      std::snprintf(item, sizeof item, "%s (%s)", l.name.c_str(), name_of(l.type));
     list += (list.empty() ? "" : ", ") + std::string(item);
   }
   std::printf("loads: %s%s%s\n", used.empty() ? "none" : used.c_str(),

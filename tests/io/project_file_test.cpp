@@ -59,7 +59,7 @@ W = 1.5
   EXPECT_TRUE((*p.supports[0].select.where)(Vec3(5, 5, 0.0)));
   EXPECT_FALSE((*p.supports[0].select.where)(Vec3(5, 5, 0.02)));
   ASSERT_EQ(p.loads.size(), 1u);
-  EXPECT_EQ(p.loads[0].type, "wind");
+  EXPECT_EQ(p.loads[0].type, LoadType::wind);
   EXPECT_DOUBLE_EQ(p.combination.at("W"), 1.5);
 }
 
@@ -95,7 +95,7 @@ TEST(ProjectFile, ReadsManualSeedsIn3DAndInUV) {
   Project p = read_project(write("seeds",
                                  "[surface]\nsource = \"builtin:dome\"\n[trajectories]\n"
                                  "family = \"both\"\nseeds = [[1.0, 2.0, 3.0]]\nseeds_uv = [[0.5, 0.7], [1, 1]]\n"));
-  EXPECT_EQ(p.trajectory_family, "both");
+  EXPECT_EQ(p.trajectory_family, TrajectoryFamilies::both);
   ASSERT_EQ(p.trajectory_seeds.size(), 1u);
   EXPECT_EQ(p.trajectory_seeds[0], Vec3(1, 2, 3));
   ASSERT_EQ(p.trajectory_seeds_uv.size(), 2u);

@@ -22,11 +22,11 @@ Project cap_project() {
   SupportSpec s;
   s.select.loops = {0};
   s.select.describe = "test support";
-  s.type = "pinned";
+  s.type = SupportType::pinned;
   p.supports = {s};
   LoadSpec g;
   g.name = "G";
-  g.type = "self_weight";
+  g.type = LoadType::self_weight;
   g.value = 1.0;
   p.loads = {g};
   return p;
@@ -81,7 +81,7 @@ TEST(Analyze, SupportThatSelectsNothingIsNamed) {
 
 TEST(Analyze, MissingSupportsNameTheFreeMotion) {
   Project p = cap_project();
-  p.supports[0].type = "roller";  // normal to the surface only: the cap can spin about z
+  p.supports[0].type = SupportType::roller;  // normal to the surface only: the cap can spin about z
   Face face = builtin_surface("dome");
   Progress quiet;
   try {

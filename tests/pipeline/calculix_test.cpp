@@ -144,8 +144,8 @@ TEST(CalculixPeer, SunValleyPrincipalDirectionsAgree) {
   s.select.describe = "bottom";
   p.supports = {s};
   LoadSpec g, w;
-  g.name = "G", g.type = "self_weight", g.value = 1.0;
-  w.name = "W", w.type = "wind", w.value = 1.0, w.direction = Vec3::UnitX();
+  g.name = "G", g.type = LoadType::self_weight, g.value = 1.0;
+  w.name = "W", w.type = LoadType::wind, w.value = 1.0, w.direction = Vec3::UnitX();
   p.loads = {g, w};
   Progress quiet;
   Analysis ours = analyze(p, face, quiet);

@@ -21,7 +21,7 @@ struct DomeFrame {
   FrameRun run;
 };
 
-DomeFrame dome_frame(const std::string& transfer) {
+DomeFrame dome_frame(LoadTransfer transfer) {
   DomeFrame d;
   d.p = read_project(std::string(FORCEGRID_SOURCE_DIR) + "/examples/dome.toml");
   d.p.frame.load_transfer = transfer;
@@ -42,20 +42,20 @@ Vec3 applied(const FrameModel& m) {
 }
 
 TEST(FrameJob, DomeFrameIsInEquilibriumAndSized) {
-  for (const char* transfer : {"nodes", "rods"}) {
+  for (LoadTransfer transfer : {LoadTransfer::nodes, LoadTransfer::rods}) {
     DomeFrame d = dome_frame(transfer);
     const FrameModel& m = d.run.model;
     const FrameSolution& s = d.run.sizing.solution;
     Vec3 reactions = Vec3::Zero();
     for (int i = 0; i < m.node_count(); ++i) reactions += s.reactions.segment<3>(6 * i);
     const Vec3 f = applied(m);
-    EXPECT_LT((reactions + f).norm(), 1e-9 * f.norm()) << transfer;
+    EXPECT_LT((reactions + f).norm(), 1e-9 * f.norm()) << name_of(transfer);
     // The applied load is the project's: 1.35 G + 1.5 S on the panels, plus the steel's weight.
     double panels = 0;
     for (const auto& c : d.run.report["load_cases"])
       panels += c["factor"].get<double>() * c["resultant_kn"][2].get<double>();
     const double steel_kn = d.run.report["steel_kg"].get<double>() * 9.81e-3;
-    EXPECT_NEAR(f.z(), panels - steel_kn, 1e-6 * std::abs(f.z())) << transfer;
+    EXPECT_NEAR(f.z(), panels - steel_kn, 1e-6 * std::abs(f.z())) << name_of(transfer);
     EXPECT_TRUE(d.run.sizing.converged);
     for (size_t i = 0; i < m.members.size(); ++i) {
       if (d.run.sizing.failing[i]) continue;
@@ -67,7 +67,7 @@ TEST(FrameJob, DomeFrameIsInEquilibriumAndSized) {
 }
 
 TEST(FrameJob, LoadsCarriedByTheRodsBendThemMore) {
-  DomeFrame nodes = dome_frame("nodes"), rods = dome_frame("rods");
+  DomeFrame nodes = dome_frame(LoadTransfer::nodes), rods = dome_frame(LoadTransfer::rods);
   EXPECT_GT(rods.run.reference.bending_energy_share, nodes.run.reference.bending_energy_share);
 }
 

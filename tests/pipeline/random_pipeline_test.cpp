@@ -28,8 +28,8 @@ Project project_for(const Face& face, double h) {
   fixed.select.describe = "every boundary loop";
   p.supports.push_back(fixed);
   LoadSpec dead, snow;
-  dead.name = "dead", dead.type = "self_weight", dead.value = 1.0;
-  snow.name = "snow", snow.type = "snow", snow.value = 0.8;
+  dead.name = "dead", dead.type = LoadType::self_weight, dead.value = 1.0;
+  snow.name = "snow", snow.type = LoadType::snow, snow.value = 0.8;
   p.loads = {dead, snow};
   // Four trajectories across the face's size or so, not hundreds on a small face.
   const Box3 box = face.bounding_box();

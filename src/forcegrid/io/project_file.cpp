@@ -2,6 +2,7 @@
 
 #include <toml++/toml.h>
 #include <algorithm>
+#include <array>
 #include <filesystem>
 #include <set>
 #include <sstream>
@@ -57,6 +58,26 @@ class Reader {
       v(i) = *d;
     }
     return v;
+  }
+  //! The index of t[key] among names ("a, b or c" in the message); fallback when the key is absent.
+  template <class E>
+  E choice(const toml::table& t, const char* key, E fallback, const std::string& where,
+           std::initializer_list<const char*> names, const toml::node* missing_at = nullptr) const {
+    std::string list;
+    size_t i = 0;
+    for (const char* n : names) list += (i++ == 0 ? "" : i == names.size() ? " or " : ", ") + std::string(n);
+    const toml::node* n = t.get(key);
+    if (!n) {
+      if (missing_at) fail(missing_at, where + "." + key + " must be " + list);
+      return fallback;
+    }
+    const auto text = n->value<std::string>();
+    i = 0;
+    for (const char* name : names) {
+      if (n->is_string() && *text == name) return static_cast<E>(i);
+      ++i;
+    }
+    fail(n, where + "." + key + " must be " + list);
   }
   std::vector<int> ints(const toml::table& t, const char* key, const std::string& where) const {
     std::vector<int> out;
@@ -170,16 +191,24 @@ Project parse_project(const std::string& text, const std::string& name) {
 
 namespace {
 
-Project read_table(const toml::table& root, const std::string& path) {
-  Reader r(path);
-  Project p;
-  p.path = path;
-  r.only(root, "the project",
-         {"surface", "grid", "material", "support", "load", "combination", "trajectories", "frame", "quadgrid",
-          "output", "fem"});
+//! The tables of an array of tables ([[support]], [[load]]).
+std::vector<const toml::table*> tables_of(const toml::table& root, const Reader& r, const char* key) {
+  std::vector<const toml::table*> out;
+  const toml::node* n = root.get(key);
+  if (!n) return out;
+  const toml::array* a = n->as_array();
+  if (!a) r.fail(n, std::string("[[") + key + "]] must be an array of tables");
+  for (const auto& e : *a) {
+    if (!e.is_table()) r.fail(&e, std::string("[[") + key + "]] must be an array of tables");
+    out.push_back(e.as_table());
+  }
+  return out;
+}
 
+//! The [surface] table: the face, its file checked (a path is taken against the project's folder).
+void read_surface(const toml::table& root, const Reader& r, Project& p) {
   const toml::table* surface = table(root, "surface", r);
-  if (!surface) throw InvalidInput(path + ": missing [surface] with source = \"file.step#1\" or \"builtin:NAME\"");
+  if (!surface) throw InvalidInput(p.path + ": missing [surface] with source = \"file.step#1\" or \"builtin:NAME\"");
   r.only(*surface, "[surface]", {"source"});
   p.surface = r.text(*surface, "source", "", "surface");
   if (p.surface.empty()) r.fail(surface, "[surface] needs source = \"file.step#1\" or \"builtin:NAME\"");
@@ -195,7 +224,7 @@ Project read_table(const toml::table& root, const std::string& path) {
       r.fail(surface->get("source"), "surface.source: no built-in surface '" + name + "' (built-ins: " + names + ")");
   } else {
     if (std::filesystem::path(p.surface).is_relative())
-      p.surface = (std::filesystem::path(path).parent_path() / p.surface).string();
+      p.surface = (std::filesystem::path(p.path).parent_path() / p.surface).string();
     std::string file = p.surface;  // without a #face suffix
     if (size_t hash = file.rfind('#'); hash != std::string::npos && hash + 1 < file.size() &&
                                        file.find_first_not_of("0123456789", hash + 1) == std::string::npos)
@@ -204,7 +233,10 @@ Project read_table(const toml::table& root, const std::string& path) {
     if (!std::filesystem::is_regular_file(file, ec))
       r.fail(surface->get("source"), "surface.source: no such file '" + file + "'");
   }
+}
 
+//! [grid]: the size band and the guided front's priorities.
+void read_grid(const toml::table& root, const Reader& r, Project& p) {
   if (const toml::table* g = table(root, "grid", r)) {
     r.only(*g, "[grid]", {"size", "min", "max", "trajectory_priority", "boundary_priority", "layer_factor"});
     p.grid.h = r.number(*g, "size", 2.0, "grid");
@@ -215,11 +247,19 @@ Project read_table(const toml::table& root, const std::string& path) {
     p.layer_factor = r.number(*g, "layer_factor", 10.0, "grid");
     if (p.layer_factor < 0) r.fail(g->get("layer_factor"), "grid.layer_factor must not be negative");
   }
+}
+
+//! [fem]: the FE mesh size.
+void read_fem(const toml::table& root, const Reader& r, Project& p) {
   if (const toml::table* f = table(root, "fem", r)) {
     r.only(*f, "[fem]", {"size"});
     p.fe_size = r.number(*f, "size", 0.0, "fem");
     if (!(p.fe_size > 0)) r.fail(f->get("size"), "fem.size must be positive");
   }
+}
+
+//! [material]: the shell of the pre-analysis.
+void read_material(const toml::table& root, const Reader& r, Project& p) {
   if (const toml::table* m = table(root, "material", r)) {
     r.only(*m, "[material]", {"E", "nu", "thickness"});
     p.material.E = r.number(*m, "E", p.material.E, "material");
@@ -229,74 +269,71 @@ Project read_table(const toml::table& root, const std::string& path) {
     if (!(p.material.nu > -1 && p.material.nu < 0.5)) r.fail(m->get("nu"), "material.nu must lie in (-1, 0.5)");
     if (!(p.material.thickness > 0)) r.fail(m->get("thickness"), "material.thickness must be positive");
   }
+}
 
-  auto array_of_tables = [&](const char* key) {
-    std::vector<const toml::table*> out;
-    const toml::node* n = root.get(key);
-    if (!n) return out;
-    const toml::array* a = n->as_array();
-    if (!a) r.fail(n, std::string("[[") + key + "]] must be an array of tables");
-    for (const auto& e : *a) {
-      if (!e.is_table()) r.fail(&e, std::string("[[") + key + "]] must be an array of tables");
-      out.push_back(e.as_table());
-    }
-    return out;
-  };
-  for (const toml::table* s : array_of_tables("support")) {
-    std::string where = path + ":" + std::to_string(s->source().begin.line) + " [[support]]";
+//! [[support]]: the boundary conditions.
+void read_supports(const toml::table& root, const Reader& r, Project& p) {
+  for (const toml::table* s : tables_of(root, r, "support")) {
+    std::string where = p.path + ":" + std::to_string(s->source().begin.line) + " [[support]]";
     r.only(*s, "[[support]]", {"where", "loops", "edges", "points", "nodes", "type", "dofs"});
     SupportSpec spec;
     spec.select = r.selection(*s, where, "support");
-    spec.type = r.text(*s, "type", "fixed", "support");
-    if (spec.type != "fixed" && spec.type != "pinned" && spec.type != "roller")
-      r.fail(s->get("type"), "support.type must be fixed, pinned or roller");
+    spec.type = r.choice(*s, "type", SupportType::fixed, "support", {"fixed", "pinned", "roller"});
     if (const toml::node* d = s->get("dofs")) {
       const toml::array* a = d->as_array();
       if (!a) r.fail(d, "support.dofs must be a list such as [\"ux\", \"uz\"]");
+      static const std::vector<std::string> names{"ux", "uy", "uz", "rx", "ry", "rz"};
       for (const auto& x : *a) {
         auto name = x.value<std::string>();
-        static const std::set<std::string> known{"ux", "uy", "uz", "rx", "ry", "rz"};
-        if (!name || !known.count(*name)) r.fail(d, "support.dofs entries must be ux, uy, uz, rx, ry or rz");
-        spec.dofs.push_back(*name);
+        const auto it = name ? std::find(names.begin(), names.end(), *name) : names.end();
+        if (it == names.end()) r.fail(d, "support.dofs entries must be ux, uy, uz, rx, ry or rz");
+        spec.dofs.push_back(static_cast<int>(it - names.begin()));
       }
     }
     if (!spec.select.where && spec.select.loops.empty() && spec.select.edges.empty() && spec.select.points.empty())
       r.fail(s, "[[support]] needs where, loops, edges or points");
     p.supports.push_back(spec);
   }
-  const std::vector<const toml::table*> load_tables = array_of_tables("load");
+}
+
+//! [[load]]: the load cases; their names are unique.
+void read_loads(const toml::table& root, const Reader& r, Project& p) {
+  const std::vector<const toml::table*> load_tables = tables_of(root, r, "load");
   for (const toml::table* l : load_tables) {
-    std::string where = path + ":" + std::to_string(l->source().begin.line) + " [[load]]";
+    std::string where = p.path + ":" + std::to_string(l->source().begin.line) + " [[load]]";
     r.only(*l, "[[load]]",
            {"name", "type", "value", "direction", "vector", "point", "radial", "where", "loops", "edges"});
     LoadSpec spec;
     spec.describe = where;
-    spec.type = r.text(*l, "type", "", "load");
-    static const std::set<std::string> types{"self_weight", "snow", "wind", "point", "line"};
-    if (!types.count(spec.type)) r.fail(l, "load.type must be self_weight, snow, wind, point or line");
-    spec.name = r.text(*l, "name", spec.type, "load");
+    spec.type =
+        r.choice(*l, "type", LoadType::self_weight, "load", {"self_weight", "snow", "wind", "point", "line"}, l);
+    spec.name = r.text(*l, "name", name_of(spec.type), "load");
     spec.value = r.number(*l, "value", 0.0, "load");
     spec.direction = r.vec3(*l, "direction", Vec3::UnitX(), "load");
-    if (spec.type == "wind" && spec.direction.norm() == 0)
+    if (spec.type == LoadType::wind && spec.direction.norm() == 0)
       r.fail(l->get("direction"), "load.direction must not be zero");
     spec.vector = r.vec3(*l, "vector", Vec3::Zero(), "load");
     spec.point = r.vec3(*l, "point", Vec3::Zero(), "load");
     spec.radial = r.number(*l, "radial", 0.0, "load");
     spec.select = r.selection(*l, where, "load");
-    if (spec.type == "point" && !l->get("point")) r.fail(l, "a point load needs point = [x, y, z]");
-    if (spec.type == "line" && !spec.select.where && spec.select.loops.empty() && spec.select.edges.empty())
+    if (spec.type == LoadType::point && !l->get("point")) r.fail(l, "a point load needs point = [x, y, z]");
+    if (spec.type == LoadType::line && !spec.select.where && spec.select.loops.empty() && spec.select.edges.empty())
       r.fail(l, "a line load needs where, loops or edges");
     p.loads.push_back(spec);
   }
   // Load names are what a combination refers to: each must be unique.
-  std::string names;
   for (size_t i = 0; i < p.loads.size(); ++i) {
     for (size_t j = 0; j < i; ++j)
       if (p.loads[j].name == p.loads[i].name)
         r.fail(load_tables[i], "load.name '" + p.loads[i].name + "' is used by two loads (the other: " +
                                    p.loads[j].describe + "); a combination could not tell them apart");
-    names += (i ? ", " : "") + p.loads[i].name;
   }
+}
+
+//! [combination]: a factor for each load, every key naming one.
+void read_combination(const toml::table& root, const Reader& r, Project& p) {
+  std::string names;
+  for (size_t i = 0; i < p.loads.size(); ++i) names += (i ? ", " : "") + p.loads[i].name;
   if (const toml::table* c = table(root, "combination", r))
     for (const auto& [k, v] : *c) {
       const std::string key(k.str());
@@ -308,14 +345,15 @@ Project read_table(const toml::table& root, const std::string& path) {
                        (p.loads.empty() ? std::string("the project defines none") : "the loads are: " + names) + ")");
       p.combination[key] = *d;
     }
+}
+
+//! [trajectories]: family, spacing and manual seeds.
+void read_trajectories(const toml::table& root, const Reader& r, Project& p) {
   if (const toml::table* t = table(root, "trajectories", r)) {
     r.only(*t, "[trajectories]", {"family", "spacing", "seeds", "seeds_uv"});
-    p.trajectory_family = r.text(*t, "family", p.trajectory_family, "trajectories");
+    p.trajectory_family = r.choice(*t, "family", p.trajectory_family, "trajectories", {"n1", "n2", "dominant", "both"});
     p.trajectory_spacing = r.number(*t, "spacing", 0.0, "trajectories");
     if (p.trajectory_spacing < 0) r.fail(t->get("spacing"), "trajectories.spacing must be positive");
-    static const std::set<std::string> families{"n1", "n2", "dominant", "both"};
-    if (!families.count(p.trajectory_family))
-      r.fail(t->get("family"), "trajectories.family must be n1, n2, dominant or both");
     // seeds = [[x, y, z], ...] and seeds_uv = [[u, v], ...]
     auto points = [&](const char* key, size_t dim, const char* form, auto add) {
       const toml::node* s = t->get(key);
@@ -338,6 +376,10 @@ Project read_table(const toml::table& root, const std::string& path) {
     points("seeds", 3, "[x, y, z]", [&](const Vec3& v) { p.trajectory_seeds.push_back(v); });
     points("seeds_uv", 2, "[u, v]", [&](const Vec3& v) { p.trajectory_seeds_uv.emplace_back(v.x(), v.y()); });
   }
+}
+
+//! [frame]: sizing rules, catalogues and the reference section.
+void read_frame(const toml::table& root, const Reader& r, Project& p) {
   if (const toml::table* f = table(root, "frame", r)) {
     r.only(*f, "[frame]",
            {"design_strength", "yield_strength", "catalogue", "boundary_catalogue", "orientation", "load_transfer",
@@ -351,7 +393,7 @@ Project read_table(const toml::table& root, const std::string& path) {
       std::string value = r.text(*f, key, fallback, "frame");
       if (value.empty() || value == "rhs") return value;
       std::filesystem::path file = value;
-      if (file.is_relative()) file = std::filesystem::path(path).parent_path() / file;
+      if (file.is_relative()) file = std::filesystem::path(p.path).parent_path() / file;
       std::error_code ec;
       if (!std::filesystem::is_regular_file(file, ec))
         r.fail(f->get(key), std::string("frame.") + key + ": no such file '" + file.string() + "' (or use \"rhs\")");
@@ -359,12 +401,8 @@ Project read_table(const toml::table& root, const std::string& path) {
     };
     fs.catalogue = catalogue("catalogue", fs.catalogue);
     fs.boundary_catalogue = catalogue("boundary_catalogue", "");
-    fs.orientation = r.text(*f, "orientation", fs.orientation, "frame");
-    if (fs.orientation != "width_normal" && fs.orientation != "height_normal")
-      r.fail(f->get("orientation"), "frame.orientation must be width_normal or height_normal");
-    fs.load_transfer = r.text(*f, "load_transfer", fs.load_transfer, "frame");
-    if (fs.load_transfer != "nodes" && fs.load_transfer != "rods")
-      r.fail(f->get("load_transfer"), "frame.load_transfer must be nodes or rods");
+    fs.orientation = r.choice(*f, "orientation", fs.orientation, "frame", {"width_normal", "height_normal"});
+    fs.load_transfer = r.choice(*f, "load_transfer", fs.load_transfer, "frame", {"nodes", "rods"});
     if (const toml::node* w = f->get("self_weight")) {
       if (!w->is_boolean()) r.fail(w, "frame.self_weight must be true or false");
       fs.self_weight = *w->value<bool>();
@@ -376,6 +414,10 @@ Project read_table(const toml::table& root, const std::string& path) {
       r.fail(f->get("reference_section"), std::string("frame.reference_section = ") + e.what());
     }
   }
+}
+
+//! [quadgrid]: the quadrilateral grid.
+void read_quadgrid(const toml::table& root, const Reader& r, Project& p) {
   if (const toml::table* q = table(root, "quadgrid", r)) {
     r.only(*q, "[quadgrid]",
            {"spacing", "spacing_across", "cell", "flattening", "lattice", "fit_spacing", "triangulate", "guide_lines",
@@ -439,10 +481,26 @@ Project read_table(const toml::table& root, const std::string& path) {
     if (!qs.guide_lines.empty() && !qs.guide_lines_uv.empty())
       r.fail(q->get("guide_lines"), "quadgrid: give guide_lines or guide_lines_uv, not both");
   }
+}
+
+//! [output]: the default output folder.
+void read_output(const toml::table& root, const Reader& r, Project& p) {
   if (const toml::table* o = table(root, "output", r)) {
     r.only(*o, "[output]", {"dir"});
     p.output_dir = r.text(*o, "dir", p.output_dir, "output");
   }
+}
+
+Project read_table(const toml::table& root, const std::string& path) {
+  Reader r(path);
+  Project p;
+  p.path = path;
+  r.only(root, "the project",
+         {"surface", "grid", "material", "support", "load", "combination", "trajectories", "frame", "quadgrid",
+          "output", "fem"});
+  for (auto read : {read_surface, read_grid, read_fem, read_material, read_supports, read_loads, read_combination,
+                    read_trajectories, read_frame, read_quadgrid, read_output})
+    read(root, r, p);
   return p;
 }
 
@@ -465,5 +523,17 @@ std::vector<std::string> loads_left_out(const Project& p) {
     if (!p.combination.count(l.name)) out.push_back(l.name);
   return out;
 }
+
+}  // namespace forcegrid
+
+namespace forcegrid {
+
+const char* name_of(SupportType t) { return std::array{"fixed", "pinned", "roller"}[static_cast<int>(t)]; }
+const char* name_of(LoadType t) {
+  return std::array{"self_weight", "snow", "wind", "point", "line"}[static_cast<int>(t)];
+}
+const char* name_of(Orientation o) { return std::array{"width_normal", "height_normal"}[static_cast<int>(o)]; }
+const char* name_of(LoadTransfer t) { return std::array{"nodes", "rods"}[static_cast<int>(t)]; }
+const char* name_of(TrajectoryFamilies f) { return std::array{"n1", "n2", "dominant", "both"}[static_cast<int>(f)]; }
 
 }  // namespace forcegrid

@@ -24,15 +24,28 @@ struct BoundarySelection {
   std::string describe;      //!< "project.toml:12 [[support]] edges = [1, 3]" for messages
 };
 
+enum class SupportType { fixed, pinned, roller };
+enum class LoadType { self_weight, snow, wind, point, line };
+enum class Orientation { width_normal, height_normal };  //!< which section side lies along the surface normal
+enum class LoadTransfer { nodes, rods };                 //!< tributary lumping, or line loads on the rods
+enum class TrajectoryFamilies { n1, n2, dominant, both };
+
+//! Each choice as the project file and report.json spell it ("fixed", "self_weight", ...).
+const char* name_of(SupportType t);
+const char* name_of(LoadType t);
+const char* name_of(Orientation o);
+const char* name_of(LoadTransfer t);
+const char* name_of(TrajectoryFamilies f);
+
 struct SupportSpec {
   BoundarySelection select;
-  std::string type = "fixed";     //!< fixed | pinned | roller
-  std::vector<std::string> dofs;  //!< instead of type: ux uy uz rx ry rz
+  SupportType type = SupportType::fixed;
+  std::vector<int> dofs;  //!< instead of type: freedoms 0-5 (ux uy uz rx ry rz in the file)
 };
 
 struct LoadSpec {
   std::string name;
-  std::string type;                //!< self_weight | snow | wind | point | line
+  LoadType type = LoadType::self_weight;
   double value = 0;                //!< [kN/m^2] for area loads
   Vec3 direction = Vec3::UnitX();  //!< wind: blowing toward
   Vec3 vector = Vec3::Zero();      //!< point [kN], line [kN/m]
@@ -47,9 +60,9 @@ struct FrameSpec {
   double design_strength = 310e3;  //!< f_d [kN/m^2] (Q345)
   double yield_strength = 345e3;   //!< f_y for the slenderness [kN/m^2]
   std::string catalogue = "rhs";  //!< "rhs" (the stress-trajectory paper's) or a CSV path, resolved against the project
-  std::string boundary_catalogue;              //!< boundary members' own catalogue (a ring beam); empty: the same
-  std::string orientation = "width_normal";    //!< width_normal (seed) | height_normal
-  std::string load_transfer = "nodes";         //!< nodes (tributary lumping) | rods (line loads on the rods)
+  std::string boundary_catalogue;  //!< boundary members' own catalogue (a ring beam); empty: the same
+  Orientation orientation = Orientation::width_normal;  //!< as in the stress-trajectory paper
+  LoadTransfer load_transfer = LoadTransfer::nodes;
   bool self_weight = true;                     //!< the members' own weight, steel 7850 kg/m^3
   std::string reference_section = "60x180x6";  //!< uniform RHS b x h x t [mm] of the comparison
 };
@@ -85,7 +98,7 @@ struct Project {
   //! Factor per load name; every key names a load. Empty: every load with factor 1; otherwise a load
   //! it does not name has factor 0 (see loads_left_out).
   std::map<std::string, double> combination;
-  std::string trajectory_family = "dominant";
+  TrajectoryFamilies trajectory_family = TrajectoryFamilies::dominant;
   double trajectory_spacing = 0;          //!< [m]; 0: 8 h
   std::vector<Vec3> trajectory_seeds;     //!< manual seeds [m] (`seeds`); none: automatic
   std::vector<Vec2> trajectory_seeds_uv;  //!< manual seeds in (u,v) (`seeds_uv`)

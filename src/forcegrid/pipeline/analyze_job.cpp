@@ -71,15 +71,13 @@ Analysis analyze(const Project& p, const Face& face, Progress& progress) {
     }
     for (int node : nodes) {
       if (!s.dofs.empty()) {
-        static const std::map<std::string, Dof> by_name{{"ux", ux}, {"uy", uy}, {"uz", uz},
-                                                        {"rx", rx}, {"ry", ry}, {"rz", rz}};
-        for (const auto& d : s.dofs) m.fix(node, by_name.at(d));
-      } else if (s.type == "roller") {
+        for (int d : s.dofs) m.fix(node, Dof(d));
+      } else if (s.type == SupportType::roller) {
         // Normal to the exact surface (the mesh's averaged normal would leave a spurious restraint).
         Vec3 n = face.normal(a.fe.grid.uv[node]);
         m.skew.push_back({node, n.squaredNorm() > 0 ? n : Vec3(normal[node].normalized())});
       } else {
-        for (int d = 0; d < (s.type == "fixed" ? 6 : 3); ++d) m.fix(node, Dof(d));
+        for (int d = 0; d < (s.type == SupportType::fixed ? 6 : 3); ++d) m.fix(node, Dof(d));
       }
     }
   }
@@ -92,13 +90,13 @@ Analysis analyze(const Project& p, const Face& face, Progress& progress) {
   for (const auto& l : p.loads) {
     const double factor = load_factor(p, l);
     Eigen::VectorXd f = Eigen::VectorXd::Zero(6 * m.node_count());
-    if (l.type == "self_weight")
+    if (l.type == LoadType::self_weight)
       add_self_weight(m, l.value, f);
-    else if (l.type == "snow")
+    else if (l.type == LoadType::snow)
       add_snow(m, l.value, f);
-    else if (l.type == "wind")
+    else if (l.type == LoadType::wind)
       add_wind(m, l.value, l.direction, f);
-    else if (l.type == "point") {
+    else if (l.type == LoadType::point) {
       int best = 0;
       for (int i = 1; i < m.node_count(); ++i)
         if ((m.xyz[i] - l.point).norm() < (m.xyz[best] - l.point).norm()) best = i;
@@ -106,7 +104,7 @@ Analysis analyze(const Project& p, const Face& face, Progress& progress) {
       if (const double d = (m.xyz[best] - l.point).norm(); d > h)
         progress.warn(l.describe + ": the point load acts at the nearest node, " + std::to_string(d) +
                       " m from the point given (more than the FE size " + std::to_string(h) + " m)");
-    } else if (l.type == "line") {
+    } else if (l.type == LoadType::line) {
       std::vector<int> nodes = select_nodes(a.fe.grid, a.fe.node_loop, a.fe.node_edges, l.select);
       std::set<int> chosen(nodes.begin(), nodes.end());
       std::vector<std::array<int, 2>> edges;
@@ -119,8 +117,10 @@ Analysis analyze(const Project& p, const Face& face, Progress& progress) {
     m.load += factor * f;
     Vec3 total = Vec3::Zero();
     for (int i = 0; i < m.node_count(); ++i) total += f.segment<3>(6 * i);
-    cases.push_back(
-        {{"name", l.name}, {"type", l.type}, {"factor", factor}, {"resultant_kn", {total.x(), total.y(), total.z()}}});
+    cases.push_back({{"name", l.name},
+                     {"type", name_of(l.type)},
+                     {"factor", factor},
+                     {"resultant_kn", {total.x(), total.y(), total.z()}}});
   }
 
   // The scale membrane forces are judged against: the loads' magnitude spread over the surface,

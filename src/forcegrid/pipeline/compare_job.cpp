@@ -94,8 +94,8 @@ nlohmann::json run_compare_job(const Project& p, const std::string& other_path, 
        {"compliance_knm", "bending_energy_share", "max_displacement_m", "max_utilisation", "buckling_factor"})
     r[std::string("reference_") + k] = ratio(F["reference"][k], O["reference"][k]);
   c["rules"] = {{"loads", "the project's, identical for both grids"},
-                {"load_transfer", p.frame.load_transfer},
-                {"orientation", p.frame.orientation},
+                {"load_transfer", name_of(p.frame.load_transfer)},
+                {"orientation", name_of(p.frame.orientation)},
                 {"reference_section", ours.report["reference"]["section"]}};
   own.frame = ours;
   write_report_files(figure_data(own, p.grid.h, p.grid.h_min, p.grid.h_max), report, out);

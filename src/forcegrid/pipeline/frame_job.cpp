@@ -130,7 +130,7 @@ FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int
     Vec3 n = normal[rod[0]] + normal[rod[1]];
     if (n.norm() == 0) n = Vec3::UnitZ();
     Vec3 x = (grid.xyz[rod[1]] - grid.xyz[rod[0]]).normalized();
-    Vec3 hint = spec.orientation == "width_normal" ? n : Vec3(n.cross(x));
+    Vec3 hint = spec.orientation == Orientation::width_normal ? n : Vec3(n.cross(x));
     m.members.push_back({rod[0], rod[1], 0, hint, Vec3::Zero()});
     member_of[{rod[0], rod[1]}] = static_cast<int>(i);
     member_catalogue.push_back(!ring_catalogue.empty() && grid.rod_tags[i] == RodTag::boundary ? 1 : 0);
@@ -141,13 +141,11 @@ FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int
   for (const SupportSpec& s : p.supports)
     for (int node : select_nodes(grid, node_loop, node_edges, s.select)) {
       if (!s.dofs.empty()) {
-        static const std::map<std::string, int> by_name{{"ux", 0}, {"uy", 1}, {"uz", 2},
-                                                        {"rx", 3}, {"ry", 4}, {"rz", 5}};
-        for (const auto& d : s.dofs) m.fixed[6 * node + by_name.at(d)] = 1;
-      } else if (s.type == "roller") {
+        for (int d : s.dofs) m.fixed[6 * node + d] = 1;
+      } else if (s.type == SupportType::roller) {
         m.skew.push_back({node, normal[node].norm() > 0 ? normal[node] : Vec3(Vec3::UnitZ())});
       } else {
-        for (int d = 0; d < (s.type == "fixed" ? 6 : 3); ++d) m.fixed[6 * node + d] = 1;
+        for (int d = 0; d < (s.type == SupportType::fixed ? 6 : 3); ++d) m.fixed[6 * node + d] = 1;
       }
     }
 
@@ -166,12 +164,12 @@ FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int
   for (const LoadSpec& l : p.loads) {
     const double factor = load_factor(p, l);
     std::vector<Vec3> nodal(m.node_count(), Vec3::Zero());
-    if (l.type == "self_weight" || l.type == "snow" || l.type == "wind") {
-      const AreaLoad type = l.type == "self_weight" ? AreaLoad::self_weight
-                            : l.type == "snow"      ? AreaLoad::snow
-                                                    : AreaLoad::wind;
+    if (l.type == LoadType::self_weight || l.type == LoadType::snow || l.type == LoadType::wind) {
+      const AreaLoad type = l.type == LoadType::self_weight ? AreaLoad::self_weight
+                            : l.type == LoadType::snow      ? AreaLoad::snow
+                                                            : AreaLoad::wind;
       std::vector<Vec3> per_triangle = triangle_forces(grid.xyz, panel_parts, type, l.value, l.direction);
-      if (spec.load_transfer == "nodes") {
+      if (spec.load_transfer == LoadTransfer::nodes) {
         nodal = lump_to_nodes(panel_parts, per_triangle, grid.xyz.size());
       } else {  // an equal share of each panel's load along each of its n rods, uniform
         std::vector<Vec3> per_panel(panels.size(), Vec3::Zero());
@@ -189,17 +187,17 @@ FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int
         Vec3 total = Vec3::Zero();
         for (const auto& f : per_triangle) total += f;
         cases.push_back({{"name", l.name},
-                         {"type", l.type},
+                         {"type", name_of(l.type)},
                          {"factor", factor},
                          {"resultant_kn", {total.x(), total.y(), total.z()}}});
         continue;
       }
-    } else if (l.type == "point") {
+    } else if (l.type == LoadType::point) {
       int best = 0;
       for (int i = 1; i < m.node_count(); ++i)
         if ((m.xyz[i] - l.point).norm() < (m.xyz[best] - l.point).norm()) best = i;
       nodal[best] += l.vector;
-    } else if (l.type == "line") {
+    } else if (l.type == LoadType::line) {
       std::vector<int> nodes = select_nodes(grid, node_loop, node_edges, l.select);
       std::set<int> chosen(nodes.begin(), nodes.end());
       std::vector<std::array<int, 2>> edges;
@@ -213,8 +211,10 @@ FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int
       m.load.segment<3>(6 * i) += factor * nodal[i];
       total += nodal[i];
     }
-    cases.push_back(
-        {{"name", l.name}, {"type", l.type}, {"factor", factor}, {"resultant_kn", {total.x(), total.y(), total.z()}}});
+    cases.push_back({{"name", l.name},
+                     {"type", name_of(l.type)},
+                     {"factor", factor},
+                     {"resultant_kn", {total.x(), total.y(), total.z()}}});
   }
   for (size_t i = 0; i < m.members.size(); ++i) m.members[i].load = member_load[i];
 
@@ -279,8 +279,8 @@ FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int
         std::isfinite(r.buckling.factor) ? nlohmann::json(r.buckling.factor) : nlohmann::json(nullptr)},
        {"compliance_knm", r.sized.compliance_knm},
        {"bending_energy_share", r.sized.bending_energy_share},
-       {"orientation", spec.orientation},
-       {"load_transfer", spec.load_transfer},
+       {"orientation", name_of(spec.orientation)},
+       {"load_transfer", name_of(spec.load_transfer)},
        {"member_self_weight", spec.self_weight},
        {"catalogue", spec.catalogue},
        {"design_strength_kn_m2", spec.design_strength},

@@ -18,11 +18,11 @@ Face load_project_surface(const Project& p, Progress& progress, bool check_grid_
   if (check_grid_size) check_size(face, p.grid);
   for (const SupportSpec& s : p.supports) check_selection(face, s.select);
   for (const LoadSpec& l : p.loads)
-    if (l.type == "line") check_selection(face, l.select);
+    if (l.type == LoadType::line) check_selection(face, l.select);
   for (const std::string& name : loads_left_out(p))
     for (const LoadSpec& l : p.loads)
       if (l.name == name)
-        progress.warn("the [combination] leaves out load '" + name + "' (" + l.type + ", " + l.describe +
+        progress.warn("the [combination] leaves out load '" + name + "' (" + name_of(l.type) + ", " + l.describe +
                       "): it acts with factor 0");
   return face;
 }

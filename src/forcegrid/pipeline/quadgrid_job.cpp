@@ -85,7 +85,7 @@ QuadGridRun quadgrid_project(const Project& p, const Face& face, Progress& progr
   QuadGridOptions o = quadgrid_options(p, face, surface);
   if (p.quadgrid.guide_trajectories) {  // the longest trajectory of each family of the shell analysis
     Project both = p;
-    both.trajectory_family = "both";
+    both.trajectory_family = TrajectoryFamilies::both;
     const TraceRun trace = trace_project(both, face, progress);
     for (int k = 0; k < 2; ++k) {
       const Family family = k == 0 ? Family::n1 : Family::n2;

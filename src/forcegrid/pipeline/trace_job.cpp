@@ -24,17 +24,9 @@ TraceRun trace_project(const Project& p, const Face& face, Progress& progress) {
   field.isotropic_floor = kMembraneFloor * r.analysis.load_scale;
   field.build_neighbours();
 
-  std::vector<Family> families;
-  if (p.trajectory_family == "n1")
-    families = {Family::n1};
-  else if (p.trajectory_family == "n2")
-    families = {Family::n2};
-  else if (p.trajectory_family == "both")
-    families = {Family::n1, Family::n2};
-  else if (p.trajectory_family == "dominant")
-    families = {Family::dominant};
-  else
-    throw InvalidInput(p.path + ": trajectories.family must be n1, n2, dominant or both");
+  const std::vector<std::vector<Family>> of_choice{
+      {Family::n1}, {Family::n2}, {Family::dominant}, {Family::n1, Family::n2}};
+  std::vector<Family> families = of_choice[static_cast<int>(p.trajectory_family)];
 
   const double h_fe = fe_mesh_size(p);
   TraceOptions o;
@@ -71,7 +63,7 @@ TraceRun trace_project(const Project& p, const Face& face, Progress& progress) {
   }
   progress.end();
   const nlohmann::json first = spacing.empty() ? nlohmann::json{{"min", 0.0}, {"mean", 0.0}} : spacing.begin().value();
-  r.report = {{"family", p.trajectory_family},
+  r.report = {{"family", name_of(p.trajectory_family)},
               {"traced", !r.analysis.membrane_free},
               {"count", r.curves.size()},
               {"total_length_m", total},

@@ -21,7 +21,7 @@ forcegrid_module(quadgrid
   DEPS forcegrid::core forcegrid::geometry forcegrid::meshing)
 
 forcegrid_module(fem
-  SOURCES fem/shell_element.cpp fem/shell_model.cpp fem/loads.cpp fem/stress_recovery.cpp
+  SOURCES fem/shell_element.cpp fem/shell_model.cpp fem/stress_recovery.cpp
   DEPS forcegrid::core
   PRIVATE_DEPS ${CHOLMOD_LIBRARY})
 target_include_directories(forcegrid_fem SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
@@ -62,5 +62,5 @@ forcegrid_module(report
 
 forcegrid_module(pipeline
   SOURCES pipeline/mesh_job.cpp pipeline/analyze_job.cpp pipeline/trace_job.cpp pipeline/grid_job.cpp pipeline/frame_job.cpp pipeline/compare_job.cpp pipeline/report_files.cpp pipeline/quadgrid_job.cpp
-          pipeline/node_selection.cpp pipeline/project_surface.cpp
+          pipeline/node_selection.cpp pipeline/project_surface.cpp pipeline/supports_and_loads.cpp
   DEPS forcegrid::core forcegrid::geometry forcegrid::meshing forcegrid::io forcegrid::report forcegrid::quadgrid)

@@ -2,11 +2,9 @@
 
 #include <chrono>
 #include <cmath>
-#include <set>
 #include <sstream>
 
 #include "forcegrid/core/errors.h"
-#include "forcegrid/fem/loads.h"
 #include "forcegrid/io/cad_files.h"
 #include "forcegrid/io/grid_writers.h"
 #include "forcegrid/io/output_dir.h"
@@ -14,6 +12,7 @@
 #include "forcegrid/io/stress_writers.h"
 #include "forcegrid/pipeline/node_selection.h"
 #include "forcegrid/pipeline/project_surface.h"
+#include "forcegrid/pipeline/supports_and_loads.h"
 
 namespace forcegrid {
 namespace {
@@ -52,75 +51,32 @@ Analysis analyze(const Project& p, const Face& face, Progress& progress) {
   m.triangles = a.fe.grid.triangles;
   m.section = p.material;
 
-  // Supports.
+  // Supports; a roller holds the translation along the exact surface's normal (the mesh's averaged
+  // normal would leave a spurious restraint), or the mesh's at a pole.
+  const GridBoundary on_face{a.fe.grid, a.fe.node_loop, a.fe.node_edges};
   std::vector<Vec3> normal(m.node_count(), Vec3::Zero());
   for (const auto& t : m.triangles) {
     Vec3 n = (m.xyz[t[1]] - m.xyz[t[0]]).cross(m.xyz[t[2]] - m.xyz[t[0]]);
     for (int k : t) normal[k] += n;
   }
-  nlohmann::json supports = nlohmann::json::array();
-  for (const auto& s : p.supports) {
-    double point_distance = 0;
-    const std::vector<int> nodes = select_nodes(a.fe.grid, a.fe.node_loop, a.fe.node_edges, s.select, &point_distance);
-    supports.push_back({{"selection", s.select.describe}, {"nodes", nodes.size()}});
-    if (!s.select.points.empty()) {
-      supports.back()["point_distance_m"] = point_distance;
-      if (point_distance > h)
-        progress.warn(s.select.describe + ": a support point lies " + std::to_string(point_distance) +
-                      " m from the nearest node of the surface (more than the FE size " + std::to_string(h) + " m)");
-    }
-    for (int node : nodes) {
-      if (!s.dofs.empty()) {
-        for (int d : s.dofs) m.fix(node, Dof(d));
-      } else if (s.type == SupportType::roller) {
-        // Normal to the exact surface (the mesh's averaged normal would leave a spurious restraint).
-        Vec3 n = face.normal(a.fe.grid.uv[node]);
-        m.skew.push_back({node, n.squaredNorm() > 0 ? n : Vec3(normal[node].normalized())});
-      } else {
-        for (int d = 0; d < (s.type == SupportType::fixed ? 6 : 3); ++d) m.fix(node, Dof(d));
-      }
-    }
-  }
+  const Restraints restraints = support_restraints(
+      p, on_face,
+      [&](int node) {
+        const Vec3 n = face.normal(a.fe.grid.uv[node]);
+        return n.squaredNorm() > 0 ? n : Vec3(normal[node].normalized());
+      },
+      h, &progress);
+  for (auto [node, d] : restraints.fixed) m.fix(node, Dof(d));
+  for (const auto& [node, n] : restraints.skew) m.skew.push_back({node, n});
 
   // Loads, combined with their factors.
-  Vec3 centroid = Vec3::Zero();
-  for (const auto& x : m.xyz) centroid += x;
-  centroid /= std::max(1, m.node_count());
-  nlohmann::json cases = nlohmann::json::array();
-  for (const auto& l : p.loads) {
-    const double factor = load_factor(p, l);
+  const std::vector<NodalLoad> loads = nodal_loads(p, on_face, m.triangles, h, &progress);
+  std::vector<Vec3> resultants;
+  for (const NodalLoad& l : loads) {
     Eigen::VectorXd f = Eigen::VectorXd::Zero(6 * m.node_count());
-    if (l.type == LoadType::self_weight)
-      add_self_weight(m, l.value, f);
-    else if (l.type == LoadType::snow)
-      add_snow(m, l.value, f);
-    else if (l.type == LoadType::wind)
-      add_wind(m, l.value, l.direction, f);
-    else if (l.type == LoadType::point) {
-      int best = 0;
-      for (int i = 1; i < m.node_count(); ++i)
-        if ((m.xyz[i] - l.point).norm() < (m.xyz[best] - l.point).norm()) best = i;
-      f.segment<3>(6 * best) += l.vector;
-      if (const double d = (m.xyz[best] - l.point).norm(); d > h)
-        progress.warn(l.describe + ": the point load acts at the nearest node, " + std::to_string(d) +
-                      " m from the point given (more than the FE size " + std::to_string(h) + " m)");
-    } else if (l.type == LoadType::line) {
-      std::vector<int> nodes = select_nodes(a.fe.grid, a.fe.node_loop, a.fe.node_edges, l.select);
-      std::set<int> chosen(nodes.begin(), nodes.end());
-      std::vector<std::array<int, 2>> edges;
-      for (size_t r = 0; r < a.fe.grid.rods.size(); ++r)
-        if (a.fe.grid.rod_tags[r] == RodTag::boundary && chosen.count(a.fe.grid.rods[r][0]) &&
-            chosen.count(a.fe.grid.rods[r][1]))
-          edges.push_back(a.fe.grid.rods[r]);
-      add_line_load(m, edges, l.vector, l.radial, centroid, f);
-    }
-    m.load += factor * f;
-    Vec3 total = Vec3::Zero();
-    for (int i = 0; i < m.node_count(); ++i) total += f.segment<3>(6 * i);
-    cases.push_back({{"name", l.name},
-                     {"type", name_of(l.type)},
-                     {"factor", factor},
-                     {"resultant_kn", {total.x(), total.y(), total.z()}}});
+    for (int i = 0; i < m.node_count(); ++i) f.segment<3>(6 * i) = l.nodal[i];
+    m.load += l.factor * f;
+    resultants.push_back(l.resultant);
   }
 
   // The scale membrane forces are judged against: the loads' magnitude spread over the surface,
@@ -171,9 +127,9 @@ Analysis analyze(const Project& p, const Face& face, Progress& progress) {
               {"load_scale_kn_m", a.load_scale},
               {"max_membrane_force_kn_m", largest},
               {"membrane_free", a.membrane_free},
-              {"load_cases", cases},
+              {"load_cases", load_cases_json(loads, resultants)},
               {"loads_left_out", loads_left_out(p)},
-              {"supports", supports},
+              {"supports", restraints.report},
               {"mesh_s", mesh_s},
               {"assemble_s", a.solution.assemble_s},
               {"solve_s", a.solution.solve_s}};

@@ -14,6 +14,7 @@
 #include "forcegrid/meshing/boundary_locator.h"
 #include "forcegrid/pipeline/analyze_job.h"
 #include "forcegrid/pipeline/node_selection.h"
+#include "forcegrid/pipeline/supports_and_loads.h"
 
 namespace forcegrid {
 namespace {
@@ -101,30 +102,33 @@ void boundary_tags(const Face& face, const Grid& grid, double tol, std::vector<i
   }
 }
 
-FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int>& node_loop,
-                       const std::vector<NodeEdges>& node_edges) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const FrameSpec& spec = p.frame;
-  FrameRun r;
-  FrameModel& m = r.model;
-  m.resize(grid.node_count());
-  m.xyz = grid.xyz;
+namespace {
 
-  // Catalogues: the main one, and the boundary members' own.
+//! Section indices of the catalogues in m.sections: the main one, and the boundary members' own.
+struct Catalogues {
+  std::vector<std::vector<int>> lists;  //!< [0] main, [1] boundary (when given)
+  std::vector<int> of_member;           //!< #members: 0 or 1
+};
+
+Catalogues add_catalogues(const FrameSpec& spec, FrameModel& m) {
+  Catalogues c;
   m.sections = catalogue_of(spec.catalogue);
-  std::vector<int> main_catalogue(m.sections.size()), ring_catalogue;
-  for (size_t k = 0; k < main_catalogue.size(); ++k) main_catalogue[k] = static_cast<int>(k);
+  c.lists.emplace_back(m.sections.size());
+  for (size_t k = 0; k < m.sections.size(); ++k) c.lists[0][k] = static_cast<int>(k);
   if (!spec.boundary_catalogue.empty()) {
+    c.lists.emplace_back();
     for (Section& s : catalogue_of(spec.boundary_catalogue)) {
-      ring_catalogue.push_back(static_cast<int>(m.sections.size()));
+      c.lists[1].push_back(static_cast<int>(m.sections.size()));
       m.sections.push_back(std::move(s));
     }
   }
+  return c;
+}
 
-  // Members along the rods, the section's width (or height) along the surface normal.
-  const std::vector<Vec3> normal = node_normals(grid);
-  std::map<std::array<int, 2>, int> member_of;
-  std::vector<int> member_catalogue;
+//! Members along the rods, the section's width (or height) along the surface normal; boundary rods
+//! take the boundary catalogue when there is one.
+void add_members(const FrameSpec& spec, const Grid& grid, const std::vector<Vec3>& normal, FrameModel& m,
+                 Catalogues& c) {
   for (size_t i = 0; i < grid.rods.size(); ++i) {
     const auto& rod = grid.rods[i];
     Vec3 n = normal[rod[0]] + normal[rod[1]];
@@ -132,118 +136,80 @@ FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int
     Vec3 x = (grid.xyz[rod[1]] - grid.xyz[rod[0]]).normalized();
     Vec3 hint = spec.orientation == Orientation::width_normal ? n : Vec3(n.cross(x));
     m.members.push_back({rod[0], rod[1], 0, hint, Vec3::Zero()});
-    member_of[{rod[0], rod[1]}] = static_cast<int>(i);
-    member_catalogue.push_back(!ring_catalogue.empty() && grid.rod_tags[i] == RodTag::boundary ? 1 : 0);
+    c.of_member.push_back(c.lists.size() > 1 && grid.rod_tags[i] == RodTag::boundary ? 1 : 0);
   }
   if (m.members.empty()) throw InvalidInput("the grid has no rods to analyse");
+}
 
-  // Supports.
-  for (const SupportSpec& s : p.supports)
-    for (int node : select_nodes(grid, node_loop, node_edges, s.select)) {
-      if (!s.dofs.empty()) {
-        for (int d : s.dofs) m.fixed[6 * node + d] = 1;
-      } else if (s.type == SupportType::roller) {
-        m.skew.push_back({node, normal[node].norm() > 0 ? normal[node] : Vec3(Vec3::UnitZ())});
-      } else {
-        for (int d = 0; d < (s.type == SupportType::fixed ? 6 : 3); ++d) m.fixed[6 * node + d] = 1;
-      }
-    }
+//! Supports as fixed freedoms and rollers (along the grid's node normal).
+void apply_supports(const Project& p, const GridBoundary& g, const std::vector<Vec3>& normal, FrameModel& m) {
+  const Restraints r = support_restraints(
+      p, g, [&](int node) { return normal[node].norm() > 0 ? normal[node] : Vec3(Vec3::UnitZ()); }, 0.0, nullptr);
+  for (auto [node, d] : r.fixed) m.fixed[6 * node + d] = 1;
+  for (const auto& [node, n] : r.skew) m.skew.push_back({node, n});
+}
 
-  // Loads, combined with their factors: to the nodes by tributary area, or to the rods.
-  std::vector<Vec3> member_load(m.members.size(), Vec3::Zero());
-  Vec3 centroid = Vec3::Zero();
-  for (const auto& x : m.xyz) centroid += x;
-  centroid /= std::max(1, m.node_count());
-  nlohmann::json cases = nlohmann::json::array();
+//! Loads combined with their factors, to the nodes by tributary area, or to the rods (an equal share
+//! of each panel's load along each of its n rods, uniform). Returns the report's load_cases; the
+//! members' line loads (before their own weight is added) are left in member_load.
+nlohmann::json apply_loads(const Project& p, const GridBoundary& g, FrameModel& m, std::vector<Vec3>& member_load) {
+  const Grid& grid = g.grid;
   // Area loads act on the panels cut into triangles (a polygon of n corners gives n - 2 of them, in
   // panel order), once for all load cases.
-  const std::vector<std::array<int, 3>> panel_parts = panel_triangles(grid);
+  const std::vector<NodalLoad> loads = nodal_loads(p, g, panel_triangles(grid), 0.0, nullptr);
   std::vector<std::vector<int>> panels;
   for (const auto& t : grid.triangles) panels.push_back({t[0], t[1], t[2]});
   for (const auto& q : grid.polygons) panels.push_back(q);
-  for (const LoadSpec& l : p.loads) {
-    const double factor = load_factor(p, l);
-    std::vector<Vec3> nodal(m.node_count(), Vec3::Zero());
-    if (l.type == LoadType::self_weight || l.type == LoadType::snow || l.type == LoadType::wind) {
-      const AreaLoad type = l.type == LoadType::self_weight ? AreaLoad::self_weight
-                            : l.type == LoadType::snow      ? AreaLoad::snow
-                                                            : AreaLoad::wind;
-      std::vector<Vec3> per_triangle = triangle_forces(grid.xyz, panel_parts, type, l.value, l.direction);
-      if (spec.load_transfer == LoadTransfer::nodes) {
-        nodal = lump_to_nodes(panel_parts, per_triangle, grid.xyz.size());
-      } else {  // an equal share of each panel's load along each of its n rods, uniform
-        std::vector<Vec3> per_panel(panels.size(), Vec3::Zero());
-        for (size_t t = 0, panel = 0; panel < panels.size(); ++panel)
-          for (size_t k = 2; k < panels[panel].size(); ++k) per_panel[panel] += per_triangle[t++];
-        for (size_t q = 0; q < panels.size(); ++q) {
-          const auto& pn = panels[q];
-          for (size_t k = 0; k < pn.size(); ++k) {
-            int a = pn[k], b = pn[(k + 1) % pn.size()];
-            int e = member_of.at({std::min(a, b), std::max(a, b)});
-            const double L = (grid.xyz[b] - grid.xyz[a]).norm();
-            member_load[e] += factor * per_panel[q] / (double(pn.size()) * L);
-          }
-        }
-        Vec3 total = Vec3::Zero();
-        for (const auto& f : per_triangle) total += f;
-        cases.push_back({{"name", l.name},
-                         {"type", name_of(l.type)},
-                         {"factor", factor},
-                         {"resultant_kn", {total.x(), total.y(), total.z()}}});
-        continue;
+  std::map<std::array<int, 2>, int> member_of;
+  for (size_t i = 0; i < grid.rods.size(); ++i) member_of[grid.rods[i]] = static_cast<int>(i);
+  member_load.assign(m.members.size(), Vec3::Zero());
+  std::vector<Vec3> resultants;
+  for (const NodalLoad& l : loads) {
+    if (l.per_triangle.empty() || p.frame.load_transfer == LoadTransfer::nodes) {
+      for (int i = 0; i < m.node_count(); ++i) m.load.segment<3>(6 * i) += l.factor * l.nodal[i];
+      resultants.push_back(l.resultant);
+      continue;
+    }
+    std::vector<Vec3> per_panel(panels.size(), Vec3::Zero());
+    for (size_t t = 0, panel = 0; panel < panels.size(); ++panel)
+      for (size_t k = 2; k < panels[panel].size(); ++k) per_panel[panel] += l.per_triangle[t++];
+    for (size_t q = 0; q < panels.size(); ++q) {
+      const auto& pn = panels[q];
+      for (size_t k = 0; k < pn.size(); ++k) {
+        int a = pn[k], b = pn[(k + 1) % pn.size()];
+        int e = member_of.at({std::min(a, b), std::max(a, b)});
+        const double L = (grid.xyz[b] - grid.xyz[a]).norm();
+        member_load[e] += l.factor * per_panel[q] / (double(pn.size()) * L);
       }
-    } else if (l.type == LoadType::point) {
-      int best = 0;
-      for (int i = 1; i < m.node_count(); ++i)
-        if ((m.xyz[i] - l.point).norm() < (m.xyz[best] - l.point).norm()) best = i;
-      nodal[best] += l.vector;
-    } else if (l.type == LoadType::line) {
-      std::vector<int> nodes = select_nodes(grid, node_loop, node_edges, l.select);
-      std::set<int> chosen(nodes.begin(), nodes.end());
-      std::vector<std::array<int, 2>> edges;
-      for (size_t i = 0; i < grid.rods.size(); ++i)
-        if (grid.rod_tags[i] == RodTag::boundary && chosen.count(grid.rods[i][0]) && chosen.count(grid.rods[i][1]))
-          edges.push_back(grid.rods[i]);
-      nodal = line_load_forces(grid.xyz, edges, l.vector, l.radial, centroid);
     }
     Vec3 total = Vec3::Zero();
-    for (int i = 0; i < m.node_count(); ++i) {
-      m.load.segment<3>(6 * i) += factor * nodal[i];
-      total += nodal[i];
-    }
-    cases.push_back({{"name", l.name},
-                     {"type", name_of(l.type)},
-                     {"factor", factor},
-                     {"resultant_kn", {total.x(), total.y(), total.z()}}});
+    for (const auto& f : l.per_triangle) total += f;
+    resultants.push_back(total);
   }
   for (size_t i = 0; i < m.members.size(); ++i) m.members[i].load = member_load[i];
+  return load_cases_json(loads, resultants);
+}
 
-  // Sizing, then stability of the sized frame.
-  SizingOptions so;
-  so.design_strength = spec.design_strength;
-  so.yield_strength = spec.yield_strength;
-  so.member_weight = spec.self_weight ? kSteelWeight : 0.0;
-  std::vector<std::vector<int>> catalogues{main_catalogue};
-  if (!ring_catalogue.empty()) catalogues.push_back(ring_catalogue);
-  r.sizing = size_members(m, so, member_catalogue, catalogues);
-  r.buckling = buckling_factor(m, r.sizing.solution);
-  r.sized = figures_of(m, r.sizing.solution, r.sizing.utilisation, r.buckling.factor);
-  const double sized_s = seconds_since(t0);
-
-  // Every member at one reference section, under the same loads and rules.
+//! The figures of every member at one reference section, under the same loads (member_load: the
+//! members' line loads without their weight) and rules; the members weigh what the section weighs.
+FrameFigures reference_run(const FrameModel& m, const std::vector<Vec3>& member_load, const Section& reference,
+                           const SizingOptions& so) {
   FrameModel ref = m;
-  ref.sections.push_back(rhs_from_text(spec.reference_section));
+  ref.sections.push_back(reference);
   for (auto& e : ref.members) e.section = static_cast<int>(ref.sections.size()) - 1;
   apply_member_weight(ref, member_load, so.member_weight);
-  FrameSolution ref_solution = solve_frame(ref);
-  std::vector<double> ref_u;
+  FrameSolution solution = solve_frame(ref);
+  std::vector<double> u;
   for (size_t i = 0; i < ref.members.size(); ++i) {
     const double L = (ref.xyz[ref.members[i].b] - ref.xyz[ref.members[i].a]).norm();
-    ref_u.push_back(utilisation(ref.sections.back(), ref_solution.members[i], ref.material.E, L, so));
+    u.push_back(utilisation(ref.sections.back(), solution.members[i], ref.material.E, L, so));
   }
-  r.reference = figures_of(ref, ref_solution, ref_u, buckling_factor(ref, ref_solution).factor);
+  return figures_of(ref, solution, u, buckling_factor(ref, solution).factor);
+}
 
-  // Take-off.
+//! The steel take-off and the frame's figures: report.json's "frame" section.
+nlohmann::json frame_report(const FrameSpec& spec, const FrameRun& r, const Catalogues& c) {
+  const FrameModel& m = r.model;
   double steel = 0, floor = 0;
   int above = 0, failing = 0;
   double bmin = 1e9, bmax = 0, hmin = 1e9, hmax = 0;
@@ -251,46 +217,80 @@ FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int
     const FrameMember& e = m.members[i];
     const double L = (m.xyz[e.b] - m.xyz[e.a]).norm();
     const Section& s = m.sections[e.section];
-    const Section& lightest = m.sections[catalogues[member_catalogue[i]].front()];
+    const Section& lightest = m.sections[c.lists[c.of_member[i]].front()];
     steel += s.mass_per_m() * L;
     floor += lightest.mass_per_m() * L;
     above += s.A > lightest.A;
     failing += r.sizing.failing[i];
     bmin = std::min(bmin, s.b), bmax = std::max(bmax, s.b), hmin = std::min(hmin, s.h), hmax = std::max(hmax, s.h);
   }
-  nlohmann::json& j = r.report;
-  j = {{"members", m.members.size()},
-       {"nodes", m.node_count()},
-       {"n_max_kn", r.sized.n_max_kn},
-       {"n_min_kn", r.sized.n_min_kn},
-       {"m_max_knm", r.sized.m_max_knm},
-       {"width_mm", {{"min", bmin * 1e3}, {"max", bmax * 1e3}}},
-       {"height_mm", {{"min", hmin * 1e3}, {"max", hmax * 1e3}}},
-       {"steel_kg", steel},
-       {"steel_floor_kg", floor},
-       {"steel_above_floor_kg", steel - floor},
-       {"members_above_floor", above},
-       {"iterations", r.sizing.iterations},
-       {"converged", r.sizing.converged},
-       {"failing_members", failing},
-       {"max_displacement_m", r.sized.max_displacement_m},
-       {"max_utilisation", r.sized.max_utilisation},
-       {"buckling_factor",
-        std::isfinite(r.buckling.factor) ? nlohmann::json(r.buckling.factor) : nlohmann::json(nullptr)},
-       {"compliance_knm", r.sized.compliance_knm},
-       {"bending_energy_share", r.sized.bending_energy_share},
-       {"orientation", name_of(spec.orientation)},
-       {"load_transfer", name_of(spec.load_transfer)},
-       {"member_self_weight", spec.self_weight},
-       {"catalogue", spec.catalogue},
-       {"design_strength_kn_m2", spec.design_strength},
-       {"element", "Euler-Bernoulli 3D beam, rigid joints, Saint-Venant torsion"},
-       {"load_cases", cases},
-       {"reference", figures_json(r.reference)},
-       {"sized_s", sized_s},
-       {"frame_s", seconds_since(t0)}};
-  j["reference"]["section"] = ref.sections.back().name;
+  nlohmann::json j = {{"members", m.members.size()},
+                      {"nodes", m.node_count()},
+                      {"n_max_kn", r.sized.n_max_kn},
+                      {"n_min_kn", r.sized.n_min_kn},
+                      {"m_max_knm", r.sized.m_max_knm},
+                      {"width_mm", {{"min", bmin * 1e3}, {"max", bmax * 1e3}}},
+                      {"height_mm", {{"min", hmin * 1e3}, {"max", hmax * 1e3}}},
+                      {"steel_kg", steel},
+                      {"steel_floor_kg", floor},
+                      {"steel_above_floor_kg", steel - floor},
+                      {"members_above_floor", above},
+                      {"iterations", r.sizing.iterations},
+                      {"converged", r.sizing.converged},
+                      {"failing_members", failing},
+                      {"max_displacement_m", r.sized.max_displacement_m},
+                      {"max_utilisation", r.sized.max_utilisation},
+                      {"buckling_factor",
+                       std::isfinite(r.buckling.factor) ? nlohmann::json(r.buckling.factor) : nlohmann::json(nullptr)},
+                      {"compliance_knm", r.sized.compliance_knm},
+                      {"bending_energy_share", r.sized.bending_energy_share},
+                      {"orientation", name_of(spec.orientation)},
+                      {"load_transfer", name_of(spec.load_transfer)},
+                      {"member_self_weight", spec.self_weight},
+                      {"catalogue", spec.catalogue},
+                      {"design_strength_kn_m2", spec.design_strength},
+                      {"element", "Euler-Bernoulli 3D beam, rigid joints, Saint-Venant torsion"}};
   if (!spec.boundary_catalogue.empty()) j["boundary_catalogue"] = spec.boundary_catalogue;
+  return j;
+}
+
+}  // namespace
+
+FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int>& node_loop,
+                       const std::vector<NodeEdges>& node_edges) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const FrameSpec& spec = p.frame;
+  const GridBoundary on_face{grid, node_loop, node_edges};
+  FrameRun r;
+  FrameModel& m = r.model;
+  m.resize(grid.node_count());
+  m.xyz = grid.xyz;
+  Catalogues catalogues = add_catalogues(spec, m);
+  const std::vector<Vec3> normal = node_normals(grid);
+  add_members(spec, grid, normal, m, catalogues);
+  apply_supports(p, on_face, normal, m);
+  std::vector<Vec3> member_load;
+  const nlohmann::json cases = apply_loads(p, on_face, m, member_load);
+
+  // Sizing, then stability of the sized frame.
+  SizingOptions so;
+  so.design_strength = spec.design_strength;
+  so.yield_strength = spec.yield_strength;
+  so.member_weight = spec.self_weight ? kSteelWeight : 0.0;
+  r.sizing = size_members(m, so, catalogues.of_member, catalogues.lists);
+  r.buckling = buckling_factor(m, r.sizing.solution);
+  r.sized = figures_of(m, r.sizing.solution, r.sizing.utilisation, r.buckling.factor);
+  const double sized_s = seconds_since(t0);
+
+  const Section reference = rhs_from_text(spec.reference_section);
+  r.reference = reference_run(m, member_load, reference, so);
+
+  r.report = frame_report(spec, r, catalogues);
+  r.report["load_cases"] = cases;
+  r.report["reference"] = figures_json(r.reference);
+  r.report["reference"]["section"] = reference.name;
+  r.report["sized_s"] = sized_s;
+  r.report["frame_s"] = seconds_since(t0);
   return r;
 }
 

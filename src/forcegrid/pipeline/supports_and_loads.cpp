@@ -1,0 +1,94 @@
+#include "forcegrid/pipeline/supports_and_loads.h"
+
+#include <set>
+#include <string>
+
+#include "forcegrid/core/area_loads.h"
+#include "forcegrid/pipeline/node_selection.h"
+
+namespace forcegrid {
+
+Restraints support_restraints(const Project& p, const GridBoundary& g, const std::function<Vec3(int)>& normal_at,
+                              double tolerance, Progress* progress) {
+  Restraints r;
+  r.report = nlohmann::json::array();
+  for (const SupportSpec& s : p.supports) {
+    double point_distance = 0;
+    const std::vector<int> nodes = select_nodes(g.grid, g.node_loop, g.node_edges, s.select, &point_distance);
+    r.report.push_back({{"selection", s.select.describe}, {"nodes", nodes.size()}});
+    if (!s.select.points.empty()) {
+      r.report.back()["point_distance_m"] = point_distance;
+      if (point_distance > tolerance && progress)
+        progress->warn(s.select.describe + ": a support point lies " + std::to_string(point_distance) +
+                       " m from the nearest node of the surface (more than the FE size " + std::to_string(tolerance) +
+                       " m)");
+    }
+    for (int node : nodes) {
+      if (!s.dofs.empty()) {
+        for (int d : s.dofs) r.fixed.push_back({node, d});
+      } else if (s.type == SupportType::roller) {
+        r.skew.push_back({node, normal_at(node)});
+      } else {
+        for (int d = 0; d < (s.type == SupportType::fixed ? 6 : 3); ++d) r.fixed.push_back({node, d});
+      }
+    }
+  }
+  return r;
+}
+
+std::vector<NodalLoad> nodal_loads(const Project& p, const GridBoundary& g,
+                                   const std::vector<std::array<int, 3>>& triangles, double tolerance,
+                                   Progress* progress) {
+  const Grid& grid = g.grid;
+  const size_t n = grid.xyz.size();
+  Vec3 centroid = Vec3::Zero();
+  for (const auto& x : grid.xyz) centroid += x;
+  centroid /= std::max<double>(1, static_cast<double>(n));
+  std::vector<NodalLoad> out;
+  for (const LoadSpec& l : p.loads) {
+    NodalLoad c;
+    c.spec = &l;
+    c.factor = load_factor(p, l);
+    c.nodal.assign(n, Vec3::Zero());
+    if (l.type == LoadType::self_weight || l.type == LoadType::snow || l.type == LoadType::wind) {
+      const AreaLoad type = l.type == LoadType::self_weight ? AreaLoad::self_weight
+                            : l.type == LoadType::snow      ? AreaLoad::snow
+                                                            : AreaLoad::wind;
+      c.per_triangle = triangle_forces(grid.xyz, triangles, type, l.value, l.direction);
+      c.nodal = lump_to_nodes(triangles, c.per_triangle, n);
+    } else if (l.type == LoadType::point) {
+      size_t best = 0;
+      for (size_t i = 1; i < n; ++i)
+        if ((grid.xyz[i] - l.point).norm() < (grid.xyz[best] - l.point).norm()) best = i;
+      c.nodal[best] += l.vector;
+      if (const double d = (grid.xyz[best] - l.point).norm(); d > tolerance && progress)
+        progress->warn(l.describe + ": the point load acts at the nearest node, " + std::to_string(d) +
+                       " m from the point given (more than the FE size " + std::to_string(tolerance) + " m)");
+    } else if (l.type == LoadType::line) {
+      const std::vector<int> nodes = select_nodes(grid, g.node_loop, g.node_edges, l.select);
+      const std::set<int> chosen(nodes.begin(), nodes.end());
+      std::vector<std::array<int, 2>> edges;
+      for (size_t r = 0; r < grid.rods.size(); ++r)
+        if (grid.rod_tags[r] == RodTag::boundary && chosen.count(grid.rods[r][0]) && chosen.count(grid.rods[r][1]))
+          edges.push_back(grid.rods[r]);
+      c.nodal = line_load_forces(grid.xyz, edges, l.vector, l.radial, centroid);
+    }
+    for (const Vec3& f : c.nodal) c.resultant += f;
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
+nlohmann::json load_cases_json(const std::vector<NodalLoad>& loads, const std::vector<Vec3>& resultant) {
+  nlohmann::json cases = nlohmann::json::array();
+  for (size_t i = 0; i < loads.size(); ++i) {
+    const Vec3& t = resultant[i];
+    cases.push_back({{"name", loads[i].spec->name},
+                     {"type", name_of(loads[i].spec->type)},
+                     {"factor", loads[i].factor},
+                     {"resultant_kn", {t.x(), t.y(), t.z()}}});
+  }
+  return cases;
+}
+
+}  // namespace forcegrid

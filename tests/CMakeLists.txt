@@ -31,7 +31,8 @@ forcegrid_test(input_checks_tests SOURCES cli/input_checks_test.cpp support/test
   LIBS nlohmann_json::nlohmann_json forcegrid::geometry ${FORCEGRID_OCCT_LIBS})
 target_include_directories(input_checks_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
 target_compile_options(input_checks_tests PRIVATE -Wno-array-bounds)
-target_compile_definitions(input_checks_tests PRIVATE FORCEGRID_BIN="$<TARGET_FILE:forcegrid>")
+target_compile_definitions(input_checks_tests PRIVATE FORCEGRID_BIN="$<TARGET_FILE:forcegrid>"
+                                                    FORCEGRID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(input_checks_tests forcegrid)
 
 # Property tests over generated faces (the generator builds faces with OpenCASCADE).

@@ -21,6 +21,7 @@ void add_frame(CLI::App& app, Common& common) {
     Progress progress = common.progress();
     FrameRun r = run_frame_job(p, *grid, out, progress);
     if (common.quiet) return;
+    print_design_verdict(r.report);
     print_loads(p);
     print_frame(r.report);
     std::printf("outputs in %s/ (members.csv, frame.vtu, report.json)\n", out.c_str());
@@ -40,6 +41,7 @@ void add_compare(CLI::App& app, Common& common) {
     Progress progress = common.progress();
     nlohmann::json r = run_compare_job(p, *other, out, progress);
     if (common.quiet) return;
+    print_design_verdict(r["frame"]);
     const auto& c = r["compare"];
     std::printf("%-28s %12s %12s %8s\n", "", "forcegrid", "other", "ratio");
     auto row = [&](const char* label, const nlohmann::json& x, const nlohmann::json& y, const nlohmann::json& q) {

@@ -34,6 +34,14 @@ void print_grid_checks(const nlohmann::json& g) {
                 100 * g["area_ratio"].get<double>(), g["gap_nodes"].get<int>());
 }
 
+void print_design_verdict(const nlohmann::json& f) {
+  if (!f.is_object() || !f.contains("design_ok") || f["design_ok"].get<bool>()) return;
+  const bool unsafe = f["design"]["verdict"] == "unsafe";
+  std::printf("%s: %s%s\n", unsafe ? "NOT A SAFE DESIGN" : "NOT A VERIFIED DESIGN",
+              f["design"]["fails"].get<std::string>().c_str(),
+              unsafe ? "" : " (a second-order analysis, not yet in forcegrid, could show it safe)");
+}
+
 void print_frame(const nlohmann::json& f) {
   std::printf(
       "frame: %d members, steel %.0f kg (%.0f kg above the lightest section, %d members), max utilisation "
@@ -42,9 +50,9 @@ void print_frame(const nlohmann::json& f) {
       f["members_above_floor"].get<int>(), f["max_utilisation"].get<double>(), f["failing_members"].get<int>(),
       f["buckling_factor"].is_null() ? "none" : std::to_string(f["buckling_factor"].get<double>()).c_str(),
       f["max_displacement_m"].get<double>());
-  if (!f["converged"].get<bool>())
-    std::printf("frame: the sizing did not converge in %d iterations: the sections are not a finished design\n",
-                f["iterations"].get<int>());
+  if (f["design_ok"].get<bool>())
+    std::printf("frame: the design meets its checks (strength, buckling factor >= %.3g)\n",
+                f["design"]["checks"][2]["required"].get<double>());
 }
 
 }  // namespace forcegrid::cli

@@ -14,8 +14,12 @@ void print_loads(const Project& p);
 //! report's "grid" section.
 void print_grid_checks(const nlohmann::json& grid);
 
-//! One line of the sized frame (report's "frame" section), and a second when the sizing did not
-//! converge or members fail.
+//! "NOT A SAFE DESIGN: ..." (members fail, or it buckles below its load) or "NOT A VERIFIED
+//! DESIGN: ..." (alpha_cr below what first-order sizing needs) when the sized frame (report's
+//! "frame" section) fails a check: the first line of every summary that sized a frame.
+void print_design_verdict(const nlohmann::json& frame);
+
+//! One line of the sized frame (report's "frame" section), and whether it meets its checks.
 void print_frame(const nlohmann::json& frame);
 
 }  // namespace forcegrid::cli

@@ -361,6 +361,11 @@ TEST(Cli, DemoRunsTheWholeChainOnTheSunValley) {
   EXPECT_EQ(j["grid"]["trajectory"]["rods"], j["grid"]["trajectory"]["segments"]);
   EXPECT_EQ(j["frame"]["members"], j["grid"]["rods"]) << "demo runs the whole chain, frame included";
   EXPECT_NE(r.out.find("frame:"), std::string::npos) << r.out;
+  // Sized for strength alone, the Sun Valley buckles below its design load (lambda_cr 0.56): the
+  // summary's first line says so, and report.json names the failing checks.
+  EXPECT_EQ(r.out.rfind("NOT A SAFE DESIGN: ", 0), 0u) << r.out;
+  EXPECT_EQ(j["frame"]["design"]["verdict"], "unsafe");
+  EXPECT_LT(j["frame"]["buckling_factor"].get<double>(), 1.0);
 }
 
 TEST(Cli, GridNamesTheFileLineAndKeyOfEveryBadProject) {

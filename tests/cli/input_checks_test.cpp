@@ -330,4 +330,33 @@ TEST(InputChecks, PointsOffTheSurfaceAreWarnedOf) {
   EXPECT_EQ(report(dir / "out")["warnings"].size(), 2u);
 }
 
+TEST(InputChecks, AnUnsafeDesignIsSaidFirst) {
+  // The dome sized for strength buckles at 8.5 times its design load: below the alpha_cr >= 10 that
+  // EN 1993-1-1 5.2.1(3) asks of a first-order design, so the run says first that it is not verified.
+  fs::path dir = fresh("unsafe");
+  const std::string dome = std::string(FORCEGRID_SOURCE_DIR) + "/examples/dome.toml";
+  Result r = run("run " + dome + " --out " + (dir / "run").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("NOT A VERIFIED DESIGN: the frame buckles at 8.", 0), 0u) << r.out;
+  EXPECT_NE(r.err.find("warning: the sized frame is not a verified design"), std::string::npos) << r.err;
+  auto f = report(dir / "run")["frame"];
+  EXPECT_FALSE(f["design_ok"].get<bool>());
+  EXPECT_EQ(f["design"]["verdict"], "unverified");
+  ASSERT_EQ(f["design"]["checks"].size(), 3u);
+  EXPECT_EQ(f["design"]["checks"][2]["check"], "buckling_factor");
+  EXPECT_FALSE(f["design"]["checks"][2]["ok"].get<bool>());
+  EXPECT_NEAR(f["design"]["checks"][2]["value"].get<double>(), f["buckling_factor"].get<double>(), 1e-12);
+  EXPECT_NE(slurp(dir / "run" / "report.html").find("not a verified design"), std::string::npos);
+  // Asked for less (buckling_factor_min = 8), the same frame meets its checks and says so.
+  std::string text = slurp(dome);
+  text.replace(text.find("[output]"), 8, "[frame]\nbuckling_factor_min = 8\n[output]");
+  fs::path p = write(dir, "dome8.toml", text);
+  r = run("frame " + p.string() + " --grid " + (dir / "run" / "grid.obj").string() + " --out " +
+          (dir / "frame").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out.find("NOT A"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("the design meets its checks"), std::string::npos) << r.out;
+  EXPECT_TRUE(report(dir / "frame")["frame"]["design_ok"].get<bool>());
+}
+
 }  // namespace

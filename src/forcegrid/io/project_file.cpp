@@ -383,7 +383,7 @@ void read_frame(const toml::table& root, const Reader& r, Project& p) {
   if (const toml::table* f = table(root, "frame", r)) {
     r.only(*f, "[frame]",
            {"design_strength", "yield_strength", "catalogue", "boundary_catalogue", "orientation", "load_transfer",
-            "self_weight", "reference_section"});
+            "self_weight", "reference_section", "buckling_factor_min"});
     FrameSpec& fs = p.frame;
     fs.design_strength = r.number(*f, "design_strength", fs.design_strength, "frame");
     fs.yield_strength = r.number(*f, "yield_strength", fs.yield_strength, "frame");
@@ -413,6 +413,9 @@ void read_frame(const toml::table& root, const Reader& r, Project& p) {
     } catch (const InvalidInput& e) {
       r.fail(f->get("reference_section"), std::string("frame.reference_section = ") + e.what());
     }
+    fs.buckling_factor_min = r.number(*f, "buckling_factor_min", fs.buckling_factor_min, "frame");
+    if (!(fs.buckling_factor_min >= 0))
+      r.fail(f->get("buckling_factor_min"), "frame.buckling_factor_min must not be negative");
   }
 }
 

@@ -65,6 +65,9 @@ struct FrameSpec {
   LoadTransfer load_transfer = LoadTransfer::nodes;
   bool self_weight = true;                     //!< the members' own weight, steel 7850 kg/m^3
   std::string reference_section = "60x180x6";  //!< uniform RHS b x h x t [mm] of the comparison
+  //! The elastic critical load factor a first-order design needs: EN 1993-1-1 §5.2.1(3) lets the
+  //! effects of the deformed geometry be neglected only where alpha_cr >= 10 (elastic analysis).
+  double buckling_factor_min = 10.0;
 };
 
 //! The [quadgrid] table: the quadrilateral grid of the flattening paper (docs/quadgrid.md).

@@ -42,6 +42,7 @@ FrameRun run_frame_job(const Project& p, const std::string& grid_path, const std
   ForeignGrid g = read_foreign_grid(grid_path, face, p.grid);
   StagedOutput out(out_dir);
   FrameRun r = frame_project(p, g.grid, g.node_loop, g.node_edges);
+  warn_if_unsafe(r, progress);
   write_frame_files(g.grid, r, out);
   nlohmann::json report;
   report["surface"] = surface_section(face);
@@ -69,6 +70,7 @@ nlohmann::json run_compare_job(const Project& p, const std::string& other_path, 
   FrameRun ours = frame_project(p, mesh.grid, mesh.node_loop, mesh.node_edges);
   FrameRun theirs = frame_project(p, other.grid, other.node_loop, other.node_edges);
   progress.end();
+  warn_if_unsafe(ours, progress);
 
   write_grid_files(mesh.grid, out);
   write_frame_files(mesh.grid, ours, out);
@@ -98,8 +100,8 @@ nlohmann::json run_compare_job(const Project& p, const std::string& other_path, 
                 {"orientation", name_of(p.frame.orientation)},
                 {"reference_section", ours.report["reference"]["section"]}};
   own.frame = ours;
-  write_report_files(figure_data(own, p.grid.h, p.grid.h_min, p.grid.h_max), report, out);
   add_warnings(report, progress);
+  write_report_files(figure_data(own, p.grid.h, p.grid.h_min, p.grid.h_max), report, out);
   write_json(report, out.path("report.json"));
   out.commit();
   return report;

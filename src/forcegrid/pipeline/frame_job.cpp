@@ -207,6 +207,41 @@ FrameFigures reference_run(const FrameModel& m, const std::vector<Vec3>& member_
   return figures_of(ref, solution, u, buckling_factor(ref, solution).factor);
 }
 
+//! Whether the sized frame is a design that meets its checks: every member within its strength, the
+//! sizing converged, and the elastic critical load factor at least buckling_factor_min (a
+//! first-order design may neglect the deformed geometry only then). {ok, checks [{check, value,
+//! required, ok}], summary}.
+nlohmann::json design_checks(const FrameSpec& spec, const FrameRun& r, int failing) {
+  nlohmann::json checks = nlohmann::json::array();
+  std::string why;
+  auto check = [&](const char* name, nlohmann::json value, nlohmann::json required, bool ok, const std::string& fails) {
+    checks.push_back({{"check", name}, {"value", value}, {"required", required}, {"ok", ok}});
+    if (!ok) why += (why.empty() ? "" : "; ") + fails;
+  };
+  char text[200];
+  std::snprintf(text, sizeof text, "%d members exceed their strength (largest utilisation %.2f)", failing,
+                r.sized.max_utilisation);
+  check("strength", r.sized.max_utilisation, 1.0, failing == 0, text);
+  std::snprintf(text, sizeof text, "the sizing did not converge in %d iterations", r.sizing.iterations);
+  check("sizing_converged", r.sizing.converged, true, r.sizing.converged, text);
+  const double lambda = r.buckling.factor;  // infinite: nothing is in compression
+  std::snprintf(text, sizeof text,
+                "the frame buckles at %.3g times its design load, below the %.3g that first-order sizing needs "
+                "(EN 1993-1-1 5.2.1(3))",
+                lambda, spec.buckling_factor_min);
+  check("buckling_factor", std::isfinite(lambda) ? nlohmann::json(lambda) : nlohmann::json(nullptr),
+        spec.buckling_factor_min, !(lambda < spec.buckling_factor_min), text);
+  // Unsafe: members fail, or the frame buckles below its design load; unverified: it does not, but
+  // a first-order design cannot show it safe (a second-order analysis might).
+  const bool unsafe = failing > 0 || !r.sizing.converged || lambda < 1;
+  return {{"ok", why.empty()},
+          {"verdict", why.empty() ? "safe"
+                      : unsafe    ? "unsafe"
+                                  : "unverified"},
+          {"checks", checks},
+          {"fails", why}};
+}
+
 //! The steel take-off and the frame's figures: report.json's "frame" section.
 nlohmann::json frame_report(const FrameSpec& spec, const FrameRun& r, const Catalogues& c) {
   const FrameModel& m = r.model;
@@ -251,10 +286,20 @@ nlohmann::json frame_report(const FrameSpec& spec, const FrameRun& r, const Cata
                       {"design_strength_kn_m2", spec.design_strength},
                       {"element", "Euler-Bernoulli 3D beam, rigid joints, Saint-Venant torsion"}};
   if (!spec.boundary_catalogue.empty()) j["boundary_catalogue"] = spec.boundary_catalogue;
+  j["design"] = design_checks(spec, r, failing);
+  j["design_ok"] = j["design"]["ok"];
   return j;
 }
 
 }  // namespace
+
+void warn_if_unsafe(const FrameRun& run, Progress& progress) {
+  const nlohmann::json& d = run.report["design"];
+  if (!d["ok"].get<bool>())
+    progress.warn(std::string(d["verdict"] == "unsafe" ? "the sized frame is not a safe design: "
+                                                       : "the sized frame is not a verified design: ") +
+                  d["fails"].get<std::string>());
+}
 
 FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int>& node_loop,
                        const std::vector<NodeEdges>& node_edges) {

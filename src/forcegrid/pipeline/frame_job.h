@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "forcegrid/core/grid.h"
+#include "forcegrid/core/progress.h"
 #include "forcegrid/frame/buckling.h"
 #include "forcegrid/frame/sizing.h"
 #include "forcegrid/geometry/face.h"
@@ -41,6 +42,9 @@ struct FrameRun {
   FrameFigures sized, reference;  //!< with the sized sections, and with the uniform reference section
   nlohmann::json report;          //!< the "frame" section
 };
+
+//! Warns when the sized frame fails one of its design checks (report "frame.design").
+void warn_if_unsafe(const FrameRun& run, Progress& progress);
 
 //! Analyses and sizes grid (on face) under the project's supports and loads.
 FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int>& node_loop,

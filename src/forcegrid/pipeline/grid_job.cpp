@@ -112,6 +112,7 @@ GridRun run_grid_job(const Project& p, const std::filesystem::path& out_dir, Pro
     const SurfaceMesh& mesh = r.guided.mesh;
     r.frame = frame_project(p, mesh.grid, mesh.node_loop, mesh.node_edges);
     progress.end();
+    warn_if_unsafe(*r.frame, progress);
   }
 
   t0 = Clock::now();
@@ -130,12 +131,12 @@ GridRun run_grid_job(const Project& p, const std::filesystem::path& out_dir, Pro
   timings.update(r.report["timings"]);
   timings["write_s"] = seconds_since(t0);
   t0 = Clock::now();
+  add_warnings(report, progress);
   progress.begin("pictures and report.html");
   write_report_files(figure_data(r, p.grid.h, p.grid.h_min, p.grid.h_max), report, out);
   progress.end();
   timings["report_s"] = seconds_since(t0);
   timings["total_s"] = seconds_since(t_start);
-  add_warnings(report, progress);
   write_json(report, out.path("report.json"));
   out.commit();
   r.report = std::move(report);

@@ -150,6 +150,7 @@ QuadGridRun run_quadgrid_job(const Project& p, const std::filesystem::path& out_
     boundary_tags(face, grid, 0.01 * std::min(r.flattened.spacing.x(), r.flattened.spacing.y()), node_loop, node_edges);
     r.frame = frame_project(p, grid, node_loop, node_edges);
     progress.end();
+    warn_if_unsafe(*r.frame, progress);
     report["frame"] = r.frame->report;
   }
   write_grid_files(grid, out);

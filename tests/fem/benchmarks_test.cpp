@@ -31,13 +31,13 @@ double plate_centre_deflection(bool clamped) {
   for (int i = 0; i <= n; ++i)
     for (int j = 0; j <= n; ++j)
       if (i == 0 || j == 0 || i == n || j == n) {
-        for (Dof d : {ux, uy, uz}) m.fix(node(i, j, n), d);
+        for (Dof d : {Dof::ux, Dof::uy, Dof::uz}) m.fix(node(i, j, n), d);
         if (clamped)
-          for (Dof d : {rx, ry}) m.fix(node(i, j, n), d);
+          for (Dof d : {Dof::rx, Dof::ry}) m.fix(node(i, j, n), d);
       }
   ShellSolution s = solve_shell(m);
   const double D = 1e6 * std::pow(0.01, 3) / (12 * (1 - 0.09));
-  double w = -s.u(6 * node(n / 2, n / 2, n) + uz) * D;  // w D / (q a^4)
+  double w = -s.u(6 * node(n / 2, n / 2, n) + static_cast<int>(Dof::uz)) * D;  // w D / (q a^4)
   report(clamped ? "clamped plate w D / q a^4" : "simply supported plate w D / q a^4", w, clamped ? 0.00126 : 0.00406);
   return w;
 }
@@ -61,12 +61,12 @@ TEST(ShellBenchmarks, ScordelisLoRoof) {
   add_area_load(m, Vec3(0, 0, -90));
   for (int j = 0; j <= n; ++j)
     for (int i : {0, n}) {
-      m.fix(node(i, j, n), uy);
-      m.fix(node(i, j, n), uz);
+      m.fix(node(i, j, n), Dof::uy);
+      m.fix(node(i, j, n), Dof::uz);
     }
-  m.fix(node(n / 2, n / 2, n), ux);
+  m.fix(node(n / 2, n / 2, n), Dof::ux);
   ShellSolution s = solve_shell(m);
-  double w = -s.u(6 * node(n / 2, 0, n) + uz);
+  double w = -s.u(6 * node(n / 2, 0, n) + static_cast<int>(Dof::uz));
   report("Scordelis-Lo free-edge midside deflection", w, 0.3024);
   EXPECT_NEAR(w, 0.3024, 0.02 * 0.3024);
 }
@@ -83,15 +83,15 @@ TEST(ShellBenchmarks, PinchedHemisphere) {
   });
   m.section = {6.825e7, 0.3, 0.04, 1e-3};
   for (int i = 0; i <= n; ++i) {
-    for (Dof d : {uy, rx, rz}) m.fix(node(i, 0, n), d);  // plane y = 0
-    for (Dof d : {ux, ry, rz}) m.fix(node(i, n, n), d);  // plane x = 0
+    for (Dof d : {Dof::uy, Dof::rx, Dof::rz}) m.fix(node(i, 0, n), d);  // plane y = 0
+    for (Dof d : {Dof::ux, Dof::ry, Dof::rz}) m.fix(node(i, n, n), d);  // plane x = 0
   }
-  m.fix(node(n, n / 2, n), uz);
-  m.load(6 * node(n, 0, n) + ux) = 1.0;   // outward at (R, 0, 0)
-  m.load(6 * node(n, n, n) + uy) = -1.0;  // inward at (0, R, 0)
+  m.fix(node(n, n / 2, n), Dof::uz);
+  m.load(6 * node(n, 0, n) + static_cast<int>(Dof::ux)) = 1.0;   // outward at (R, 0, 0)
+  m.load(6 * node(n, n, n) + static_cast<int>(Dof::uy)) = -1.0;  // inward at (0, R, 0)
   ShellSolution s = solve_shell(m);
-  report("pinched hemisphere radial displacement", s.u(6 * node(n, 0, n) + ux), 0.094);
-  EXPECT_NEAR(s.u(6 * node(n, 0, n) + ux), 0.094, 0.03 * 0.094);
+  report("pinched hemisphere radial displacement", s.u(6 * node(n, 0, n) + static_cast<int>(Dof::ux)), 0.094);
+  EXPECT_NEAR(s.u(6 * node(n, 0, n) + static_cast<int>(Dof::ux)), 0.094, 0.03 * 0.094);
 }
 
 // Pinched cylinder: R 300, L 600, t 3, E 3e6, nu 0.3, diaphragm ends, P = 1; an octant, 40 x 40.
@@ -104,15 +104,15 @@ TEST(ShellBenchmarks, PinchedCylinder) {
   });
   m.section = {3e6, 0.3, 3.0, 1e-3};
   for (int k = 0; k <= n; ++k) {
-    for (Dof d : {ux, ry, rz}) m.fix(node(0, k, n), d);  // mid-length plane x = 0
-    for (Dof d : {uy, rx, rz}) m.fix(node(k, 0, n), d);  // plane y = 0
-    for (Dof d : {uz, rx, ry}) m.fix(node(k, n, n), d);  // plane z = 0
-    for (Dof d : {uy, uz, rx}) m.fix(node(n, k, n), d);  // diaphragm
+    for (Dof d : {Dof::ux, Dof::ry, Dof::rz}) m.fix(node(0, k, n), d);  // mid-length plane x = 0
+    for (Dof d : {Dof::uy, Dof::rx, Dof::rz}) m.fix(node(k, 0, n), d);  // plane y = 0
+    for (Dof d : {Dof::uz, Dof::rx, Dof::ry}) m.fix(node(k, n, n), d);  // plane z = 0
+    for (Dof d : {Dof::uy, Dof::uz, Dof::rx}) m.fix(node(n, k, n), d);  // diaphragm
   }
-  m.load(6 * node(0, 0, n) + uz) = -0.25;
+  m.load(6 * node(0, 0, n) + static_cast<int>(Dof::uz)) = -0.25;
   ShellSolution s = solve_shell(m);
-  report("pinched cylinder deflection under the load", -s.u(6 * node(0, 0, n) + uz), 1.8248e-5);
-  EXPECT_NEAR(-s.u(6 * node(0, 0, n) + uz), 1.8248e-5, 0.05 * 1.8248e-5);
+  report("pinched cylinder deflection under the load", -s.u(6 * node(0, 0, n) + static_cast<int>(Dof::uz)), 1.8248e-5);
+  EXPECT_NEAR(-s.u(6 * node(0, 0, n) + static_cast<int>(Dof::uz)), 1.8248e-5, 0.05 * 1.8248e-5);
 }
 
 // Hemispherical dome under self-weight q = 1 on vertical rollers at its base: membrane theory gives
@@ -138,9 +138,9 @@ TEST(ShellBenchmarks, DomeUnderSelfWeightIsAMembrane) {
   m.section = {1e6, 0.0, 0.05, 1e-3};
   add_area_load(m, Vec3(0, 0, -1));
   for (int i = 0; i <= n; ++i) {
-    for (Dof d : {uy, rx, rz}) m.fix(node(i, 0, n), d);
-    for (Dof d : {ux, ry, rz}) m.fix(node(i, n, n), d);
-    m.fix(node(n, i, n), uz);  // base on vertical rollers
+    for (Dof d : {Dof::uy, Dof::rx, Dof::rz}) m.fix(node(i, 0, n), d);
+    for (Dof d : {Dof::ux, Dof::ry, Dof::rz}) m.fix(node(i, n, n), d);
+    m.fix(node(n, i, n), Dof::uz);  // base on vertical rollers
   }
   ShellSolution s = solve_shell(m);
   double worst_n = 0, worst_angle = 0;
@@ -175,7 +175,7 @@ TEST(ShellBenchmarks, DomeUnderSelfWeightIsAMembrane) {
 TEST(ShellBenchmarks, InsufficientSupportsNameTheFreeMotion) {
   ShellModel m = grid_model(2, 2, [](double s, double t) { return Vec3(s, t, 0); });
   for (int j = 0; j <= 2; ++j)
-    for (Dof d : {ux, uy}) m.fix(node(0, j, 2), d);  // in-plane held along one edge only
+    for (Dof d : {Dof::ux, Dof::uy}) m.fix(node(0, j, 2), d);  // in-plane held along one edge only
   try {
     solve_shell(m);
     FAIL() << "no error";

@@ -24,4 +24,11 @@ class MeshingError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+//! A linear solve that could not finish (a factorisation that failed on a model the input checks
+//! let through): an internal failure.
+class SolverError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace forcegrid

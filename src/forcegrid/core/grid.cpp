@@ -108,6 +108,17 @@ void rebuild_rods(Grid& grid) {
   }
 }
 
+std::vector<Vec3> node_normals(const Grid& g) {
+  std::vector<Vec3> n(g.xyz.size(), Vec3::Zero());
+  for (const auto& t : panel_triangles(g)) {
+    Vec3 a = (g.xyz[t[1]] - g.xyz[t[0]]).cross(g.xyz[t[2]] - g.xyz[t[0]]);
+    for (int k : t) n[k] += n[k].dot(a) < 0 ? Vec3(-a) : a;
+  }
+  for (auto& v : n)
+    if (v.norm() > 0) v.normalize();
+  return n;
+}
+
 std::vector<int> node_valence(const Grid& grid) {
   std::vector<int> valence(grid.xyz.size(), 0);
   for (const auto& r : grid.rods) {

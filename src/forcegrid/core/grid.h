@@ -39,6 +39,11 @@ std::vector<std::array<int, 3>> panel_triangles(const Grid& grid);
 //! tagged boundary, the others interior. Keeps the tag of rods that were tagged trajectory before.
 void rebuild_rods(Grid& grid);
 
+//! Area-weighted node normals of the grid's panels: #nodes unit vectors (zero where no panel). Each
+//! panel's normal is turned to agree with the sum so far, so that a grid whose panels are not
+//! consistently oriented (another tool's) still gets its normals.
+std::vector<Vec3> node_normals(const Grid& g);
+
 //! Number of rods meeting at each node: #nodes.
 std::vector<int> node_valence(const Grid& grid);
 

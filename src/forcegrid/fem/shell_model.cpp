@@ -8,13 +8,10 @@
 #include "forcegrid/core/blas_threads.h"
 #include "forcegrid/core/errors.h"
 #include "forcegrid/core/rigid_motions.h"
+#include "forcegrid/core/stopwatch.h"
 
 namespace forcegrid {
 namespace {
-
-double since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 std::array<Vec3, 3> corners(const ShellModel& m, const std::array<int, 3>& t) {
   return {m.xyz[t[0]], m.xyz[t[1]], m.xyz[t[2]]};
@@ -41,7 +38,7 @@ ShellSolution solve_shell(const ShellModel& m) {
     for (const auto& f : free) list += (list.empty() ? "" : ", ") + f;
     throw InvalidInput("supports leave the shell free to move: " + list);
   }
-  auto t0 = std::chrono::steady_clock::now();
+  auto t0 = Clock::now();
   // Free freedoms get consecutive indices; held ones are eliminated.
   std::vector<int> index(6 * n, -1);
   int dofs = 0;
@@ -79,18 +76,18 @@ ShellSolution solve_shell(const ShellModel& m) {
     if (index[i] >= 0) f(index[i]) = m.load(i);
   ShellSolution sol;
   sol.dofs = dofs;
-  sol.assemble_s = since(t0);
+  sol.assemble_s = seconds_since(t0);
 
-  t0 = std::chrono::steady_clock::now();
+  t0 = Clock::now();
   // CHOLMOD's supernodal Cholesky (SuiteSparse): K is symmetric positive definite once the
   // supports hold every rigid motion (checked above).
   use_single_threaded_blas();
   Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> llt(K);
   if (llt.info() != Eigen::Success)
-    throw MeshingError("shell stiffness is not positive definite: a part of the shell is not held");
+    throw SolverError("shell stiffness is not positive definite: a part of the shell is not held");
   Eigen::VectorXd x = llt.solve(f);
-  if (llt.info() != Eigen::Success || !x.allFinite()) throw MeshingError("shell solve failed");
-  sol.solve_s = since(t0);
+  if (llt.info() != Eigen::Success || !x.allFinite()) throw SolverError("shell solve failed");
+  sol.solve_s = seconds_since(t0);
 
   sol.u = Eigen::VectorXd::Zero(6 * n);
   for (int i = 0; i < 6 * n; ++i)

@@ -13,7 +13,8 @@
 namespace forcegrid {
 
 //! Freedom index within a node: translations then rotations.
-enum Dof : int { ux = 0, uy = 1, uz = 2, rx = 3, ry = 4, rz = 5 };
+//! The six freedoms of a node, in the order of its block of the displacement vector.
+enum class Dof : int { ux = 0, uy = 1, uz = 2, rx = 3, ry = 4, rz = 5 };
 
 //! Translation of node along direction held at zero (a roller normal to the surface, a skew support).
 struct SkewSupport {
@@ -32,7 +33,7 @@ struct ShellModel {
   explicit ShellModel(int nodes = 0) { resize(nodes); }
   void resize(int nodes);
   int node_count() const { return static_cast<int>(xyz.size()); }
-  void fix(int node, Dof d) { fixed[6 * node + d] = 1; }
+  void fix(int node, Dof d) { fixed[6 * node + static_cast<int>(d)] = 1; }
 };
 
 struct ShellSolution {
@@ -43,7 +44,7 @@ struct ShellSolution {
 };
 
 //! Solves K u = f. Throws InvalidInput naming the rigid-body motion the supports leave free, and
-//! SingularModel (a MeshingError) if the factorisation fails otherwise.
+//! SolverError if the factorisation fails otherwise.
 ShellSolution solve_shell(const ShellModel& model);
 
 //! The rigid-body motions (3 translations, 3 rotations about the centroid) that no support

@@ -1,5 +1,7 @@
 #include "forcegrid/frame/frame_model.h"
 
+#include "forcegrid/core/union_find.h"
+
 #include <numeric>
 #include <sstream>
 
@@ -52,15 +54,11 @@ Eigen::SparseMatrix<double> assemble(const FrameModel& m, ElementMatrix&& local)
 
 //! Nodes joined by members into connected parts: #nodes part index (-1 for a node no member uses).
 std::vector<int> parts(const FrameModel& m, int& count) {
-  std::vector<int> parent(m.node_count());
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  };
+  UnionFind sets(m.node_count());
+  auto find = [&](int i) { return sets.find(i); };
   std::vector<char> used(m.node_count(), 0);
   for (const auto& e : m.members) {
-    parent[find(e.a)] = find(e.b);
+    sets.join(e.b, e.a);
     used[e.a] = used[e.b] = 1;
   }
   std::vector<int> part(m.node_count(), -1), id(m.node_count(), -1);
@@ -173,7 +171,7 @@ FrameSolution solve_frame(const FrameModel& m) {
   for (int i = 0; i < 6 * n; ++i)
     if (index[i] >= 0) ff(index[i]) = f(i);
   Eigen::VectorXd x = SparseCholesky(Kf).solve(ff);
-  if (!x.allFinite()) throw MeshingError("frame solve failed");
+  if (!x.allFinite()) throw SolverError("frame solve failed");
 
   FrameSolution s;
   s.dofs = dofs;

@@ -29,7 +29,7 @@ struct SparseCholesky::Impl {
     in.xtype = CHOLMOD_REAL;
     in.dtype = CHOLMOD_DOUBLE;
     cholmod_dense* out = cholmod_solve(system, L, &in, &common);
-    if (!out) throw MeshingError("sparse Cholesky solve failed");
+    if (!out) throw SolverError("sparse Cholesky solve failed");
     Eigen::VectorXd x = Eigen::Map<Eigen::VectorXd>(static_cast<double*>(out->x), b.size());
     cholmod_free_dense(&out, &common);
     return x;
@@ -63,10 +63,10 @@ SparseCholesky::SparseCholesky(const Eigen::SparseMatrix<double>& A)
   s.sorted = 1;
   s.packed = 1;
   m.L = cholmod_analyze(&s, &m.common);
-  if (!m.L) throw MeshingError("sparse Cholesky analysis failed");
+  if (!m.L) throw SolverError("sparse Cholesky analysis failed");
   cholmod_factorize(&s, m.L, &m.common);
   if (m.common.status != CHOLMOD_OK || m.L->minor < m.L->n)
-    throw MeshingError("stiffness matrix is not positive definite");
+    throw SolverError("stiffness matrix is not positive definite");
 }
 
 SparseCholesky::~SparseCholesky() = default;

@@ -10,7 +10,7 @@ namespace forcegrid {
 
 class SparseCholesky {
  public:
-  //! Factorises A (both triangles stored, or the lower one). Throws MeshingError if A is not
+  //! Factorises A (both triangles stored, or the lower one). Throws SolverError if A is not
   //! positive definite.
   explicit SparseCholesky(const Eigen::SparseMatrix<double>& A);
   ~SparseCholesky();

@@ -1,5 +1,7 @@
 #include "forcegrid/meshing/guide_layout.h"
 
+#include "forcegrid/core/union_find.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -271,19 +273,15 @@ class Layout {
 
   int new_node(const Vec2& uv, const Vec3& xyz, int pin = -1) {
     out.nodes.push_back({uv, xyz, pin});
-    parent_.push_back(static_cast<int>(parent_.size()));
-    return static_cast<int>(parent_.size()) - 1;
+    return sets_.add();
   }
-  int find(int i) {
-    while (parent_[i] != i) i = parent_[i] = parent_[parent_[i]];
-    return i;
-  }
+  int find(int i) { return sets_.find(i); }
   //! Joins two nodes; a boundary node stays the representative.
   void join(int a, int b) {
     a = find(a), b = find(b);
     if (a == b) return;
     if (out.nodes[b].pin >= 0 && out.nodes[a].pin < 0) std::swap(a, b);
-    parent_[b] = a;
+    sets_.join(a, b);
   }
   int pin_node(int pin, const Piece& p, size_t sample) {
     auto it = pin_nodes_.find(pin);
@@ -333,7 +331,7 @@ class Layout {
  private:
   const Face& face_;
   const SizeField& size_;
-  std::vector<int> parent_;
+  UnionFind sets_;  // nodes joined into one
   std::map<int, int> pin_nodes_;
 };
 

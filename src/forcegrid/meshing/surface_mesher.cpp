@@ -1,4 +1,5 @@
 #include "forcegrid/meshing/surface_mesher.h"
+#include "forcegrid/core/stopwatch.h"
 
 #include <algorithm>
 #include <chrono>
@@ -16,13 +17,7 @@ namespace {
 constexpr double kLargeGridTriangles = 2e5;
 
 }  // namespace
-namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-}  // namespace
+namespace {}  // namespace
 
 namespace {
 
@@ -110,7 +105,7 @@ SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, const Fro
   if (const double n = expected_triangles(face.area(), options.size.h); n > kLargeGridTriangles)
     progress.note("meshing " + face.name() + ": about " + std::to_string(static_cast<long>(std::round(n / 1000))) +
                   " thousand triangles at h = " + std::to_string(options.size.h) + " m");
-  auto t0 = std::chrono::steady_clock::now();
+  auto t0 = Clock::now();
   BoundaryDivision division = divide_boundary(face, options.size);
   const double divide_s = seconds_since(t0);
   SurfaceMesh result = mesh_surface(face, options, division, guide, progress);
@@ -122,7 +117,7 @@ SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, const Bou
                          const FrontConstraints& guide, Progress& progress) {
   check_size(face, options.size);
   SurfaceMesh result;
-  auto t0 = std::chrono::steady_clock::now();
+  auto t0 = Clock::now();
   std::vector<Vec2> uv;
   std::vector<Vec3> xyz;
   std::vector<FrontSegment> front;
@@ -153,7 +148,7 @@ SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, const Bou
   }
   result.timings.divide_s = seconds_since(t0);
 
-  t0 = std::chrono::steady_clock::now();
+  t0 = Clock::now();
   AdvancingFrontOptions af;
   af.size = options.size;
   af.layer_factor = options.layer_factor_per_h * options.size.h;
@@ -163,7 +158,7 @@ SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, const Bou
   progress.end();
   result.timings.front_s = seconds_since(t0);
 
-  t0 = std::chrono::steady_clock::now();
+  t0 = Clock::now();
   std::vector<int> candidates(boundary_count);
   std::iota(candidates.begin(), candidates.end(), 0);
   std::vector<int> merged = merge_coincident_nodes(mesh, candidates, 1e-7 * face.bounding_box().diagonal());
@@ -185,7 +180,7 @@ SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, const Bou
     if (node.merged_edge >= 0) e[2] = loop.edges[node.merged_edge].edge_index;
   }
 
-  t0 = std::chrono::steady_clock::now();
+  t0 = Clock::now();
   if (options.optimize) {
     MeshConstraints constraints;
     constraints.sliding.resize(mesh.xyz.size());

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "forcegrid/core/errors.h"
+#include "forcegrid/core/stopwatch.h"
 #include "forcegrid/io/cad_files.h"
 #include "forcegrid/io/grid_writers.h"
 #include "forcegrid/io/output_dir.h"
@@ -35,15 +36,13 @@ void write_analysis_files(const Analysis& a, const StagedOutput& out, nlohmann::
 }
 
 Analysis analyze(const Project& p, const Face& face, Progress& progress) {
-  using clock = std::chrono::steady_clock;
-  auto seconds = [](clock::time_point t0) { return std::chrono::duration<double>(clock::now() - t0).count(); };
   Analysis a;
-  auto t0 = clock::now();
+  auto t0 = Clock::now();
   MeshOptions mo;
   const double h = fe_mesh_size(p);
   mo.size = {h, 0.75 * h, 1.5 * h, {}};
   a.fe = mesh_surface(face, mo, progress);
-  const double mesh_s = seconds(t0);
+  const double mesh_s = seconds_since(t0);
 
   ShellModel& m = a.model;
   m.resize(a.fe.grid.node_count());
@@ -54,16 +53,12 @@ Analysis analyze(const Project& p, const Face& face, Progress& progress) {
   // Supports; a roller holds the translation along the exact surface's normal (the mesh's averaged
   // normal would leave a spurious restraint), or the mesh's at a pole.
   const GridBoundary on_face{a.fe.grid, a.fe.node_loop, a.fe.node_edges};
-  std::vector<Vec3> normal(m.node_count(), Vec3::Zero());
-  for (const auto& t : m.triangles) {
-    Vec3 n = (m.xyz[t[1]] - m.xyz[t[0]]).cross(m.xyz[t[2]] - m.xyz[t[0]]);
-    for (int k : t) normal[k] += n;
-  }
+  const std::vector<Vec3> normal = node_normals(a.fe.grid);
   const Restraints restraints = support_restraints(
       p, on_face,
       [&](int node) {
         const Vec3 n = face.normal(a.fe.grid.uv[node]);
-        return n.squaredNorm() > 0 ? n : Vec3(normal[node].normalized());
+        return n.squaredNorm() > 0 ? n : normal[node];
       },
       h, &progress);
   for (auto [node, d] : restraints.fixed) m.fix(node, Dof(d));

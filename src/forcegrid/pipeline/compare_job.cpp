@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "forcegrid/core/stopwatch.h"
 #include "forcegrid/io/cad_files.h"
 #include "forcegrid/io/frame_writers.h"
 #include "forcegrid/io/grid_readers.h"
@@ -37,7 +38,7 @@ nlohmann::json compare_row(const FrameRun& run, const std::string& source) {
 
 FrameRun run_frame_job(const Project& p, const std::string& grid_path, const std::filesystem::path& out_dir,
                        Progress& progress) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = Clock::now();
   Face face = load_project_surface(p, progress);
   ForeignGrid g = read_foreign_grid(grid_path, face, p.grid);
   StagedOutput out(out_dir);
@@ -51,8 +52,7 @@ FrameRun run_frame_job(const Project& p, const std::string& grid_path, const std
   report["grid"].update(check_grid(face, g.grid, qo, progress));
   report["grid"]["source"] = grid_path;
   report["frame"] = r.report;
-  report["timings"] = {{"frame_s", r.report["frame_s"]},
-                       {"total_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
+  report["timings"] = {{"frame_s", r.report["frame_s"]}, {"total_s", seconds_since(t0)}};
   add_warnings(report, progress);
   write_json(report, out.path("report.json"));
   out.commit();

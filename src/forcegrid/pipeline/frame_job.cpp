@@ -1,4 +1,5 @@
 #include "forcegrid/pipeline/frame_job.h"
+#include "forcegrid/core/stopwatch.h"
 
 #include <algorithm>
 #include <chrono>
@@ -20,24 +21,6 @@ namespace forcegrid {
 namespace {
 
 constexpr double kSteelWeight = 7850.0 * 9.81e-3;  //!< [kN/m^3]
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-//! Area-weighted node normals of the grid's panels: #nodes unit vectors (zero where no panel). Each
-//! panel's normal is turned to agree with the sum so far, so that a grid whose panels are not
-//! consistently oriented (another tool's) still gets its normals.
-std::vector<Vec3> node_normals(const Grid& g) {
-  std::vector<Vec3> n(g.xyz.size(), Vec3::Zero());
-  for (const auto& t : panel_triangles(g)) {
-    Vec3 a = (g.xyz[t[1]] - g.xyz[t[0]]).cross(g.xyz[t[2]] - g.xyz[t[0]]);
-    for (int k : t) n[k] += n[k].dot(a) < 0 ? Vec3(-a) : a;
-  }
-  for (auto& v : n)
-    if (v.norm() > 0) v.normalize();
-  return n;
-}
 
 std::vector<Section> catalogue_of(const std::string& spec) {
   return spec == "rhs" ? default_rhs_catalogue() : read_catalogue(spec);
@@ -303,7 +286,7 @@ void warn_if_unsafe(const FrameRun& run, Progress& progress) {
 
 FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int>& node_loop,
                        const std::vector<NodeEdges>& node_edges) {
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto t0 = Clock::now();
   const FrameSpec& spec = p.frame;
   const GridBoundary on_face{grid, node_loop, node_edges};
   FrameRun r;

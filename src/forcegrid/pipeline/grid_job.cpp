@@ -1,4 +1,5 @@
 #include "forcegrid/pipeline/grid_job.h"
+#include "forcegrid/core/stopwatch.h"
 
 #include <chrono>
 
@@ -11,12 +12,7 @@
 #include "forcegrid/pipeline/report_files.h"
 
 namespace forcegrid {
-namespace {
-
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-}  // namespace
+namespace {}  // namespace
 
 PrincipalDirections principal_directions(const Analysis& a) {
   PrincipalDirections f;

@@ -1,4 +1,5 @@
 #include "forcegrid/pipeline/mesh_job.h"
+#include "forcegrid/core/stopwatch.h"
 #include "forcegrid/pipeline/quadgrid_job.h"
 
 #include <chrono>
@@ -56,13 +57,11 @@ nlohmann::json check_grid(const Face& face, const Grid& grid, const QualityOptio
 }
 
 MeshJobResult run_mesh_job(const MeshJob& job, Progress& progress) {
-  using clock = std::chrono::steady_clock;
-  auto seconds = [](clock::time_point t0) { return std::chrono::duration<double>(clock::now() - t0).count(); };
-  auto t_start = clock::now();
+  auto t_start = Clock::now();
 
-  auto t0 = clock::now();
+  auto t0 = Clock::now();
   Face face = load_surface(job.surface, &progress);
-  double load_s = seconds(t0);
+  double load_s = seconds_since(t0);
   check_size(face, job.mesh.size);
 
   StagedOutput out(job.out);
@@ -71,9 +70,9 @@ MeshJobResult run_mesh_job(const MeshJob& job, Progress& progress) {
   QualityOptions qo{job.mesh.size.h, job.mesh.size.h_min, job.mesh.size.h_max};
   r.quality = measure_quality(r.mesh.grid, qo);
 
-  t0 = clock::now();
+  t0 = Clock::now();
   write_grid_files(r.mesh.grid, out);
-  double write_s = seconds(t0);
+  double write_s = seconds_since(t0);
 
   nlohmann::json report;
   report["surface"] = surface_section(face);
@@ -86,9 +85,13 @@ MeshJobResult run_mesh_job(const MeshJob& job, Progress& progress) {
                                     {"moves", r.mesh.optimization.moves},
                                     {"swaps", r.mesh.optimization.swaps}};
   const auto& t = r.mesh.timings;
-  report["timings"] = {{"load_s", load_s},           {"divide_s", t.divide_s}, {"front_s", t.front_s},
-                       {"optimize_s", t.optimize_s}, {"merge_s", t.merge_s},   {"write_s", write_s},
-                       {"total_s", seconds(t_start)}};
+  report["timings"] = {{"load_s", load_s},
+                       {"divide_s", t.divide_s},
+                       {"front_s", t.front_s},
+                       {"optimize_s", t.optimize_s},
+                       {"merge_s", t.merge_s},
+                       {"write_s", write_s},
+                       {"total_s", seconds_since(t_start)}};
   add_warnings(report, progress);
   write_json(report, out.path("report.json"));
   out.commit();

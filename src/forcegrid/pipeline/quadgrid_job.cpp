@@ -1,4 +1,5 @@
 #include "forcegrid/pipeline/quadgrid_job.h"
+#include "forcegrid/core/stopwatch.h"
 
 #include <algorithm>
 #include <chrono>
@@ -15,9 +16,6 @@
 
 namespace forcegrid {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 nlohmann::json figures(const QuadGrid& q) {
   const FlatteningDistortion& d = q.distortion;

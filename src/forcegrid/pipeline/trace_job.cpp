@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "forcegrid/core/errors.h"
+#include "forcegrid/core/stopwatch.h"
 #include "forcegrid/io/cad_files.h"
 #include "forcegrid/io/output_dir.h"
 #include "forcegrid/io/report_json.h"
@@ -14,7 +15,7 @@ namespace forcegrid {
 TraceRun trace_project(const Project& p, const Face& face, Progress& progress) {
   TraceRun r;
   r.analysis = analyze(p, face, progress);
-  auto t0 = std::chrono::steady_clock::now();
+  auto t0 = Clock::now();
   progress.begin("trajectories");
   TensorField field;
   field.xyz = r.analysis.model.xyz;
@@ -75,7 +76,7 @@ TraceRun trace_project(const Project& p, const Face& face, Progress& progress) {
               {"max_turn_deg", turn},
               {"cut_at_turns_deg", so.max_turn_deg},
               {"stops", stops},
-              {"trace_s", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()}};
+              {"trace_s", seconds_since(t0)}};
   return r;
 }
 

@@ -1,5 +1,7 @@
 #include "forcegrid/quadgrid/lattice.h"
 
+#include "forcegrid/core/union_find.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -12,12 +14,6 @@ using Edge = std::array<int, 2>;
 Edge key(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
 
 double cross2(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-
-struct UnionFind {
-  std::vector<int> parent;
-  int find(int a) { return parent[a] == a ? a : parent[a] = find(parent[a]); }
-  void join(int into, int from) { parent[find(from)] = find(into); }
-};
 
 //! One place along the cut surface's boundary where the lattice has a node.
 struct BoundaryEntry {
@@ -407,8 +403,7 @@ class Builder {
   std::vector<std::pair<int, int>> merged_;  // (kept, merged away)
 
   Lattice finish() {
-    UnionFind uf{std::vector<int>(nodes_.size())};
-    std::iota(uf.parent.begin(), uf.parent.end(), 0);
+    UnionFind uf(static_cast<int>(nodes_.size()));
     for (auto [keep, away] : merged_) uf.join(keep, away);
     // A lattice node closer than merge * s to the boundary point its line ends at moves there.
     auto on_edge_of_surface = [&](int n) { return nodes_[n].kind != SurfacePoint::inside; };

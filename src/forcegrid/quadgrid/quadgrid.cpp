@@ -1,4 +1,5 @@
 #include "forcegrid/quadgrid/quadgrid.h"
+#include "forcegrid/core/stopwatch.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -10,9 +11,6 @@
 
 namespace forcegrid {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 //! A (u,v) polyline carried into the plane: densified, each point located on the discrete surface;
 //! points off the surface (a hole, a trimmed corner) are left out and the line joins across. Where

@@ -35,36 +35,27 @@ void write_analysis_files(const Analysis& a, const StagedOutput& out, nlohmann::
   report["timings"]["solve_s"] = a.report["solve_s"];
 }
 
-Analysis analyze(const Project& p, const Face& face, Progress& progress) {
-  Analysis a;
-  auto t0 = Clock::now();
-  MeshOptions mo;
-  const double h = fe_mesh_size(p);
-  mo.size = {h, 0.75 * h, 1.5 * h, {}};
-  a.fe = mesh_surface(face, mo, progress);
-  const double mesh_s = seconds_since(t0);
+namespace {
 
-  ShellModel& m = a.model;
-  m.resize(a.fe.grid.node_count());
-  m.xyz = a.fe.grid.xyz;
-  m.triangles = a.fe.grid.triangles;
-  m.section = p.material;
-
-  // Supports; a roller holds the translation along the exact surface's normal (the mesh's averaged
-  // normal would leave a spurious restraint), or the mesh's at a pole.
-  const GridBoundary on_face{a.fe.grid, a.fe.node_loop, a.fe.node_edges};
-  const std::vector<Vec3> normal = node_normals(a.fe.grid);
+//! The project's supports on the FE mesh; a roller holds the translation along the exact surface's
+//! normal (the mesh's averaged normal would leave a spurious restraint), or the mesh's at a pole.
+nlohmann::json apply_supports(const Project& p, const Face& face, const GridBoundary& on_face, double h, ShellModel& m,
+                              Progress& progress) {
+  const std::vector<Vec3> normal = node_normals(on_face.grid);
   const Restraints restraints = support_restraints(
       p, on_face,
       [&](int node) {
-        const Vec3 n = face.normal(a.fe.grid.uv[node]);
+        const Vec3 n = face.normal(on_face.grid.uv[node]);
         return n.squaredNorm() > 0 ? n : normal[node];
       },
       h, &progress);
   for (auto [node, d] : restraints.fixed) m.fix(node, Dof(d));
   for (const auto& [node, n] : restraints.skew) m.skew.push_back({node, n});
+  return restraints.report;
+}
 
-  // Loads, combined with their factors.
+//! The loads, combined with their factors, into m.load; returns the report's load_cases.
+nlohmann::json apply_loads(const Project& p, const GridBoundary& on_face, double h, ShellModel& m, Progress& progress) {
   const std::vector<NodalLoad> loads = nodal_loads(p, on_face, m.triangles, h, &progress);
   std::vector<Vec3> resultants;
   for (const NodalLoad& l : loads) {
@@ -73,22 +64,22 @@ Analysis analyze(const Project& p, const Face& face, Progress& progress) {
     m.load += l.factor * f;
     resultants.push_back(l.resultant);
   }
+  return load_cases_json(loads, resultants);
+}
 
-  // The scale membrane forces are judged against: the loads' magnitude spread over the surface,
-  // sum |f_i| / sqrt(area) [kN/m] (q a for a uniform q on an a by a plate).
+//! The scale membrane forces are judged against: the loads' magnitude spread over the surface,
+//! sum |f_i| / sqrt(area) [kN/m] (q a for a uniform q on an a by a plate).
+double load_scale(const ShellModel& m) {
   double load_sum = 0, area = 0;
   for (int i = 0; i < m.node_count(); ++i) load_sum += m.load.segment<3>(6 * i).norm();
   for (const auto& t : m.triangles) area += 0.5 * (m.xyz[t[1]] - m.xyz[t[0]]).cross(m.xyz[t[2]] - m.xyz[t[0]]).norm();
-  a.load_scale = area > 0 ? load_sum / std::sqrt(area) : 0.0;
+  return area > 0 ? load_sum / std::sqrt(area) : 0.0;
+}
 
-  if (m.node_count() > kLargeModelNodes)
-    progress.note("shell analysis: " + std::to_string(6 * m.node_count()) + " freedoms, " +
-                  std::to_string(m.triangles.size()) + " elements");
-  progress.begin("shell analysis");
-  a.solution = solve_shell(m);
-  a.nodal = nodal_stress(m, a.solution, kIsotropicTolerance, kMembraneFloor * a.load_scale);
-  progress.end();
-
+//! The figures of the solved shell, and whether it has membrane forces worth following (warned of
+//! when not): the report's "fem" keys from max_displacement_m to membrane_free.
+nlohmann::json judge_field(Analysis& a, Progress& progress) {
+  const ShellModel& m = a.model;
   double umax = 0, n1 = -1e300, n2 = 1e300, largest = 0;
   int isotropic = 0;
   for (int i = 0; i < m.node_count(); ++i) {
@@ -110,24 +101,56 @@ Analysis analyze(const Project& p, const Face& face, Progress& progress) {
         << "are round-off, so no trajectories are traced and the guided grid is the plain grid";
     progress.warn(msg.str());
   }
+  return {{"max_displacement_m", umax},
+          {"n1_max", n1},
+          {"n2_min", n2},
+          {"isotropic_nodes", isotropic},
+          {"load_scale_kn_m", a.load_scale},
+          {"max_membrane_force_kn_m", largest},
+          {"membrane_free", a.membrane_free}};
+}
+
+}  // namespace
+
+Analysis analyze(const Project& p, const Face& face, Progress& progress) {
+  Analysis a;
+  auto t0 = Clock::now();
+  MeshOptions mo;
+  const double h = fe_mesh_size(p);
+  mo.size = {h, 0.75 * h, 1.5 * h, {}};
+  a.fe = mesh_surface(face, mo, progress);
+  const double mesh_s = seconds_since(t0);
+
+  ShellModel& m = a.model;
+  m.resize(a.fe.grid.node_count());
+  m.xyz = a.fe.grid.xyz;
+  m.triangles = a.fe.grid.triangles;
+  m.section = p.material;
+  const GridBoundary on_face{a.fe.grid, a.fe.node_loop, a.fe.node_edges};
+  const nlohmann::json supports = apply_supports(p, face, on_face, h, m, progress);
+  const nlohmann::json cases = apply_loads(p, on_face, h, m, progress);
+  a.load_scale = load_scale(m);
+
+  if (m.node_count() > kLargeModelNodes)
+    progress.note("shell analysis: " + std::to_string(6 * m.node_count()) + " freedoms, " +
+                  std::to_string(m.triangles.size()) + " elements");
+  progress.begin("shell analysis");
+  a.solution = solve_shell(m);
+  a.nodal = nodal_stress(m, a.solution, kIsotropicTolerance, kMembraneFloor * a.load_scale);
+  progress.end();
+
   a.report = {{"dofs", a.solution.dofs},
               {"elements", m.triangles.size()},
               {"nodes", m.node_count()},
               {"fe_size_m", h},
-              {"element", "flat triangle: Allman drilling membrane + DKT bending"},
-              {"max_displacement_m", umax},
-              {"n1_max", n1},
-              {"n2_min", n2},
-              {"isotropic_nodes", isotropic},
-              {"load_scale_kn_m", a.load_scale},
-              {"max_membrane_force_kn_m", largest},
-              {"membrane_free", a.membrane_free},
-              {"load_cases", load_cases_json(loads, resultants)},
-              {"loads_left_out", loads_left_out(p)},
-              {"supports", restraints.report},
-              {"mesh_s", mesh_s},
-              {"assemble_s", a.solution.assemble_s},
-              {"solve_s", a.solution.solve_s}};
+              {"element", "flat triangle: Allman drilling membrane + DKT bending"}};
+  a.report.update(judge_field(a, progress));
+  a.report["load_cases"] = cases;
+  a.report["loads_left_out"] = loads_left_out(p);
+  a.report["supports"] = supports;
+  a.report["mesh_s"] = mesh_s;
+  a.report["assemble_s"] = a.solution.assemble_s;
+  a.report["solve_s"] = a.solution.solve_s;
   return a;
 }
 

@@ -119,116 +119,134 @@ Grid read_obj(const std::string& path) {
   return g;
 }
 
-Grid read_msh(const std::string& path) {
-  Lines lines(path);
-  std::string line;
-  double version = 0;
-  std::unordered_map<long, int> node_index;
-  std::vector<Vec3> xyz;
-  std::vector<std::array<int, 3>> tris;
-  std::vector<std::vector<int>> polygons;
-  auto node_of = [&](long tag) {
-    auto it = node_index.find(tag);
-    if (it == node_index.end()) lines.fail("element refers to unknown node " + std::to_string(tag));
-    return it->second;
-  };
-  auto add_node = [&](long tag, const Vec3& p) {
-    if (!node_index.emplace(tag, static_cast<int>(xyz.size())).second)
-      lines.fail("node " + std::to_string(tag) + " defined twice");
-    xyz.push_back(p);
-  };
-  auto read_point = [&](std::istringstream& s) {
-    double x = parse<double>(s, lines, "x"), y = parse<double>(s, lines, "y"), z = parse<double>(s, lines, "z");
-    return Vec3(x, y, z);
-  };
-  while (lines.next(line)) {
-    if (line == "$MeshFormat") {
-      std::istringstream s(lines.next_required("the format line"));
-      version = parse<double>(s, lines, "version");
-      int binary = parse<int>(s, lines, "file type");
-      if (binary != 0) lines.fail("binary MSH is not supported: save as ASCII");
-      if (!(version >= 2.0 && version < 3.0) && !(version >= 4.0 && version < 5.0))
-        lines.fail("MSH version " + std::to_string(version) + " is not supported (2.2 or 4.1)");
-    } else if (line == "$Nodes") {
-      if (version == 0) lines.fail("$Nodes before $MeshFormat");
-      std::istringstream head(lines.next_required("the node count"));
-      if (version < 3) {
-        long n = parse_count(head, lines, "node count");
-        for (long i = 0; i < n; ++i) {
-          std::istringstream s(lines.next_required("a node"));
-          long tag = parse<long>(s, lines, "node tag");
-          add_node(tag, read_point(s));
-        }
-      } else {
-        long blocks = parse_count(head, lines, "block count");
-        for (long b = 0; b < blocks; ++b) {
-          std::istringstream bh(lines.next_required("a node block"));
-          parse<int>(bh, lines, "entity dimension");
-          parse<int>(bh, lines, "entity tag");
-          int parametric = parse<int>(bh, lines, "parametric flag");
-          long n = parse_count(bh, lines, "nodes in block");
-          (void)parametric;
-          std::vector<long> tags(n);
-          for (long i = 0; i < n; ++i) {
-            std::istringstream s(lines.next_required("a node tag"));
-            tags[i] = parse<long>(s, lines, "node tag");
-          }
-          for (long i = 0; i < n; ++i) {
-            std::istringstream s(lines.next_required("node coordinates"));
-            add_node(tags[i], read_point(s));
-          }
-        }
+//! Gmsh's MSH 2.2 and 4.1 (ASCII): the $Nodes and the triangles and quadrangles of $Elements.
+class MshReader {
+ public:
+  explicit MshReader(const std::string& path) : path_(path), lines_(path) {}
+
+  Grid read() {
+    std::string line;
+    while (lines_.next(line)) {
+      if (line == "$MeshFormat") format();
+      if (line == "$Nodes") nodes();
+      if (line == "$Elements") elements();
+    }
+    if (tris_.empty() && polygons_.empty()) throw InvalidInput(path_ + ": no triangles or quadrangles: not a grid");
+    return compact(std::move(xyz_), std::move(tris_), std::move(polygons_));
+  }
+
+ private:
+  std::string path_;
+  Lines lines_;
+  double version_ = 0;
+  std::unordered_map<long, int> node_index_;
+  std::vector<Vec3> xyz_;
+  std::vector<std::array<int, 3>> tris_;
+  std::vector<std::vector<int>> polygons_;
+
+  void format() {
+    std::istringstream s(lines_.next_required("the format line"));
+    version_ = parse<double>(s, lines_, "version");
+    int binary = parse<int>(s, lines_, "file type");
+    if (binary != 0) lines_.fail("binary MSH is not supported: save as ASCII");
+    if (!(version_ >= 2.0 && version_ < 3.0) && !(version_ >= 4.0 && version_ < 5.0))
+      lines_.fail("MSH version " + std::to_string(version_) + " is not supported (2.2 or 4.1)");
+  }
+
+  void add_node(long tag, std::istringstream& s) {
+    double x = parse<double>(s, lines_, "x"), y = parse<double>(s, lines_, "y"), z = parse<double>(s, lines_, "z");
+    if (!node_index_.emplace(tag, static_cast<int>(xyz_.size())).second)
+      lines_.fail("node " + std::to_string(tag) + " defined twice");
+    xyz_.emplace_back(x, y, z);
+  }
+
+  void nodes() {
+    if (version_ == 0) lines_.fail("$Nodes before $MeshFormat");
+    std::istringstream head(lines_.next_required("the node count"));
+    if (version_ < 3) {
+      long n = parse_count(head, lines_, "node count");
+      for (long i = 0; i < n; ++i) {
+        std::istringstream s(lines_.next_required("a node"));
+        long tag = parse<long>(s, lines_, "node tag");
+        add_node(tag, s);
       }
-    } else if (line == "$Elements") {
-      if (version == 0) lines.fail("$Elements before $MeshFormat");
-      std::istringstream head(lines.next_required("the element count"));
-      auto add_triangle = [&](std::istringstream& s) {
-        std::array<int, 3> t;
-        for (int& v : t) v = node_of(parse<long>(s, lines, "node tag"));
-        if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) lines.fail("a triangle repeats a node");
-        tris.push_back(t);
-      };
-      auto add_quad = [&](std::istringstream& s) {
-        std::vector<int> q(4);
-        for (int& v : q) v = node_of(parse<long>(s, lines, "node tag"));
-        std::vector<int> sorted = q;
-        std::sort(sorted.begin(), sorted.end());
-        if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) lines.fail("a quadrangle repeats a node");
-        polygons.push_back(std::move(q));
-      };
-      if (version < 3) {
-        long n = parse_count(head, lines, "element count");
-        for (long i = 0; i < n; ++i) {
-          std::istringstream s(lines.next_required("an element"));
-          parse<long>(s, lines, "element tag");
-          int type = parse<int>(s, lines, "element type");
-          int ntags = parse<int>(s, lines, "tag count");
-          if (ntags < 0 || ntags > 64) lines.fail("tag count out of range");
-          for (int k = 0; k < ntags; ++k) parse<long>(s, lines, "tag");
-          if (type == 2) add_triangle(s);
-          if (type == 3) add_quad(s);
-        }
-      } else {
-        long blocks = parse_count(head, lines, "block count");
-        for (long b = 0; b < blocks; ++b) {
-          std::istringstream bh(lines.next_required("an element block"));
-          parse<int>(bh, lines, "entity dimension");
-          parse<int>(bh, lines, "entity tag");
-          int type = parse<int>(bh, lines, "element type");
-          long n = parse_count(bh, lines, "elements in block");
-          for (long i = 0; i < n; ++i) {
-            std::istringstream s(lines.next_required("an element"));
-            parse<long>(s, lines, "element tag");
-            if (type == 2) add_triangle(s);
-            if (type == 3) add_quad(s);
-          }
-        }
+      return;
+    }
+    long blocks = parse_count(head, lines_, "block count");
+    for (long b = 0; b < blocks; ++b) {
+      std::istringstream bh(lines_.next_required("a node block"));
+      parse<int>(bh, lines_, "entity dimension");
+      parse<int>(bh, lines_, "entity tag");
+      parse<int>(bh, lines_, "parametric flag");
+      long n = parse_count(bh, lines_, "nodes in block");
+      std::vector<long> tags(n);
+      for (long i = 0; i < n; ++i) {
+        std::istringstream s(lines_.next_required("a node tag"));
+        tags[i] = parse<long>(s, lines_, "node tag");
+      }
+      for (long i = 0; i < n; ++i) {
+        std::istringstream s(lines_.next_required("node coordinates"));
+        add_node(tags[i], s);
       }
     }
   }
-  if (tris.empty() && polygons.empty()) throw InvalidInput(path + ": no triangles or quadrangles: not a grid");
-  return compact(std::move(xyz), std::move(tris), std::move(polygons));
-}
+
+  int node_of(long tag) {
+    auto it = node_index_.find(tag);
+    if (it == node_index_.end()) lines_.fail("element refers to unknown node " + std::to_string(tag));
+    return it->second;
+  }
+
+  //! An element's nodes (type 2: triangle, 3: quadrangle; other types are skipped).
+  void add_element(int type, std::istringstream& s) {
+    if (type == 2) {
+      std::array<int, 3> t;
+      for (int& v : t) v = node_of(parse<long>(s, lines_, "node tag"));
+      if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) lines_.fail("a triangle repeats a node");
+      tris_.push_back(t);
+    } else if (type == 3) {
+      std::vector<int> q(4);
+      for (int& v : q) v = node_of(parse<long>(s, lines_, "node tag"));
+      std::vector<int> sorted = q;
+      std::sort(sorted.begin(), sorted.end());
+      if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) lines_.fail("a quadrangle repeats a node");
+      polygons_.push_back(std::move(q));
+    }
+  }
+
+  void elements() {
+    if (version_ == 0) lines_.fail("$Elements before $MeshFormat");
+    std::istringstream head(lines_.next_required("the element count"));
+    if (version_ < 3) {
+      long n = parse_count(head, lines_, "element count");
+      for (long i = 0; i < n; ++i) {
+        std::istringstream s(lines_.next_required("an element"));
+        parse<long>(s, lines_, "element tag");
+        int type = parse<int>(s, lines_, "element type");
+        int ntags = parse<int>(s, lines_, "tag count");
+        if (ntags < 0 || ntags > 64) lines_.fail("tag count out of range");
+        for (int k = 0; k < ntags; ++k) parse<long>(s, lines_, "tag");
+        add_element(type, s);
+      }
+      return;
+    }
+    long blocks = parse_count(head, lines_, "block count");
+    for (long b = 0; b < blocks; ++b) {
+      std::istringstream bh(lines_.next_required("an element block"));
+      parse<int>(bh, lines_, "entity dimension");
+      parse<int>(bh, lines_, "entity tag");
+      int type = parse<int>(bh, lines_, "element type");
+      long n = parse_count(bh, lines_, "elements in block");
+      for (long i = 0; i < n; ++i) {
+        std::istringstream s(lines_.next_required("an element"));
+        parse<long>(s, lines_, "element tag");
+        add_element(type, s);
+      }
+    }
+  }
+};
+
+Grid read_msh(const std::string& path) { return MshReader(path).read(); }
 
 }  // namespace
 

@@ -30,23 +30,51 @@ Rgb categorical(int k) {
   return c[k % c.size()];
 }
 
-}  // namespace
+//! The pictures to draw: each a job, drawn in parallel (cairo surfaces are independent) and listed
+//! in the order they were added. A job may refer to the FigureData and the RodIndex, which outlive
+//! run(); anything else it needs it holds by value.
+class Jobs {
+ public:
+  explicit Jobs(std::string dir) : dir_(std::move(dir)) {}
+  void add(const std::string& file, const std::string& title, std::function<void(const std::string&)> draw) {
+    figures_.push_back({file, title});
+    jobs_.push_back([draw, path = (std::filesystem::path(dir_) / file).string()] { draw(path); });
+  }
+  //! Draws: as many threads as cores (at most 4); the first failure is rethrown here.
+  std::vector<Figure> run() {
+    const unsigned workers = std::clamp(std::thread::hardware_concurrency(), 1u, 4u);
+    std::atomic<size_t> next{0};
+    std::vector<std::exception_ptr> failure(jobs_.size());
+    std::vector<std::thread> pool;
+    for (unsigned w = 0; w < workers; ++w)
+      pool.emplace_back([&] {
+        for (size_t j; (j = next++) < jobs_.size();) try {
+            jobs_[j]();
+          } catch (...) {
+            failure[j] = std::current_exception();
+          }
+      });
+    for (auto& t : pool) t.join();
+    for (auto& f : failure)
+      if (f) std::rethrow_exception(f);
+    return figures_;
+  }
 
-std::vector<Figure> write_figures(const FigureData& d, const std::string& dir) {
-  namespace fs = std::filesystem;
-  std::vector<Figure> out;
+ private:
+  std::string dir_;
+  std::vector<Figure> figures_;
+  std::vector<std::function<void()>> jobs_;
+};
+
+using RodIndex = std::map<std::pair<int, int>, size_t>;
+
+size_t rod_of(const RodIndex& index, int a, int b) { return index.at({std::min(a, b), std::max(a, b)}); }
+
+//! The grid in plan, elevation and 3D, rods by kind.
+void add_grid_pictures(const FigureData& d, const RodIndex& index, Jobs& jobs) {
   const Grid& g = d.grid;
-  const auto index = rod_index(g);
-  auto rod_of = [&](int a, int b) { return index.at({std::min(a, b), std::max(a, b)}); };
-  // Each picture is a job; they are drawn in parallel (cairo surfaces are independent) and listed
-  // in this order.
-  std::vector<std::function<void()>> jobs;
-  auto add = [&](const std::string& file, const std::string& title, std::function<void(const std::string&)> draw) {
-    out.push_back({file, title});
-    jobs.push_back([draw, path = (fs::path(dir) / file).string()] { draw(path); });
-  };
-  auto tag_colour = [&](int a, int b) {
-    RodTag t = g.rod_tags[rod_of(a, b)];
+  auto tag_colour = [&g, &index](int a, int b) {
+    RodTag t = g.rod_tags[rod_of(index, a, b)];
     return t == RodTag::trajectory ? kTrajectory : t == RodTag::boundary ? kBoundary : kInterior;
   };
   const std::vector<std::pair<std::string, Rgb>> tags{
@@ -56,7 +84,7 @@ std::vector<Figure> write_figures(const FigureData& d, const std::string& dir) {
     std::string name = v.elevation_deg == 90  ? "grid_plan.png"
                        : v.elevation_deg == 0 ? "grid_elevation.png"
                                               : "grid_3d.png";
-    add(name, v.title, [&, v](const std::string& path) {
+    jobs.add(name, v.title, [&g, tag_colour, tags, v](const std::string& path) {
       Picture p(W, H, v, g.xyz, true);
       p.surface(g.xyz, g.triangles, {}, tag_colour, 1.2);
       p.key(tags);
@@ -64,8 +92,13 @@ std::vector<Figure> write_figures(const FigureData& d, const std::string& dir) {
       p.write_png(path);
     });
   }
+}
+
+//! E(T) of the panels and the histogram of rod lengths.
+void add_quality_pictures(const FigureData& d, Jobs& jobs) {
+  const Grid& g = d.grid;
   if (d.triangle_et.size() == g.triangles.size() && !g.triangles.empty())
-    add("quality_et.png", "element quality E(T)", [&](const std::string& path) {
+    jobs.add("quality_et.png", "element quality E(T)", [&d, &g](const std::string& path) {
       ColourScale s{1.0, 1.3, false, "E(T), 1: ideal"};
       Picture p(W, H, {-35, 30, "element quality E(T)"}, g.xyz, true);
       p.surface(
@@ -74,62 +107,73 @@ std::vector<Figure> write_figures(const FigureData& d, const std::string& dir) {
       p.caption("E(T) of the stress-trajectory paper, eq. (6); colour clipped at 1.3");
       p.write_png(path);
     });
-  add("rod_lengths.png", "rod lengths", [&](const std::string& path) {
+  jobs.add("rod_lengths.png", "rod lengths", [&d, &g](const std::string& path) {
     std::vector<double> lengths;
     for (const auto& r : g.rods) lengths.push_back((g.xyz[r[1]] - g.xyz[r[0]]).norm());
     histogram_png(lengths, d.h_min, d.h_max, "rod length [m]",
                   "rod lengths (target " + std::to_string(d.h).substr(0, 4) + " m)", path);
   });
-  if (!d.fe_force.empty())
-    add("trajectories.png", "trajectories over the principal-force field", [&](const std::string& path) {
-      ColourScale s{0, *std::max_element(d.fe_force.begin(), d.fe_force.end()), false, "max(|N1|, |N2|) [kN/m]"};
-      Picture p(W, H, {-35, 30, "principal stress trajectories over the membrane force"}, d.fe_xyz, true);
-      p.surface(
-          d.fe_xyz, d.fe_triangles,
-          [&](size_t t) {
-            const auto& tri = d.fe_triangles[t];
-            return s.at((d.fe_force[tri[0]] + d.fe_force[tri[1]] + d.fe_force[tri[2]]) / 3.0);
-          },
-          {}, 1.0);
-      std::vector<std::array<Vec3, 2>> lines;
-      for (const auto& c : d.trajectories)
-        for (size_t i = 1; i < c.size(); ++i) lines.push_back({c[i - 1], c[i]});
-      p.segments(lines, std::vector<Rgb>(lines.size(), Rgb{0.05, 0.05, 0.05}), 2.5);
-      p.legend(s);
-      p.caption(std::to_string(d.trajectories.size()) + " trajectories (black) on the shell analysis");
-      p.write_png(path);
-    });
-  // The frame's pictures: the grid in 3D on a pale surface, each rod in the colour of its member.
-  auto frame_picture = [&](const std::string& path, const std::string& title, const std::function<Rgb(size_t)>& colour,
-                           const std::function<void(Picture&)>& legend) {
-    Picture p(W, H, {-35, 30, title}, g.xyz, true);
+}
+
+//! The trajectories over the principal-force field of the shell analysis.
+void add_field_picture(const FigureData& d, Jobs& jobs) {
+  if (d.fe_force.empty()) return;
+  jobs.add("trajectories.png", "trajectories over the principal-force field", [&d](const std::string& path) {
+    ColourScale s{0, *std::max_element(d.fe_force.begin(), d.fe_force.end()), false, "max(|N1|, |N2|) [kN/m]"};
+    Picture p(W, H, {-35, 30, "principal stress trajectories over the membrane force"}, d.fe_xyz, true);
     p.surface(
-        g.xyz, g.triangles,
-        [](size_t) {
-          return Rgb{0.95, 0.95, 0.95};
+        d.fe_xyz, d.fe_triangles,
+        [&](size_t t) {
+          const auto& tri = d.fe_triangles[t];
+          return s.at((d.fe_force[tri[0]] + d.fe_force[tri[1]] + d.fe_force[tri[2]]) / 3.0);
         },
-        [&](int a, int b) { return colour(rod_of(a, b)); }, 2.0);
-    legend(p);
+        {}, 1.0);
+    std::vector<std::array<Vec3, 2>> lines;
+    for (const auto& c : d.trajectories)
+      for (size_t i = 1; i < c.size(); ++i) lines.push_back({c[i - 1], c[i]});
+    p.segments(lines, std::vector<Rgb>(lines.size(), Rgb{0.05, 0.05, 0.05}), 2.5);
+    p.legend(s);
+    p.caption(std::to_string(d.trajectories.size()) + " trajectories (black) on the shell analysis");
     p.write_png(path);
-  };
+  });
+}
+
+//! The grid in 3D on a pale surface, each rod in the colour of its member.
+void frame_picture(const FigureData& d, const RodIndex& index, const std::string& path, const std::string& title,
+                   const std::function<Rgb(size_t)>& colour, const std::function<void(Picture&)>& legend) {
+  const Grid& g = d.grid;
+  Picture p(W, H, {-35, 30, title}, g.xyz, true);
+  p.surface(
+      g.xyz, g.triangles,
+      [](size_t) {
+        return Rgb{0.95, 0.95, 0.95};
+      },
+      [&](int a, int b) { return colour(rod_of(index, a, b)); }, 2.0);
+  legend(p);
+  p.write_png(path);
+}
+
+//! The frame's rods by axial force, by utilisation and by section.
+void add_frame_pictures(const FigureData& d, const RodIndex& index, Jobs& jobs) {
+  const Grid& g = d.grid;
   if (d.rod_axial_kn.size() == g.rods.size() && !g.rods.empty())
-    add("frame_axial.png", "rods by axial force", [&](const std::string& path) {
+    jobs.add("frame_axial.png", "rods by axial force", [&d, &index](const std::string& path) {
       auto [lo, hi] = std::minmax_element(d.rod_axial_kn.begin(), d.rod_axial_kn.end());
       ColourScale s{*lo, *hi, true, "N [kN], tension +"};
       frame_picture(
-          path, "rods by axial force", [&](size_t r) { return s.at(d.rod_axial_kn[r]); },
+          d, index, path, "rods by axial force", [&](size_t r) { return s.at(d.rod_axial_kn[r]); },
           [&](Picture& p) { p.legend(s); });
     });
   if (d.rod_utilisation.size() == g.rods.size() && !g.rods.empty())
-    add("frame_utilisation.png", "rods by utilisation", [&](const std::string& path) {
+    jobs.add("frame_utilisation.png", "rods by utilisation", [&d, &index](const std::string& path) {
       double top = std::max(1.0, *std::max_element(d.rod_utilisation.begin(), d.rod_utilisation.end()));
       ColourScale s{0, top, false, "utilisation u"};
       frame_picture(
-          path, "rods by utilisation", [&](size_t r) { return s.at(d.rod_utilisation[r]); },
+          d, index, path, "rods by utilisation", [&](size_t r) { return s.at(d.rod_utilisation[r]); },
           [&](Picture& p) { p.legend(s); });
     });
   if (d.rod_section.size() == g.rods.size() && !g.rods.empty())
-    add("frame_sections.png", "rods by section", [&](const std::string& path) {
+    jobs.add("frame_sections.png", "rods by section", [&d, &index](const std::string& path) {
       // Sections in use, most used first, each its colour.
       std::map<int, int> used;
       for (int s : d.rod_section) ++used[s];
@@ -143,27 +187,21 @@ std::vector<Figure> write_figures(const FigureData& d, const std::string& dir) {
                        colour[by_use[k].first]});
       }
       frame_picture(
-          path, "rods by section", [&](size_t r) { return colour.at(d.rod_section[r]); },
+          d, index, path, "rods by section", [&](size_t r) { return colour.at(d.rod_section[r]); },
           [&](Picture& p) { p.key(key); });
     });
+}
 
-  // Draw: as many threads as cores (at most 4); the first failure is rethrown here.
-  const unsigned workers = std::clamp(std::thread::hardware_concurrency(), 1u, 4u);
-  std::atomic<size_t> next{0};
-  std::vector<std::exception_ptr> failure(jobs.size());
-  std::vector<std::thread> pool;
-  for (unsigned w = 0; w < workers; ++w)
-    pool.emplace_back([&] {
-      for (size_t j; (j = next++) < jobs.size();) try {
-          jobs[j]();
-        } catch (...) {
-          failure[j] = std::current_exception();
-        }
-    });
-  for (auto& t : pool) t.join();
-  for (auto& f : failure)
-    if (f) std::rethrow_exception(f);
-  return out;
+}  // namespace
+
+std::vector<Figure> write_figures(const FigureData& d, const std::string& dir) {
+  const RodIndex index = rod_index(d.grid);
+  Jobs jobs(dir);
+  add_grid_pictures(d, index, jobs);
+  add_quality_pictures(d, jobs);
+  add_field_picture(d, jobs);
+  add_frame_pictures(d, index, jobs);
+  return jobs.run();
 }
 
 }  // namespace forcegrid

@@ -50,9 +50,11 @@ void print_frame(const nlohmann::json& f) {
       f["members_above_floor"].get<int>(), f["max_utilisation"].get<double>(), f["failing_members"].get<int>(),
       f["buckling_factor"].is_null() ? "none" : std::to_string(f["buckling_factor"].get<double>()).c_str(),
       f["max_displacement_m"].get<double>());
-  if (f["design_ok"].get<bool>())
-    std::printf("frame: the design meets its checks (strength, buckling factor >= %.3g)\n",
-                f["design"]["checks"][2]["required"].get<double>());
+  if (!f["design_ok"].get<bool>()) return;
+  for (const auto& c : f["design"]["checks"])
+    if (c["check"] == "buckling_factor")
+      std::printf("frame: the design meets its checks (strength, buckling factor >= %.3g)\n",
+                  c["required"].get<double>());
 }
 
 }  // namespace forcegrid::cli

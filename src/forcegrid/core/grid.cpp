@@ -119,6 +119,14 @@ std::vector<Vec3> node_normals(const Grid& g) {
   return n;
 }
 
+int nearest_node(const std::vector<Vec3>& xyz, const Vec3& x) {
+  int best = -1;
+  double best_d = 0;
+  for (size_t i = 0; i < xyz.size(); ++i)
+    if (const double d = (xyz[i] - x).squaredNorm(); best < 0 || d < best_d) best = static_cast<int>(i), best_d = d;
+  return best;
+}
+
 std::vector<int> node_valence(const Grid& grid) {
   std::vector<int> valence(grid.xyz.size(), 0);
   for (const auto& r : grid.rods) {

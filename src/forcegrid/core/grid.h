@@ -44,6 +44,9 @@ void rebuild_rods(Grid& grid);
 //! consistently oriented (another tool's) still gets its normals.
 std::vector<Vec3> node_normals(const Grid& g);
 
+//! The index of the point of xyz nearest to x (the first of equals); -1 when xyz is empty.
+int nearest_node(const std::vector<Vec3>& xyz, const Vec3& x);
+
 //! Number of rods meeting at each node: #nodes.
 std::vector<int> node_valence(const Grid& grid);
 

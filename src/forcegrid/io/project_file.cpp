@@ -79,6 +79,29 @@ class Reader {
     }
     fail(n, where + "." + key + " must be " + list);
   }
+  //! t[key] as a list of points of dim (2 or 3) coordinates (form: "[x, y, z]" for the message), z 0
+  //! for dim 2; absent: none. An empty list is refused unless allow_empty.
+  std::vector<Vec3> points(const toml::table& t, const char* key, size_t dim, const std::string& where,
+                           const char* form, bool allow_empty = true) const {
+    std::vector<Vec3> out;
+    const toml::node* n = t.get(key);
+    if (!n) return out;
+    const std::string what = where + "." + key + " must be a list of " + form + " points";
+    const toml::array* a = n->as_array();
+    if (!a || (a->empty() && !allow_empty)) fail(n, what);
+    for (const auto& e : *a) {
+      const toml::array* q = e.as_array();
+      if (!q || q->size() != dim) fail(n, what);
+      Vec3 v = Vec3::Zero();
+      for (size_t i = 0; i < dim; ++i) {
+        auto d = (*q)[i].value<double>();
+        if (!d || !std::isfinite(*d)) fail(n, what);
+        v(i) = *d;
+      }
+      out.push_back(v);
+    }
+    return out;
+  }
   std::vector<int> ints(const toml::table& t, const char* key, const std::string& where) const {
     std::vector<int> out;
     const toml::node* n = t.get(key);
@@ -110,22 +133,7 @@ class Reader {
     s.key = name;
     s.loops = ints(t, "loops", name);
     s.edges = ints(t, "edges", name);
-    if (const toml::node* n = t.get("points")) {
-      const std::string what = name + ".points must be a list of [x, y, z] points";
-      const toml::array* a = n->as_array();
-      if (!a || a->empty()) fail(n, what);
-      for (const auto& e : *a) {
-        const toml::array* q = e.as_array();
-        if (!q || q->size() != 3) fail(n, what);
-        Vec3 v;
-        for (int i = 0; i < 3; ++i) {
-          auto d = (*q)[i].value<double>();
-          if (!d || !std::isfinite(*d)) fail(n, what);
-          v(i) = *d;
-        }
-        s.points.push_back(v);
-      }
-    }
+    s.points = points(t, "points", 3, name, "[x, y, z]", false);
     if (const toml::node* n = t.get("nodes")) {
       const auto v = n->value<std::string>();
       if (!n->is_string() || (*v != "boundary" && *v != "all"))
@@ -355,26 +363,9 @@ void read_trajectories(const toml::table& root, const Reader& r, Project& p) {
     p.trajectory_spacing = r.number(*t, "spacing", 0.0, "trajectories");
     if (p.trajectory_spacing < 0) r.fail(t->get("spacing"), "trajectories.spacing must be positive");
     // seeds = [[x, y, z], ...] and seeds_uv = [[u, v], ...]
-    auto points = [&](const char* key, size_t dim, const char* form, auto add) {
-      const toml::node* s = t->get(key);
-      if (!s) return;
-      const std::string what = std::string("trajectories.") + key + " must be a list of " + form + " points";
-      const toml::array* a = s->as_array();
-      if (!a) r.fail(s, what);
-      for (const auto& e : *a) {
-        const toml::array* q = e.as_array();
-        if (!q || q->size() != dim) r.fail(s, what);
-        Eigen::Vector3d v = Eigen::Vector3d::Zero();
-        for (size_t i = 0; i < dim; ++i) {
-          auto d = (*q)[i].value<double>();
-          if (!d || !std::isfinite(*d)) r.fail(s, what);
-          v(i) = *d;
-        }
-        add(v);
-      }
-    };
-    points("seeds", 3, "[x, y, z]", [&](const Vec3& v) { p.trajectory_seeds.push_back(v); });
-    points("seeds_uv", 2, "[u, v]", [&](const Vec3& v) { p.trajectory_seeds_uv.emplace_back(v.x(), v.y()); });
+    p.trajectory_seeds = r.points(*t, "seeds", 3, "trajectories", "[x, y, z]");
+    for (const Vec3& v : r.points(*t, "seeds_uv", 2, "trajectories", "[u, v]"))
+      p.trajectory_seeds_uv.emplace_back(v.x(), v.y());
   }
 }
 

@@ -1,5 +1,4 @@
 #include "forcegrid/meshing/surface_mesher.h"
-#include "forcegrid/core/stopwatch.h"
 
 #include <algorithm>
 #include <chrono>
@@ -8,6 +7,7 @@
 #include <sstream>
 
 #include "forcegrid/core/errors.h"
+#include "forcegrid/core/stopwatch.h"
 #include "forcegrid/meshing/boundary_division.h"
 
 namespace forcegrid {

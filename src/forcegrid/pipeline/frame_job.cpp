@@ -1,5 +1,4 @@
 #include "forcegrid/pipeline/frame_job.h"
-#include "forcegrid/core/stopwatch.h"
 
 #include <algorithm>
 #include <chrono>
@@ -7,14 +6,12 @@
 #include <cstdio>
 #include <limits>
 #include <map>
-#include <set>
 
-#include "forcegrid/core/area_loads.h"
 #include "forcegrid/core/errors.h"
+#include "forcegrid/core/stopwatch.h"
 #include "forcegrid/io/catalogue_file.h"
 #include "forcegrid/meshing/boundary_locator.h"
 #include "forcegrid/pipeline/analyze_job.h"
-#include "forcegrid/pipeline/node_selection.h"
 #include "forcegrid/pipeline/supports_and_loads.h"
 
 namespace forcegrid {

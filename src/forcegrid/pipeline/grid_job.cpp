@@ -1,8 +1,8 @@
 #include "forcegrid/pipeline/grid_job.h"
-#include "forcegrid/core/stopwatch.h"
 
 #include <chrono>
 
+#include "forcegrid/core/stopwatch.h"
 #include "forcegrid/io/cad_files.h"
 #include "forcegrid/io/frame_writers.h"
 #include "forcegrid/io/output_dir.h"

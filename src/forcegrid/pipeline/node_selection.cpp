@@ -65,15 +65,10 @@ std::vector<int> select_nodes(const Grid& grid, const std::vector<int>& node_loo
   }
   double farthest = 0;
   for (const Vec3& x : sel.points) {
-    int best = -1;
-    double best_d = 0;
-    for (int i = 0; i < grid.node_count(); ++i) {
-      const double d = (grid.xyz[i] - x).squaredNorm();
-      if (best < 0 || d < best_d) best = i, best_d = d;
-    }
+    const int best = nearest_node(grid.xyz, x);
     if (best < 0) break;
     chosen[best] = 1;
-    farthest = std::max(farthest, std::sqrt(best_d));
+    farthest = std::max(farthest, (grid.xyz[best] - x).norm());
   }
   if (point_distance) *point_distance = farthest;
   std::vector<int> out;

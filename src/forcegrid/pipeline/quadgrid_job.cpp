@@ -1,10 +1,10 @@
 #include "forcegrid/pipeline/quadgrid_job.h"
-#include "forcegrid/core/stopwatch.h"
 
 #include <algorithm>
 #include <chrono>
 
 #include "forcegrid/core/errors.h"
+#include "forcegrid/core/stopwatch.h"
 #include "forcegrid/io/cad_files.h"
 #include "forcegrid/io/output_dir.h"
 #include "forcegrid/io/report_json.h"

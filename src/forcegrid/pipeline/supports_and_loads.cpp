@@ -57,9 +57,7 @@ std::vector<NodalLoad> nodal_loads(const Project& p, const GridBoundary& g,
       c.per_triangle = triangle_forces(grid.xyz, triangles, type, l.value, l.direction);
       c.nodal = lump_to_nodes(triangles, c.per_triangle, n);
     } else if (l.type == LoadType::point) {
-      size_t best = 0;
-      for (size_t i = 1; i < n; ++i)
-        if ((grid.xyz[i] - l.point).norm() < (grid.xyz[best] - l.point).norm()) best = i;
+      const int best = nearest_node(grid.xyz, l.point);
       c.nodal[best] += l.vector;
       if (const double d = (grid.xyz[best] - l.point).norm(); d > tolerance && progress)
         progress->warn(l.describe + ": the point load acts at the nearest node, " + std::to_string(d) +

@@ -1,5 +1,4 @@
 #include "forcegrid/quadgrid/quadgrid.h"
-#include "forcegrid/core/stopwatch.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
@@ -7,6 +6,7 @@
 #include <numeric>
 
 #include "forcegrid/core/errors.h"
+#include "forcegrid/core/stopwatch.h"
 #include "forcegrid/meshing/boundary_locator.h"
 
 namespace forcegrid {

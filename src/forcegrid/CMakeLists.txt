@@ -13,7 +13,7 @@ target_compile_options(forcegrid_geometry PRIVATE -Wno-array-bounds)
 forcegrid_module(meshing
   SOURCES meshing/boundary_division.cpp meshing/advancing_front.cpp meshing/optimize.cpp
           meshing/quality.cpp meshing/surface_mesher.cpp meshing/guided_mesher.cpp meshing/guide_layout.cpp meshing/alignment.cpp meshing/boundary_locator.cpp
-          meshing/coverage.cpp
+          meshing/coverage.cpp meshing/principal_net.cpp
   DEPS forcegrid::core forcegrid::geometry)
 
 forcegrid_module(quadgrid

@@ -246,7 +246,10 @@ void read_surface(const toml::table& root, const Reader& r, Project& p) {
 //! [grid]: the size band and the guided front's priorities.
 void read_grid(const toml::table& root, const Reader& r, Project& p) {
   if (const toml::table* g = table(root, "grid", r)) {
-    r.only(*g, "[grid]", {"size", "min", "max", "trajectory_priority", "boundary_priority", "layer_factor"});
+    r.only(*g, "[grid]",
+           {"size", "min", "max", "layout", "brace", "trajectory_priority", "boundary_priority", "layer_factor"});
+    p.layout = r.choice(*g, "layout", p.layout, "grid", {"plain", "guided", "principal"});
+    p.brace = r.choice(*g, "brace", p.brace, "grid", {"diagonal", "none"});
     p.grid.h = r.number(*g, "size", 2.0, "grid");
     p.grid.h_min = r.number(*g, "min", 0.75 * p.grid.h, "grid");
     p.grid.h_max = r.number(*g, "max", 1.5 * p.grid.h, "grid");
@@ -529,5 +532,7 @@ const char* name_of(LoadType t) {
 const char* name_of(Orientation o) { return std::array{"width_normal", "height_normal"}[static_cast<int>(o)]; }
 const char* name_of(LoadTransfer t) { return std::array{"nodes", "rods"}[static_cast<int>(t)]; }
 const char* name_of(TrajectoryFamilies f) { return std::array{"n1", "n2", "dominant", "both"}[static_cast<int>(f)]; }
+const char* name_of(GridLayout l) { return std::array{"plain", "guided", "principal"}[static_cast<int>(l)]; }
+const char* name_of(Bracing b) { return std::array{"diagonal", "none"}[static_cast<int>(b)]; }
 
 }  // namespace forcegrid

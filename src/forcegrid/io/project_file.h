@@ -29,6 +29,10 @@ enum class LoadType { self_weight, snow, wind, point, line };
 enum class Orientation { width_normal, height_normal };  //!< which section side lies along the surface normal
 enum class LoadTransfer { nodes, rods };                 //!< tributary lumping, or line loads on the rods
 enum class TrajectoryFamilies { n1, n2, dominant, both };
+//! `[grid] layout`: the plain front, the front guided by trajectories of one family (the
+//! stress-trajectory paper), or the net of both principal directions (docs/principal-grid.md).
+enum class GridLayout { plain, guided, principal };
+enum class Bracing { diagonal, none };  //!< `[grid] brace`: the principal net's cells triangulated, or quads
 
 //! Each choice as the project file and report.json spell it ("fixed", "self_weight", ...).
 const char* name_of(SupportType t);
@@ -36,6 +40,8 @@ const char* name_of(LoadType t);
 const char* name_of(Orientation o);
 const char* name_of(LoadTransfer t);
 const char* name_of(TrajectoryFamilies f);
+const char* name_of(GridLayout l);
+const char* name_of(Bracing b);
 
 struct SupportSpec {
   BoundarySelection select;
@@ -91,6 +97,8 @@ struct Project {
   std::string path;     //!< the file itself
   std::string surface;  //!< surface spec, relative paths resolved against the file
   SizeField grid{2.0, 1.5, 3.0, {}};
+  GridLayout layout = GridLayout::guided;
+  Bracing brace = Bracing::diagonal;
   //! Front priority rho = v + l + n R of the guided grid (the stress-trajectory paper, eq. 5): v of segments advanced
   //! from a trajectory and from the boundary, and R [m].
   double trajectory_priority = 0.0, boundary_priority = 10.0, layer_factor = 10.0;

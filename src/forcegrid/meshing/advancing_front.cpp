@@ -108,6 +108,7 @@ class Front {
     mesh_.xyz = std::move(xyz);
     front_count_.assign(mesh_.uv.size(), 0);
     in_bins_.assign(mesh_.uv.size(), 0);
+    outgoing_.assign(mesh_.uv.size(), {});
     for (const Vec2& p : mesh_.uv) normal_.push_back(face_.normal(p));
     Vec2 span = face.uv_max() - face.uv_min();
     uv_eps_ = 1e-12 * span.x() * span.y();
@@ -128,6 +129,7 @@ class Front {
     index_[pair_key(a, b)] = id;
     ++front_count_[a];
     ++front_count_[b];
+    outgoing_[a].push_back(id);
     for (int n : {a, b})
       if (!in_bins_[n]) {
         in_bins_[n] = 1;
@@ -179,6 +181,7 @@ class Front {
   std::vector<Segment> segments_;
   std::unordered_map<std::uint64_t, int> index_;
   std::vector<int> front_count_;
+  std::vector<std::vector<int>> outgoing_;  //!< #nodes: ids of the segments from the node (dead ones too)
   std::vector<std::uint8_t> in_bins_;
   std::vector<Vec3> normal_;  //!< surface normal at each node (zero at a pole)
   std::priority_queue<std::pair<double, int>, std::vector<std::pair<double, int>>, std::greater<>> queue_;
@@ -306,6 +309,19 @@ class Front {
     return n.dot(s) > min_cos * n.norm() * s.norm() && n.norm() > 0;
   }
 
+  //! Whether a front node other than a, b, c lies inside triangle (a, b, c) or on its edges.
+  bool front_node_inside(int a, int b, int c) const {
+    const Vec2 &ua = mesh_.uv[a], &ub = mesh_.uv[b], &uc = mesh_.uv[c];
+    const double eps = 1e-10 * orient(ua, ub, uc);
+    bool inside = false;
+    bins_.nodes_in(ua.cwiseMin(ub).cwiseMin(uc), ua.cwiseMax(ub).cwiseMax(uc), [&](int n) {
+      if (inside || front_count_[n] == 0 || n == a || n == b || n == c) return;
+      const Vec2& q = mesh_.uv[n];
+      inside = orient(ua, ub, q) >= -eps && orient(ub, uc, q) >= -eps && orient(uc, ua, q) >= -eps;
+    });
+    return inside;
+  }
+
   //! True when triangle (a, b, c) with c at uv_c can be added to the front's region.
   bool valid(int a, int b, int c, const Vec2& uv_c, const Vec3& xyz_c, bool new_point, double d, bool degenerate_base,
              double min_cos) const {
@@ -314,7 +330,8 @@ class Front {
     if (!(area2 > uv_eps_)) return false;
     // A triangular hole in the front (b->c and c->a are front segments too) closes whatever its
     // shape in 3D: nothing else can fill it; swaps and smoothing mend a sliver afterwards.
-    if (!new_point && index_.count(pair_key(b, c)) && index_.count(pair_key(c, a))) return true;
+    // (Unless a curve ends inside it: then it is no hole.)
+    if (!new_point && index_.count(pair_key(b, c)) && index_.count(pair_key(c, a))) return !front_node_inside(a, b, c);
     if (!degenerate_base) {
       Vec3 nc = new_point ? face_.normal(uv_c) : normal_[c];
       if (!upright(a, b, xyz_c, nc, min_cos)) return false;
@@ -362,7 +379,70 @@ class Front {
     return ok;
   }
 
+  //! The alive front segment from a to b, or -1.
+  int segment(int a, int b) const {
+    auto it = index_.find(pair_key(a, b));
+    return it == index_.end() ? -1 : it->second;
+  }
+
+  //! Whether the quadrilateral hole a b c d (counter-clockwise in (u,v)) can be closed by its diagonal
+  //! a-c: strictly convex in (u,v), no other front node in it, no front segment across the diagonal,
+  //! and both triangles facing the way the surface does.
+  bool quad_closable(int a, int b, int c, int d) const {
+    const std::array<int, 4> q{a, b, c, d};
+    if (segment(a, c) >= 0 || segment(c, a) >= 0) return false;  // the diagonal is front itself: two triangular holes
+    Vec2 lo = mesh_.uv[a], hi = lo;
+    for (int k = 0; k < 4; ++k) {
+      const Vec2& p = mesh_.uv[q[k]];
+      lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+      if (!(orient(mesh_.uv[q[k]], mesh_.uv[q[(k + 1) % 4]], mesh_.uv[q[(k + 2) % 4]]) > uv_eps_)) return false;
+    }
+    if (!upright(a, b, mesh_.xyz[c], normal_[c], 0.17) || !upright(a, c, mesh_.xyz[d], normal_[d], 0.17)) return false;
+    bool ok = true;
+    bins_.nodes_in(lo, hi, [&](int n) {
+      if (!ok || front_count_[n] == 0 || n == a || n == b || n == c || n == d) return;
+      bool inside = true;
+      for (int k = 0; k < 4; ++k) inside = inside && orient(mesh_.uv[q[k]], mesh_.uv[q[(k + 1) % 4]], mesh_.uv[n]) >= 0;
+      if (inside) ok = false;
+    });
+    if (!ok) return false;
+    bins_.segments_in(lo, hi, [&](int sid) {
+      const Segment& t = segments_[sid];
+      if (!ok || !t.alive || t.a == a || t.b == a || t.a == c || t.b == c) return;
+      if (segments_cross(mesh_.uv[a], mesh_.uv[c], mesh_.uv[t.a], mesh_.uv[t.b], 0.0)) ok = false;
+    });
+    return ok;
+  }
+
+  //! Closes the base a->b where it bounds a quadrilateral hole a->b->c->d->a of the front: two
+  //! triangles on the shorter diagonal in 3D (the other where the shorter one cannot be drawn).
+  bool close_quad(int id) {
+    const Segment s = segments_[id];
+    const int a = s.a, b = s.b;
+    for (int bc : outgoing_[b]) {
+      const int c = segments_[bc].b;
+      if (!segments_[bc].alive || c == a) continue;
+      for (int cd : outgoing_[c]) {
+        const int d = segments_[cd].b;
+        if (!segments_[cd].alive || d == a || d == b || segment(d, a) < 0) continue;
+        const bool ac_shorter =
+            (mesh_.xyz[a] - mesh_.xyz[c]).squaredNorm() <= (mesh_.xyz[b] - mesh_.xyz[d]).squaredNorm();
+        for (bool along_ac : {ac_shorter, !ac_shorter}) {
+          // Rotated so that the diagonal is p0-p2.
+          const std::array<int, 4> q = along_ac ? std::array<int, 4>{a, b, c, d} : std::array<int, 4>{b, c, d, a};
+          if (!quad_closable(q[0], q[1], q[2], q[3])) continue;
+          for (int k : {0, 1, 2, 3}) kill(segment(q[k], q[(k + 1) % 4]));
+          mesh_.triangles.push_back({q[0], q[1], q[2]});
+          mesh_.triangles.push_back({q[0], q[2], q[3]});
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
   bool advance(int id) {
+    if (opt_.close_quads && close_quad(id)) return true;
     const Segment s = segments_[id];
     const Vec3 &xa = mesh_.xyz[s.a], &xb = mesh_.xyz[s.b];
     const double L = (xb - xa).norm();
@@ -411,6 +491,7 @@ class Front {
           mesh_.uv.push_back(cand.uv);
           mesh_.xyz.push_back(cand.xyz);
           front_count_.push_back(0);
+          outgoing_.emplace_back();
           in_bins_.push_back(0);
           normal_.push_back(face_.normal(cand.uv));
         }

@@ -33,6 +33,9 @@ struct AdvancingFrontOptions {
   int layer_cap = 1 << 30;
   //! Existing front nodes within this multiple of the target size of the base midpoint are candidates.
   double search_radius = 1.6;
+  //! A base that bounds a quadrilateral hole of the front closes it with two triangles on the
+  //! shorter diagonal (the principal layout's cells: one diagonal brace each).
+  bool close_quads = false;
 };
 
 struct FrontMesh {

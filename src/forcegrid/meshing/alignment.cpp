@@ -69,7 +69,7 @@ AlignmentStats measure_alignment(const Grid& grid, const PrincipalDirections& fi
   if (field.xyz.empty()) throw InvalidInput("the principal-direction field has no points");
   PointBuckets buckets(field.xyz);
   AlignmentStats s;
-  double aligned = 0, weighted_angle = 0;
+  double aligned = 0, aligned_d1 = 0, aligned_d2 = 0, weighted_angle = 0;
   for (const auto& rod : grid.rods) {
     Vec3 a = grid.xyz[rod[0]], b = grid.xyz[rod[1]];
     double length = (b - a).norm();
@@ -86,10 +86,15 @@ AlignmentStats measure_alignment(const Grid& grid, const PrincipalDirections& fi
     double deg = angle * 180.0 / M_PI;
     s.measured_length_m += length;
     weighted_angle += deg * length;
-    if (deg <= 10.0) aligned += length;
+    if (deg <= 10.0) {
+      aligned += length;
+      (std::abs(c1) >= std::abs(c2) ? aligned_d1 : aligned_d2) += length;
+    }
   }
   if (s.measured_length_m > 0) {
     s.aligned_share_10deg = aligned / s.measured_length_m;
+    s.aligned_share_d1_10deg = aligned_d1 / s.measured_length_m;
+    s.aligned_share_d2_10deg = aligned_d2 / s.measured_length_m;
     s.mean_alignment_deg = weighted_angle / s.measured_length_m;
   }
   return s;

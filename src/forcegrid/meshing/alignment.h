@@ -16,9 +16,11 @@ struct PrincipalDirections {
 
 struct AlignmentStats {
   double aligned_share_10deg = 0;  //!< share of rod length within 10 degrees of a principal direction
-  double mean_alignment_deg = 0;   //!< length-weighted mean angle to the nearer principal direction
-  double measured_length_m = 0;    //!< rod length with a direction at its midpoint
-  double isotropic_length_m = 0;   //!< rod length whose nearest sample is isotropic (left out)
+  //! The same split by direction: within 10 degrees of d1 (N1's), of d2 (N2's); they add up to the above.
+  double aligned_share_d1_10deg = 0, aligned_share_d2_10deg = 0;
+  double mean_alignment_deg = 0;  //!< length-weighted mean angle to the nearer principal direction
+  double measured_length_m = 0;   //!< rod length with a direction at its midpoint
+  double isotropic_length_m = 0;  //!< rod length whose nearest sample is isotropic (left out)
 };
 
 //! Each rod takes the directions of the sample nearest its midpoint; the rod is projected on the

@@ -165,21 +165,58 @@ std::vector<Piece> cut_piece(const Piece& piece, std::vector<char> keep, OnCutEn
   return out;
 }
 
-//! Cuts a piece where it comes closer than kBoundaryClearance sizes to the boundary. An end that runs
-//! into the boundary (heading within 60 degrees of the nearest boundary point) is carried onto it
-//! and pinned there.
-std::vector<Piece> trim_at_boundary(const Piece& piece, const BoundaryLocator& locator, const SizeField& size,
-                                    std::vector<BoundaryPin>& pins) {
+//! Whether sample i of a piece runs along a seam: within distance d of it in 3D at less than 30
+//! degrees to it. Such a stretch would double the seam's own nodes (a trajectory along a meridian
+//! seam); one that crosses the seam is split there instead (split_at_seams).
+bool runs_along_seam(const Face& face, const BoundaryLocator& locator, const Piece& p, size_t i, double d) {
+  const size_t n = p.xyz.size();
+  if (n < 2) return false;
+  const BoundaryHit hit = locator.nearest_on_seam(p.uv[i]);
+  if (hit.loop < 0 || (hit.xyz - p.xyz[i]).norm() >= d) return false;
+  const BoundaryEdge& e = face.loops()[hit.loop].edges[hit.edge];
+  const double dt = 1e-4 * std::abs(e.t_end - e.t_start);
+  const Vec3 seam = face.edge_point(hit.loop, hit.edge, std::min(hit.t + dt, std::max(e.t_start, e.t_end))) -
+                    face.edge_point(hit.loop, hit.edge, std::max(hit.t - dt, std::min(e.t_start, e.t_end)));
+  const Vec3 t = p.xyz[std::min(i + 1, n - 1)] - p.xyz[i > 0 ? i - 1 : 0];
+  return std::abs(t.dot(seam)) >= std::cos(M_PI / 6) * t.norm() * seam.norm() && seam.norm() > 0;
+}
+
+//! Cuts a piece where it comes closer than kBoundaryClearance sizes to the boundary, or runs along a
+//! seam as close. An end that runs into the boundary (heading within 60 degrees of the nearest
+//! boundary point) is carried onto it and pinned there.
+std::vector<Piece> trim_at_boundary(const Face& face, const Piece& piece, const BoundaryLocator& locator,
+                                    const SizeField& size, std::vector<BoundaryPin>& pins) {
   const size_t n = piece.xyz.size();
+  std::vector<char> along_seam(n);
+  for (size_t i = 0; i < n; ++i)
+    along_seam[i] = runs_along_seam(face, locator, piece, i, kBoundaryClearance * size.at(piece.xyz[i]));
+  // Where the piece ends on a pin of the seam it crosses the seam there: the stretch near the seam
+  // that leads to that end is the crossing, not a run along the seam, if it is no longer than a
+  // crossing at 15 degrees stays within the clearance (clearance / sin 15 degrees) and the piece
+  // leaves the seam after it. A piece that zigzags along the seam from pin to pin is cut.
+  auto spare_crossing = [&](size_t i, long step) {
+    const double reach = kBoundaryClearance * size.at(piece.xyz[i]) / std::sin(M_PI / 12);
+    double s = 0;
+    long k = static_cast<long>(i);
+    for (; k >= 0 && k < static_cast<long>(n) && along_seam[k]; k += step)
+      if (k != static_cast<long>(i)) s += (piece.xyz[k] - piece.xyz[k - step]).norm();
+    if (s > reach || k < 0 || k >= static_cast<long>(n)) return;
+    for (long j = static_cast<long>(i); j != k; j += step) along_seam[j] = 0;
+  };
+  if (piece.start_pin >= 0) spare_crossing(0, 1);
+  if (piece.end_pin >= 0) spare_crossing(n - 1, -1);
   std::vector<char> keep(n);
   for (size_t i = 0; i < n; ++i) {
     bool pinned_end = (i == 0 && piece.start_pin >= 0) || (i + 1 == n && piece.end_pin >= 0);
-    keep[i] = pinned_end || locator.nearest(piece.xyz[i]).distance >= kBoundaryClearance * size.at(piece.xyz[i]);
+    keep[i] = pinned_end ||
+              (locator.nearest(piece.xyz[i]).distance >= kBoundaryClearance * size.at(piece.xyz[i]) && !along_seam[i]);
   }
   return cut_piece(piece, keep, [&](Piece& out, const Piece& p, size_t at, size_t inward, bool front) {
     BoundaryHit hit = locator.nearest(p.xyz[at]);
     Vec3 heading = p.xyz[at] - p.xyz[inward], to_boundary = hit.xyz - p.xyz[at];
-    if (hit.loop < 0 || heading.norm() == 0 || to_boundary.dot(heading) < 0.5 * heading.norm() * to_boundary.norm())
+    // Only an end cut for the boundary's clearance (not one cut along a seam) goes onto the boundary.
+    if (hit.loop < 0 || hit.distance > 1.5 * kBoundaryClearance * size.at(p.xyz[at]) || heading.norm() == 0 ||
+        to_boundary.dot(heading) < 0.5 * heading.norm() * to_boundary.norm())
       return;
     int pin = static_cast<int>(pins.size());
     pins.push_back({hit.loop, hit.edge, hit.t});
@@ -349,7 +386,7 @@ GuideLayout lay_out_guides(const Face& face, const SizeField& size, const std::v
     if (c.uv.size() < 2) continue;
     std::vector<Piece> of_curve;
     for (const Piece& p : split_at_seams(face, locator, c, out.pins))
-      for (const Piece& q : trim_at_boundary(p, locator, size, out.pins))
+      for (const Piece& q : trim_at_boundary(face, p, locator, size, out.pins))
         for (Piece& r : keep_clear_of(q, kept, size)) {
           std::vector<double> s = weighted_length(r, size);
           double length = s.back() + (r.closed ? (r.xyz.back() - r.xyz.front()).norm() / size.at(r.xyz[0]) : 0.0);
@@ -396,6 +433,37 @@ GuideLayout lay_out_guides(const Face& face, const SizeField& size, const std::v
         }
       }
     }
+
+  // A free end that stops short of another piece (a trajectory stopped by the spacing rule just before
+  // it would cross, or meet, another) is carried onto it: the nearest point there becomes a node of both.
+  std::vector<std::array<int, 2>> end_nodes(pieces.size(), {-1, -1});
+  for (size_t i = 0; i < pieces.size(); ++i) {
+    const Piece& p = pieces[i];
+    if (p.closed) continue;
+    for (int side = 0; side < 2; ++side) {
+      if ((side == 0 ? p.start_pin : p.end_pin) >= 0) continue;
+      const Vec3& x = side == 0 ? p.xyz.front() : p.xyz.back();
+      double best = kMergeDistance * size.at(x), best_r = 0;
+      size_t best_j = pieces.size(), best_b = 0;
+      for (size_t j = 0; j < pieces.size(); ++j) {
+        if (j == i) continue;
+        const Piece& Q = pieces[j];
+        for (size_t b = 0; b < segment_count(Q); ++b) {
+          const Vec3 &q0 = Q.xyz[b], &q1 = Q.xyz[(b + 1) % Q.xyz.size()];
+          const Vec3 e = q1 - q0;
+          const double r = e.squaredNorm() > 0 ? std::clamp((x - q0).dot(e) / e.squaredNorm(), 0.0, 1.0) : 0.0;
+          if (const double d = (x - (q0 + r * e)).norm(); d < best) best = d, best_j = j, best_b = b, best_r = r;
+        }
+      }
+      if (best_j == pieces.size()) continue;
+      const Piece& Q = pieces[best_j];
+      const Vec2 uv = (1 - best_r) * Q.uv[best_b] + best_r * Q.uv[(best_b + 1) % Q.uv.size()];
+      const int node = layout.new_node(uv, face.point(face.wrap(uv)));
+      fixed[best_j].push_back({double(best_b) + best_r, node, false});
+      end_nodes[i][side] = node;
+      ++out.carried_ends;
+    }
+  }
 
   // Each piece: its fixed points in order, close ones joined, the spans between divided.
   std::vector<std::vector<int>> chains;
@@ -454,11 +522,15 @@ GuideLayout lay_out_guides(const Face& face, const SizeField& size, const std::v
       chains.push_back(chain);
       continue;
     }
-    FixedPoint start{0.0, p.start_pin >= 0 ? layout.pin_node(p.start_pin, p, 0) : layout.new_node(p.uv[0], p.xyz[0]),
-                     p.start_pin < 0};
-    FixedPoint end{double(n - 1),
-                   p.end_pin >= 0 ? layout.pin_node(p.end_pin, p, n - 1) : layout.new_node(p.uv[n - 1], p.xyz[n - 1]),
-                   p.end_pin < 0};
+    auto end_point = [&](int side) {
+      const int pin = side == 0 ? p.start_pin : p.end_pin;
+      const size_t sample = side == 0 ? 0 : n - 1;
+      if (pin >= 0) return FixedPoint{double(sample), layout.pin_node(pin, p, sample), false};
+      // A carried end may still give way to a crossing next to it, as a free end does.
+      if (end_nodes[i][side] >= 0) return FixedPoint{double(sample), end_nodes[i][side], true};
+      return FixedPoint{double(sample), layout.new_node(p.uv[sample], p.xyz[sample]), true};
+    };
+    FixedPoint start = end_point(0), end = end_point(1);
     f.insert(f.begin(), start);
     f.push_back(end);
     std::vector<FixedPoint> kept{f.front()};

@@ -2,7 +2,8 @@
 // Guide curves (stress trajectories) laid out for the guided front (the stress-trajectory paper, §4.3.2): cut
 // where they cross a seam, trimmed where they come closer than 0.6 h to the boundary, ended on the
 // boundary where they run into it (the meeting point becomes a pin of the boundary division), their
-// crossings made nodes of both, and divided by 3D arc length into chains of about one size each.
+// crossings made nodes of both, a free end that stops within 0.5 h of another curve carried onto it,
+// and divided by 3D arc length into chains of about one size each.
 #include <vector>
 
 #include "forcegrid/geometry/face.h"
@@ -29,6 +30,7 @@ struct GuideLayout {
   //! first node at the end. Consecutive nodes are one rod apart.
   std::vector<std::vector<int>> chains;
   int crossings = 0;       //!< crossings of two curves made shared nodes
+  int carried_ends = 0;    //!< free ends within 0.5 h of another curve, carried onto it
   int dropped_pieces = 0;  //!< pieces left out: shorter than 0.75 h, or crossing an earlier piece
 };
 

@@ -52,6 +52,7 @@ GuidedMesh mesh_surface_guided(const Face& face, const GuidedMeshOptions& o, con
     if (nodes.size() >= 2) out.curve_nodes.push_back(nodes);
   }
   out.crossings = layout.crossings;
+  out.carried_ends = layout.carried_ends;
   out.dropped_pieces = layout.dropped_pieces;
   for (int b : guide.boundary_node) out.boundary_pins += b >= 0;
   return out;

@@ -22,7 +22,7 @@ struct GuidedMesh {
   //! Per piece of a guide curve in the grid: its grid nodes in order (a closed piece repeats its
   //! first node at the end); each consecutive pair is a rod tagged trajectory.
   std::vector<std::vector<int>> curve_nodes;
-  int crossings = 0, dropped_pieces = 0, boundary_pins = 0;
+  int crossings = 0, carried_ends = 0, dropped_pieces = 0, boundary_pins = 0;
 };
 
 GuidedMesh mesh_surface_guided(const Face& face, const GuidedMeshOptions& options,

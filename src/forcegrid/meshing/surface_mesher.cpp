@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <set>
 #include <sstream>
 
 #include "forcegrid/core/errors.h"
@@ -125,9 +126,13 @@ SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, const Bou
     uv.push_back(node.uv);
     xyz.push_back(node.xyz);
   }
+  std::set<std::array<int, 2>> boundary_segments;
   for (const auto& loop : division.loops)
-    for (size_t i = 0; i < loop.size(); ++i)
-      front.push_back({loop[i], loop[(i + 1) % loop.size()], options.boundary_kind, 0});
+    for (size_t i = 0; i < loop.size(); ++i) {
+      const int a = loop[i], b = loop[(i + 1) % loop.size()];
+      front.push_back({a, b, options.boundary_kind, 0});
+      boundary_segments.insert({std::min(a, b), std::max(a, b)});
+    }
   const int boundary_count = static_cast<int>(division.nodes.size());
   result.boundary_nodes = boundary_count;
   // Constraint nodes inside follow the boundary's; each constraint segment is front on both sides.
@@ -143,6 +148,9 @@ SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, const Bou
   }
   for (const auto& s : guide.segments) {
     int a = node_of[s[0]], b = node_of[s[1]];
+    // A curve that runs between two neighbouring boundary nodes runs along the boundary: that rod is
+    // the boundary's already (front on the inner side only).
+    if (boundary_segments.count({std::min(a, b), std::max(a, b)})) continue;
     front.push_back({a, b, guide.kind, 0, true});
     front.push_back({b, a, guide.kind, 0, true});
   }
@@ -153,6 +161,7 @@ SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, const Bou
   af.size = options.size;
   af.layer_factor = options.layer_factor_per_h * options.size.h;
   af.layer_cap = options.layer_cap;
+  af.close_quads = options.close_quads;
   progress.begin("advancing front");
   FrontMesh mesh = advance_front(face, std::move(uv), std::move(xyz), front, af, progress);
   progress.end();

@@ -7,12 +7,12 @@
 #include "forcegrid/io/frame_writers.h"
 #include "forcegrid/io/output_dir.h"
 #include "forcegrid/io/report_json.h"
+#include "forcegrid/meshing/principal_net.h"
 #include "forcegrid/pipeline/mesh_job.h"
 #include "forcegrid/pipeline/project_surface.h"
 #include "forcegrid/pipeline/report_files.h"
 
 namespace forcegrid {
-namespace {}  // namespace
 
 PrincipalDirections principal_directions(const Analysis& a) {
   PrincipalDirections f;
@@ -31,23 +31,58 @@ std::vector<GuideCurve> guide_curves(const std::vector<SurfaceCurve>& curves) {
   return out;
 }
 
+namespace {
+
+//! Where a trajectory of the principal net stops short of another of its family, as a share of the
+//! cell size: lines that converge end before their rods leave the size band (docs/principal-grid.md).
+constexpr double kNetStopRatio = 0.7;
+
+const char* method_name(GridLayout layout, bool membrane_free) {
+  if (membrane_free || layout == GridLayout::plain) return "advancing_front";
+  return layout == GridLayout::guided ? "trajectory_guided_advancing_front" : "principal_net_advancing_front";
+}
+
+//! The principal layout's own figures: its cells, braces and nodes (report.json grid.net).
+nlohmann::json net_section(const Grid& g, double cell, Bracing brace) {
+  const NetCells cells = net_cells(g);
+  int quad_panels = 0;
+  for (const auto& q : g.polygons) quad_panels += q.size() == 4;
+  nlohmann::json valence = nlohmann::json::object();
+  for (const auto& [v, n] : valence_histogram(g)) valence[std::to_string(v)] = n;
+  return {{"cell_m", cell},
+          {"brace", name_of(brace)},
+          {"quad_cells", brace == Bracing::diagonal ? static_cast<int>(cells.quads.size()) : quad_panels},
+          {"other_triangles", cells.other_triangles},
+          {"valence_histogram", valence}};
+}
+
+}  // namespace
+
 GridRun grid_project(const Project& p, const Face& face, Progress& progress) {
   GridRun r;
-  r.trace = trace_project(p, face, progress);
+  const bool principal = p.layout == GridLayout::principal;
+  const double cell = principal_cell_size(p.grid);
+  r.trace = principal ? trace_project(p, face, progress, {TrajectoryFamilies::both, cell, kNetStopRatio})
+                      : trace_project(p, face, progress);
   auto t0 = Clock::now();
   GuidedMeshOptions o;
   o.mesh.size = p.grid;
   o.trajectory_kind = p.trajectory_priority;
   o.boundary_kind = p.boundary_priority;
   o.layer_factor = p.layer_factor;
+  if (principal) {
+    o.mesh.size.h = cell;
+    o.mesh.close_quads = true;
+  }
   // Without membrane force there is no flow to follow: the plain grid, as `forcegrid mesh` makes it.
-  const bool plain = r.trace.analysis.membrane_free;
+  const bool plain = r.trace.analysis.membrane_free || p.layout == GridLayout::plain;
   if (plain) {
     MeshOptions mo;
     mo.size = p.grid;
     r.guided.mesh = mesh_surface(face, mo, progress);
   } else {
     r.guided = mesh_surface_guided(face, o, guide_curves(r.trace.curves), progress);
+    if (principal && p.brace == Bracing::none) remove_braces(r.guided.mesh.grid);
   }
   const double grid_s = seconds_since(t0);
   const Grid& g = r.guided.mesh.grid;
@@ -65,7 +100,9 @@ GridRun grid_project(const Project& p, const Face& face, Progress& progress) {
   grid = grid_section(r.quality, qo);
   grid["face_area_m2"] = face.area();
   grid.update(check_grid(face, g, qo, progress));
-  grid["method"] = plain ? "advancing_front" : "trajectory_guided_advancing_front";
+  grid["layout"] = name_of(p.layout);
+  grid["method"] = method_name(p.layout, r.trace.analysis.membrane_free);
+  if (principal && !plain) grid["net"] = net_section(g, cell, p.brace);
   grid["priority"] = {{"trajectory_v", p.trajectory_priority},
                       {"boundary_v", p.boundary_priority},
                       {"layer_factor_r_m", p.layer_factor}};
@@ -76,12 +113,15 @@ GridRun grid_project(const Project& p, const Face& face, Progress& progress) {
                           {"moves", opt.moves},
                           {"swaps", opt.swaps}};
   grid["aligned_share_10deg"] = r.alignment.aligned_share_10deg;
+  grid["aligned_share_by_direction_10deg"] = {{"d1", r.alignment.aligned_share_d1_10deg},
+                                              {"d2", r.alignment.aligned_share_d2_10deg}};
   grid["mean_alignment_deg"] = r.alignment.mean_alignment_deg;
   grid["trajectory"] = {{"chains", r.guided.curve_nodes.size()},
                         {"segments", chain_segments},
                         {"rods", trajectory_rods},
                         {"boundary_ends", r.guided.boundary_pins},
                         {"crossings", r.guided.crossings},
+                        {"carried_ends", r.guided.carried_ends},
                         {"dropped_pieces", r.guided.dropped_pieces}};
   const auto& t = r.guided.mesh.timings;
   r.report["timings"] = nlohmann::json::object();

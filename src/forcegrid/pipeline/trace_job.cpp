@@ -12,7 +12,15 @@
 
 namespace forcegrid {
 
+TraceRequest project_trace_request(const Project& p) {
+  return {p.trajectory_family, p.trajectory_spacing > 0 ? p.trajectory_spacing : 8.0 * p.grid.h, 0.5};
+}
+
 TraceRun trace_project(const Project& p, const Face& face, Progress& progress) {
+  return trace_project(p, face, progress, project_trace_request(p));
+}
+
+TraceRun trace_project(const Project& p, const Face& face, Progress& progress, const TraceRequest& request) {
   TraceRun r;
   r.analysis = analyze(p, face, progress);
   auto t0 = Clock::now();
@@ -27,11 +35,12 @@ TraceRun trace_project(const Project& p, const Face& face, Progress& progress) {
 
   const std::vector<std::vector<Family>> of_choice{
       {Family::n1}, {Family::n2}, {Family::dominant}, {Family::n1, Family::n2}};
-  std::vector<Family> families = of_choice[static_cast<int>(p.trajectory_family)];
+  std::vector<Family> families = of_choice[static_cast<int>(request.family)];
 
   const double h_fe = fe_mesh_size(p);
   TraceOptions o;
-  o.spacing = p.trajectory_spacing > 0 ? p.trajectory_spacing : 8.0 * p.grid.h;
+  o.spacing = request.spacing;
+  o.stop_ratio = request.stop_ratio;
   o.step = 0.25 * h_fe;
   o.seeds = p.trajectory_seeds;
   for (const Vec2& uv : p.trajectory_seeds_uv) o.seeds.push_back(face.point(face.wrap(uv)));
@@ -64,11 +73,12 @@ TraceRun trace_project(const Project& p, const Face& face, Progress& progress) {
   }
   progress.end();
   const nlohmann::json first = spacing.empty() ? nlohmann::json{{"min", 0.0}, {"mean", 0.0}} : spacing.begin().value();
-  r.report = {{"family", name_of(p.trajectory_family)},
+  r.report = {{"family", name_of(request.family)},
               {"traced", !r.analysis.membrane_free},
               {"count", r.curves.size()},
               {"total_length_m", total},
               {"target_spacing_m", o.spacing},
+              {"stop_ratio", o.stop_ratio},
               {"spacing_m", first},
               {"spacing_by_family_m", spacing},
               {"closed", closed},

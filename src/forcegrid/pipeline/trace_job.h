@@ -14,7 +14,20 @@ struct TraceRun {
   nlohmann::json report;  //!< the "trajectories" section
 };
 
+//! Which trajectories to trace: the family, the spacing L [m] and the stop ratio (a curve stops
+//! closer than stop_ratio L to another of its family).
+struct TraceRequest {
+  TrajectoryFamilies family = TrajectoryFamilies::dominant;
+  double spacing = 16.0;
+  double stop_ratio = 0.5;
+};
+//! The project's [trajectories] table: its family and spacing (8 h when not given).
+TraceRequest project_trace_request(const Project& p);
+
+//! Shell analysis, then the trajectories the project's [trajectories] table asks for, or those of
+//! request (the principal net asks for both families at its cell size).
 TraceRun trace_project(const Project& p, const Face& face, Progress& progress);
+TraceRun trace_project(const Project& p, const Face& face, Progress& progress, const TraceRequest& request);
 //! Writes the analysis files and trajectories.csv/.obj/.vtu; fills report's "fem", "trajectories"
 //! and their "timings".
 void write_trace_files(const Face& face, const TraceRun& run, const StagedOutput& out, nlohmann::json& report);

@@ -1,0 +1,32 @@
+#pragma once
+// The principal layout's net (docs/principal-grid.md): rods along both families of principal
+// stress trajectories, traced at the cell size and crossed into shared nodes; each quadrilateral
+// cell braced by one diagonal (the front closes it on the shorter one), or left a quad panel.
+#include <array>
+#include <map>
+
+#include "forcegrid/core/grid.h"
+#include "forcegrid/meshing/size_field.h"
+
+namespace forcegrid {
+
+//! The cell side s of the net: sides s and diagonals s sqrt(2) as far inside [h_min, h_max] as they
+//! can both be (their geometric middle, s^2 sqrt(2) = h_min h_max), kept within [h_min, h_max].
+double principal_cell_size(const SizeField& size);
+
+//! The cells of a braced net: pairs of triangles whose shared rod is an interior rod (a brace) and
+//! whose four outer rods lie along trajectories or the boundary.
+struct NetCells {
+  std::vector<std::array<int, 2>> quads;  //!< triangle pairs (indices into grid.triangles), first < second
+  int other_triangles = 0;                //!< triangles in no such pair: the front's fill
+};
+NetCells net_cells(const Grid& grid);
+
+//! `brace = "none"`: every net cell becomes one quadrilateral panel (grid.polygons) and its brace
+//! goes; the other triangles stay. Rods are rebuilt (trajectory tags kept).
+void remove_braces(Grid& grid);
+
+//! Number of nodes with each valence (rods meeting there).
+std::map<int, int> valence_histogram(const Grid& grid);
+
+}  // namespace forcegrid

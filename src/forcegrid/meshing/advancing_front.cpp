@@ -415,7 +415,8 @@ class Front {
   }
 
   //! Closes the base a->b where it bounds a quadrilateral hole a->b->c->d->a of the front: two
-  //! triangles on the shorter diagonal in 3D (the other where the shorter one cannot be drawn).
+  //! triangles on the shorter diagonal in 3D (the other where the shorter one cannot be drawn), if
+  //! that diagonal is no longer than h_max.
   bool close_quad(int id) {
     const Segment s = segments_[id];
     const int a = s.a, b = s.b;
@@ -425,9 +426,10 @@ class Front {
       for (int cd : outgoing_[c]) {
         const int d = segments_[cd].b;
         if (!segments_[cd].alive || d == a || d == b || segment(d, a) < 0) continue;
-        const bool ac_shorter =
-            (mesh_.xyz[a] - mesh_.xyz[c]).squaredNorm() <= (mesh_.xyz[b] - mesh_.xyz[d]).squaredNorm();
-        for (bool along_ac : {ac_shorter, !ac_shorter}) {
+        const double ac = (mesh_.xyz[a] - mesh_.xyz[c]).norm(), bd = (mesh_.xyz[b] - mesh_.xyz[d]).norm();
+        for (bool along_ac : {ac <= bd, ac > bd}) {
+          // A cell too large for a brace in the band is left to the front (a node inside it).
+          if ((along_ac ? ac : bd) > opt_.size.h_max) continue;
           // Rotated so that the diagonal is p0-p2.
           const std::array<int, 4> q = along_ac ? std::array<int, 4>{a, b, c, d} : std::array<int, 4>{b, c, d, a};
           if (!quad_closable(q[0], q[1], q[2], q[3])) continue;

@@ -437,11 +437,12 @@ GuideLayout lay_out_guides(const Face& face, const SizeField& size, const std::v
   // A free end that stops short of another piece (a trajectory stopped by the spacing rule just before
   // it would cross, or meet, another) is carried onto it: the nearest point there becomes a node of both.
   std::vector<std::array<int, 2>> end_nodes(pieces.size(), {-1, -1});
+  std::vector<std::array<char, 2>> shared_end(pieces.size(), {0, 0});
   for (size_t i = 0; i < pieces.size(); ++i) {
     const Piece& p = pieces[i];
     if (p.closed) continue;
     for (int side = 0; side < 2; ++side) {
-      if ((side == 0 ? p.start_pin : p.end_pin) >= 0) continue;
+      if ((side == 0 ? p.start_pin : p.end_pin) >= 0 || end_nodes[i][side] >= 0) continue;
       const Vec3& x = side == 0 ? p.xyz.front() : p.xyz.back();
       double best = kMergeDistance * size.at(x), best_r = 0;
       size_t best_j = pieces.size(), best_b = 0;
@@ -457,11 +458,26 @@ GuideLayout lay_out_guides(const Face& face, const SizeField& size, const std::v
       }
       if (best_j == pieces.size()) continue;
       const Piece& Q = pieces[best_j];
+      ++out.carried_ends;
+      // Two free ends that face each other meet at one node, the end of both (neither gives way).
+      const std::vector<double> sq = weighted_length(Q, size);
+      const double at_q = (1 - best_r) * sq[best_b] + best_r * sq[std::min(best_b + 1, sq.size() - 1)];
+      const int q_side = Q.closed ? -1 : at_q < kMergeDistance ? 0 : sq.back() - at_q < kMergeDistance ? 1 : -1;
+      if (q_side >= 0 && (q_side == 0 ? Q.start_pin : Q.end_pin) < 0) {
+        int& q_end = end_nodes[best_j][q_side];
+        if (q_end < 0) {
+          const size_t k = q_side == 0 ? 0 : Q.uv.size() - 1;
+          q_end = layout.new_node(Q.uv[k], Q.xyz[k]);
+          shared_end[best_j][q_side] = 1;
+        }
+        end_nodes[i][side] = q_end;
+        shared_end[i][side] = 1;
+        continue;
+      }
       const Vec2 uv = (1 - best_r) * Q.uv[best_b] + best_r * Q.uv[(best_b + 1) % Q.uv.size()];
       const int node = layout.new_node(uv, face.point(face.wrap(uv)));
       fixed[best_j].push_back({double(best_b) + best_r, node, false});
       end_nodes[i][side] = node;
-      ++out.carried_ends;
     }
   }
 
@@ -527,7 +543,7 @@ GuideLayout lay_out_guides(const Face& face, const SizeField& size, const std::v
       const size_t sample = side == 0 ? 0 : n - 1;
       if (pin >= 0) return FixedPoint{double(sample), layout.pin_node(pin, p, sample), false};
       // A carried end may still give way to a crossing next to it, as a free end does.
-      if (end_nodes[i][side] >= 0) return FixedPoint{double(sample), end_nodes[i][side], true};
+      if (end_nodes[i][side] >= 0) return FixedPoint{double(sample), end_nodes[i][side], !shared_end[i][side]};
       return FixedPoint{double(sample), layout.new_node(p.uv[sample], p.xyz[sample]), true};
     };
     FixedPoint start = end_point(0), end = end_point(1);

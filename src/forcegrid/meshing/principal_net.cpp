@@ -6,8 +6,11 @@
 namespace forcegrid {
 
 double principal_cell_size(const SizeField& size) {
-  const double s = std::sqrt(size.h_min * size.h_max / std::sqrt(2.0));
-  return std::clamp(s, size.h_min, size.h_max);
+  return std::clamp(kNetDiagonalShare * size.h_max / std::sqrt(2.0), size.h_min, size.h_max);
+}
+
+double principal_stop_ratio(const SizeField& size) {
+  return std::clamp(kNetSpacingMargin * size.h_min / principal_cell_size(size), 0.5, 0.95);
 }
 
 NetCells net_cells(const Grid& grid) {

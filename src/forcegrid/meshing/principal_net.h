@@ -10,9 +10,16 @@
 
 namespace forcegrid {
 
-//! The cell side s of the net: sides s and diagonals s sqrt(2) as far inside [h_min, h_max] as they
-//! can both be (their geometric middle, s^2 sqrt(2) = h_min h_max), kept within [h_min, h_max].
+//! The cell side s of the net: its diagonal s sqrt(2) just inside h_max (kNetDiagonalShare of it),
+//! and s within [h_min, h_max].
+constexpr double kNetDiagonalShare = 0.95;
 double principal_cell_size(const SizeField& size);
+
+//! Where a trajectory of the net stops short of another of its family, as a share of the cell size
+//! (TraceOptions::stop_ratio): at kNetSpacingMargin h_min, since the traced lines come to about 0.88
+//! of the stop distance before they stop; within [0.5, 0.95].
+constexpr double kNetSpacingMargin = 1.13;
+double principal_stop_ratio(const SizeField& size);
 
 //! The cells of a braced net: pairs of triangles whose shared rod is an interior rod (a brace) and
 //! whose four outer rods lie along trajectories or the boundary.

@@ -33,10 +33,6 @@ std::vector<GuideCurve> guide_curves(const std::vector<SurfaceCurve>& curves) {
 
 namespace {
 
-//! Where a trajectory of the principal net stops short of another of its family, as a share of the
-//! cell size: lines that converge end before their rods leave the size band (docs/principal-grid.md).
-constexpr double kNetStopRatio = 0.7;
-
 const char* method_name(GridLayout layout, bool membrane_free) {
   if (membrane_free || layout == GridLayout::plain) return "advancing_front";
   return layout == GridLayout::guided ? "trajectory_guided_advancing_front" : "principal_net_advancing_front";
@@ -62,7 +58,7 @@ GridRun grid_project(const Project& p, const Face& face, Progress& progress) {
   GridRun r;
   const bool principal = p.layout == GridLayout::principal;
   const double cell = principal_cell_size(p.grid);
-  r.trace = principal ? trace_project(p, face, progress, {TrajectoryFamilies::both, cell, kNetStopRatio})
+  r.trace = principal ? trace_project(p, face, progress, {TrajectoryFamilies::both, cell, principal_stop_ratio(p.grid)})
                       : trace_project(p, face, progress);
   auto t0 = Clock::now();
   GuidedMeshOptions o;

@@ -19,6 +19,35 @@ void TensorField::build_neighbours() {
         neighbours[it->second.first][it->second.second] = t;
       }
     }
+  // Buckets about the mean edge length wide.
+  buckets = Buckets{};
+  if (triangles.empty()) return;
+  Eigen::AlignedBox3d box;
+  for (const Vec3& p : xyz) box.extend(p);
+  double edges = 0;
+  for (const auto& t : triangles) edges += (xyz[t[0]] - xyz[t[1]]).norm() + (xyz[t[1]] - xyz[t[2]]).norm();
+  buckets.cell = std::max(edges / (2.0 * triangles.size()), 1e-9 * (1.0 + box.diagonal().norm()));
+  buckets.origin = box.min();
+  for (int d = 0; d < 3; ++d) buckets.extent[d] = static_cast<long>(box.diagonal()[d] / buckets.cell) + 1;
+  for (int t = 0; t < static_cast<int>(triangles.size()); ++t) {
+    Eigen::AlignedBox3d b;
+    for (int v : triangles[t]) b.extend(xyz[v]);
+    const auto lo = bucket_of(buckets, b.min()), hi = bucket_of(buckets, b.max());
+    for (long i = lo[0]; i <= hi[0]; ++i)
+      for (long j = lo[1]; j <= hi[1]; ++j)
+        for (long k = lo[2]; k <= hi[2]; ++k) buckets.cells[bucket_key({i, j, k})].push_back(t);
+  }
+}
+
+std::array<long, 3> bucket_of(const TensorField::Buckets& b, const Vec3& p) {
+  const Vec3 q = (p - b.origin) / b.cell;
+  return {static_cast<long>(std::floor(q.x())), static_cast<long>(std::floor(q.y())),
+          static_cast<long>(std::floor(q.z()))};
+}
+
+long long bucket_key(const std::array<long, 3>& c) {
+  return (static_cast<long long>(c[0] & 0x1FFFFF) << 42) | (static_cast<long long>(c[1] & 0x1FFFFF) << 21) |
+         static_cast<long long>(c[2] & 0x1FFFFF);
 }
 
 bool principal_direction(const TensorField& f, int t, const Vec3& b, Family family, double tol, Vec3& direction,

@@ -263,15 +263,35 @@ double Trajectory::length() const {
 MeshPoint project_to_mesh(const TensorField& f, const Vec3& p) {
   MeshPoint best;
   double d = std::numeric_limits<double>::infinity();
-  for (int t = 0; t < static_cast<int>(f.triangles.size()); ++t) {
+  // The nearest point of triangle t; among equally near triangles the first, as a scan of all would.
+  auto visit = [&](int t) {
     const auto& tri = f.triangles[t];
     Vec3 q = closest_on_triangle(p, f.xyz[tri[0]], f.xyz[tri[1]], f.xyz[tri[2]]);
     double dq = (q - p).squaredNorm();
-    if (dq < d) {
+    if (dq < d || (dq == d && t < best.tri)) {
       d = dq;
-      best = {t, barycentric(f, t, q), q};
+      best = {t, Vec3::Zero(), q};
     }
+  };
+  const TensorField::Buckets& b = f.buckets;
+  const auto c = bucket_of(b, p);
+  const long reach = std::max({b.extent[0], b.extent[1], b.extent[2]}) + 1;
+  bool found = false;
+  // Rings of cells outward: after ring r every triangle within r cells of p has been seen.
+  for (long r = 0; !b.cells.empty() && r <= reach && !found; ++r) {
+    for (long i = -r; i <= r; ++i)
+      for (long j = -r; j <= r; ++j)
+        for (long k = -r; k <= r; ++k) {
+          if (std::max({std::abs(i), std::abs(j), std::abs(k)}) != r) continue;
+          auto it = b.cells.find(bucket_key({c[0] + i, c[1] + j, c[2] + k}));
+          if (it == b.cells.end()) continue;
+          for (int t : it->second) visit(t);
+        }
+    found = best.tri >= 0 && std::sqrt(d) <= r * b.cell;
   }
+  if (!found)
+    for (int t = 0; t < static_cast<int>(f.triangles.size()); ++t) visit(t);
+  if (best.tri >= 0) best.bary = barycentric(f, best.tri, best.xyz);
   return best;
 }
 

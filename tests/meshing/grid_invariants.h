@@ -1,6 +1,7 @@
 #pragma once
 // The invariants every grid forcegrid makes must satisfy (foundation issue): positive orientation in
-// (u,v) and consistent orientation in 3D, no overlap (grid area = face area within 0.5 %), boundary
+// (u,v) and consistent orientation in 3D, no overlap (grid area = face area less the chordal deficit
+// of flat panels, within 0.5 %), boundary
 // nodes on the boundary, a manifold with the face's number of boundary loops. Returns what fails.
 #include <algorithm>
 #include <cmath>
@@ -11,6 +12,7 @@
 
 #include "forcegrid/core/grid.h"
 #include "forcegrid/geometry/face.h"
+#include "forcegrid/meshing/coverage.h"
 
 namespace forcegrid::testing {
 
@@ -55,11 +57,13 @@ inline std::vector<std::string> check_grid(const Face& face, const Grid& g, doub
     if (orientation && !(n.dot(s) > 0)) fail("triangle " + std::to_string(t) + " faces against the surface normal");
   }
 
-  // Area: no overlap and no gap.
-  double ratio = surface_area(g) / face.area();
-  if (std::abs(ratio - 1.0) > 0.005) {
+  // Area: no overlap and no gap. Flat panels on a curved face miss its chordal deficit (estimated
+  // panel by panel on the surface, meshing/coverage.h); beyond that the areas agree within 0.5 %.
+  const double ratio = surface_area(g) / face.area();
+  const double deficit = g.uv.empty() ? 0.0 : measure_coverage(face, g, h).chordal_deficit;
+  if (std::abs(ratio / (1 - deficit) - 1.0) > 0.005) {
     std::ostringstream m;
-    m << "grid area / face area = " << ratio;
+    m << "grid area / face area = " << ratio << " (chordal deficit " << deficit << ")";
     fail(m.str());
   }
 

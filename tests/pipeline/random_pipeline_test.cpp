@@ -94,6 +94,33 @@ TEST_P(RandomPipeline, FinishesWithAValidGridAndAFrameInEquilibrium) {
   EXPECT_EQ(failures, 0);
 }
 
+// The principal layout on the same faces: the net of both families, filled and braced, keeps every
+// invariant wherever its lines run (poles, seams, holes, free edges, isotropic points).
+TEST_P(RandomPipeline, PrincipalLayoutGivesAValidGrid) {
+  int failures = 0;
+  for (int k = 0; k < kFacesPerShard; ++k) {
+    const std::uint64_t seed = 1 + kStride * (GetParam() * kFacesPerShard + k);
+    testing::RandomFace rf = testing::random_face(seed);
+    const double h = 2 * rf.size;
+    Project p = project_for(rf.face, h);
+    p.layout = GridLayout::principal;
+    Progress quiet;
+    try {
+      GridRun r = grid_project(p, rf.face, quiet);
+      const auto problems = testing::check_grid(rf.face, r.guided.mesh.grid, h);
+      std::printf("[ value    ] %s principal, rods %.3g m: %zu rods, aligned %.1f %%, min angle %.1f deg\n",
+                  rf.description.c_str(), h, r.guided.mesh.grid.rods.size(), 100 * r.alignment.aligned_share_10deg,
+                  r.quality.min_angle_deg);
+      for (const auto& problem : problems) ADD_FAILURE() << rf.description << ": " << problem;
+      failures += !problems.empty();
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << rf.description << ": threw " << e.what();
+      ++failures;
+    }
+  }
+  EXPECT_EQ(failures, 0);
+}
+
 INSTANTIATE_TEST_SUITE_P(Shards, RandomPipeline, ::testing::Range(0, kShards));
 
 }  // namespace

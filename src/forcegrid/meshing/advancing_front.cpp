@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <queue>
 #include <sstream>
@@ -17,6 +18,9 @@ namespace {
 //! A new node closer than this multiple of the target size to a front node is refused: the
 //! triangle then closes on the existing node, which keeps converging fronts from making short rods.
 constexpr double kNodeClearance = 0.75;
+
+//! The most sides of a hole that AdvancingFrontOptions::close_holes closes without a new node.
+constexpr int kMaxHoleSides = 6;
 
 double orient(const Vec2& a, const Vec2& b, const Vec2& c) {
   return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
@@ -385,66 +389,124 @@ class Front {
     return it == index_.end() ? -1 : it->second;
   }
 
-  //! Whether the quadrilateral hole a b c d (counter-clockwise in (u,v)) can be closed by its diagonal
-  //! a-c: strictly convex in (u,v), no other front node in it, no front segment across the diagonal,
-  //! and both triangles facing the way the surface does.
-  bool quad_closable(int a, int b, int c, int d) const {
-    const std::array<int, 4> q{a, b, c, d};
-    if (segment(a, c) >= 0 || segment(c, a) >= 0) return false;  // the diagonal is front itself: two triangular holes
-    Vec2 lo = mesh_.uv[a], hi = lo;
-    for (int k = 0; k < 4; ++k) {
-      const Vec2& p = mesh_.uv[q[k]];
-      lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-      if (!(orient(mesh_.uv[q[k]], mesh_.uv[q[(k + 1) % 4]], mesh_.uv[q[(k + 2) % 4]]) > uv_eps_)) return false;
+  //! Triangles that close the hole bounded by the front cycle q (counter-clockwise in (u,v)) without
+  //! a new node: of the triangulations whose triangles are counter-clockwise, hold no corner of the
+  //! hole and face the way the surface does, the one of least total diagonal length in 3D, every
+  //! diagonal at most h_max (dynamic programming over the polygon). Empty if there is none.
+  std::vector<std::array<int, 3>> hole_triangles(const std::vector<int>& q) const {
+    const int k = static_cast<int>(q.size());
+    auto uv = [&](int i) -> const Vec2& { return mesh_.uv[q[i]]; };
+    auto triangle_ok = [&](int i, int j, int l) {
+      if (!(orient(uv(i), uv(j), uv(l)) > uv_eps_)) return false;
+      for (int m = 0; m < k; ++m) {
+        if (m == i || m == j || m == l) continue;
+        if (orient(uv(i), uv(j), uv(m)) >= 0 && orient(uv(j), uv(l), uv(m)) >= 0 && orient(uv(l), uv(i), uv(m)) >= 0)
+          return false;
+      }
+      return upright(q[i], q[j], mesh_.xyz[q[l]], normal_[q[l]], 0.17);
+    };
+    const double inf = std::numeric_limits<double>::infinity();
+    auto diagonal = [&](int i, int j) {
+      if (j == i + 1 || (i == 0 && j == k - 1)) return 0.0;  // a side of the hole
+      const double len = (mesh_.xyz[q[i]] - mesh_.xyz[q[j]]).norm();
+      return len <= opt_.size.h_max ? len : inf;
+    };
+    // cost[i][j]: the best triangulation of the polygon q[i..j] closed by the chord i-j.
+    std::vector<std::vector<double>> cost(k, std::vector<double>(k, inf));
+    std::vector<std::vector<int>> apex(k, std::vector<int>(k, -1));
+    for (int i = 0; i + 1 < k; ++i) cost[i][i + 1] = 0;
+    for (int span = 2; span < k; ++span)
+      for (int i = 0; i + span < k; ++i) {
+        const int j = i + span;
+        for (int l = i + 1; l < j; ++l) {
+          if (!std::isfinite(cost[i][l]) || !std::isfinite(cost[l][j]) || !triangle_ok(i, l, j)) continue;
+          const double c = cost[i][l] + cost[l][j] + diagonal(i, l) + diagonal(l, j);
+          if (c < cost[i][j]) cost[i][j] = c, apex[i][j] = l;
+        }
+      }
+    std::vector<std::array<int, 3>> out;
+    if (!std::isfinite(cost[0][k - 1])) return out;
+    std::vector<std::array<int, 2>> todo{{0, k - 1}};
+    while (!todo.empty()) {
+      const auto [i, j] = todo.back();
+      todo.pop_back();
+      if (j - i < 2) continue;
+      const int l = apex[i][j];
+      out.push_back({q[i], q[l], q[j]});
+      todo.push_back({i, l});
+      todo.push_back({l, j});
     }
-    if (!upright(a, b, mesh_.xyz[c], normal_[c], 0.17) || !upright(a, c, mesh_.xyz[d], normal_[d], 0.17)) return false;
+    return out;
+  }
+
+  //! Whether the front cycle q bounds a hole: no other front node inside it and no front segment
+  //! across the diagonals of its triangles.
+  bool is_hole(const std::vector<int>& q, const std::vector<std::array<int, 3>>& triangles) const {
+    Vec2 lo = mesh_.uv[q[0]], hi = lo;
+    for (int v : q) lo = lo.cwiseMin(mesh_.uv[v]), hi = hi.cwiseMax(mesh_.uv[v]);
+    auto corner = [&](int n) { return std::find(q.begin(), q.end(), n) != q.end(); };
     bool ok = true;
     bins_.nodes_in(lo, hi, [&](int n) {
-      if (!ok || front_count_[n] == 0 || n == a || n == b || n == c || n == d) return;
-      bool inside = true;
-      for (int k = 0; k < 4; ++k) inside = inside && orient(mesh_.uv[q[k]], mesh_.uv[q[(k + 1) % 4]], mesh_.uv[n]) >= 0;
-      if (inside) ok = false;
+      if (!ok || front_count_[n] == 0 || corner(n)) return;
+      for (const auto& t : triangles)
+        if (orient(mesh_.uv[t[0]], mesh_.uv[t[1]], mesh_.uv[n]) >= 0 &&
+            orient(mesh_.uv[t[1]], mesh_.uv[t[2]], mesh_.uv[n]) >= 0 &&
+            orient(mesh_.uv[t[2]], mesh_.uv[t[0]], mesh_.uv[n]) >= 0)
+          ok = false;
     });
     if (!ok) return false;
     bins_.segments_in(lo, hi, [&](int sid) {
-      const Segment& t = segments_[sid];
-      if (!ok || !t.alive || t.a == a || t.b == a || t.a == c || t.b == c) return;
-      if (segments_cross(mesh_.uv[a], mesh_.uv[c], mesh_.uv[t.a], mesh_.uv[t.b], 0.0)) ok = false;
+      const Segment& s = segments_[sid];
+      if (!ok || !s.alive) return;
+      for (const auto& t : triangles)
+        for (int e = 0; e < 3 && ok; ++e) {
+          const int u = t[e], w = t[(e + 1) % 3];
+          if (s.a == u || s.b == u || s.a == w || s.b == w) continue;
+          if (segments_cross(mesh_.uv[u], mesh_.uv[w], mesh_.uv[s.a], mesh_.uv[s.b], 0.0)) ok = false;
+        }
     });
     return ok;
   }
 
-  //! Closes the base a->b where it bounds a quadrilateral hole a->b->c->d->a of the front: two
-  //! triangles on the shorter diagonal in 3D (the other where the shorter one cannot be drawn), if
-  //! that diagonal is no longer than h_max.
-  bool close_quad(int id) {
-    const Segment s = segments_[id];
-    const int a = s.a, b = s.b;
-    for (int bc : outgoing_[b]) {
-      const int c = segments_[bc].b;
-      if (!segments_[bc].alive || c == a) continue;
-      for (int cd : outgoing_[c]) {
-        const int d = segments_[cd].b;
-        if (!segments_[cd].alive || d == a || d == b || segment(d, a) < 0) continue;
-        const double ac = (mesh_.xyz[a] - mesh_.xyz[c]).norm(), bd = (mesh_.xyz[b] - mesh_.xyz[d]).norm();
-        for (bool along_ac : {ac <= bd, ac > bd}) {
-          // A cell too large for a brace in the band is left to the front (a node inside it).
-          if ((along_ac ? ac : bd) > opt_.size.h_max) continue;
-          // Rotated so that the diagonal is p0-p2.
-          const std::array<int, 4> q = along_ac ? std::array<int, 4>{a, b, c, d} : std::array<int, 4>{b, c, d, a};
-          if (!quad_closable(q[0], q[1], q[2], q[3])) continue;
-          for (int k : {0, 1, 2, 3}) kill(segment(q[k], q[(k + 1) % 4]));
-          mesh_.triangles.push_back({q[0], q[1], q[2]});
-          mesh_.triangles.push_back({q[0], q[2], q[3]});
-          return true;
+  //! Closes the base a->b where it bounds a small hole of the front (4 to kMaxHoleSides sides, a
+  //! cell of the principal net) with triangles on its corners only, by hole_triangles.
+  bool close_hole(int id) {
+    const int a = segments_[id].a;
+    std::vector<int> cycle{a, segments_[id].b};
+    std::vector<int> best;
+    // Depth-first along front segments for the shortest cycle back to a.
+    std::function<void()> walk = [&]() {
+      if (!best.empty() && cycle.size() >= best.size()) return;
+      for (int sid : outgoing_[cycle.back()]) {
+        const Segment& s = segments_[sid];
+        if (!s.alive) continue;
+        if (s.b == a && cycle.size() >= 4) {
+          best = cycle;
+          return;
         }
+        if (cycle.size() >= static_cast<size_t>(kMaxHoleSides) ||
+            std::find(cycle.begin(), cycle.end(), s.b) != cycle.end())
+          continue;
+        cycle.push_back(s.b);
+        walk();
+        cycle.pop_back();
       }
-    }
-    return false;
+    };
+    walk();
+    if (best.empty()) return false;
+    for (size_t i = 0; i < best.size(); ++i)  // a diagonal that is front itself: the cycle is no hole
+      for (size_t j = i + 2; j < best.size(); ++j)
+        if ((i > 0 || j + 1 < best.size()) && (segment(best[i], best[j]) >= 0 || segment(best[j], best[i]) >= 0))
+          return false;
+    const std::vector<std::array<int, 3>> triangles = hole_triangles(best);
+    if (triangles.empty() || !is_hole(best, triangles)) return false;
+    for (size_t i = 0; i < best.size(); ++i) kill(segment(best[i], best[(i + 1) % best.size()]));
+    mesh_.triangles.insert(mesh_.triangles.end(), triangles.begin(), triangles.end());
+    return true;
   }
 
   bool advance(int id) {
-    if (opt_.close_quads && close_quad(id)) return true;
+    if (opt_.close_holes && close_hole(id)) return true;
     const Segment s = segments_[id];
     const Vec3 &xa = mesh_.xyz[s.a], &xb = mesh_.xyz[s.b];
     const double L = (xb - xa).norm();

@@ -33,9 +33,10 @@ struct AdvancingFrontOptions {
   int layer_cap = 1 << 30;
   //! Existing front nodes within this multiple of the target size of the base midpoint are candidates.
   double search_radius = 1.6;
-  //! A base that bounds a quadrilateral hole of the front closes it with two triangles on the
-  //! shorter diagonal (the principal layout's cells: one diagonal brace each).
-  bool close_quads = false;
+  //! A base that bounds a small hole of the front (4 to 6 sides: a cell of the principal net) closes
+  //! it with triangles on its corners, the diagonals as short as can be and none above h_max (a
+  //! quadrilateral: its shorter diagonal, one brace per cell).
+  bool close_holes = false;
 };
 
 struct FrontMesh {

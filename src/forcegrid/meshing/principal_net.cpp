@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
+
+#include "forcegrid/core/union_find.h"
 
 namespace forcegrid {
 
@@ -14,59 +17,68 @@ double principal_stop_ratio(const SizeField& size) {
 }
 
 NetCells net_cells(const Grid& grid) {
-  // Each rod's tag, and the triangles on each side of it.
   auto rod_of = [&](int a, int b) {
     const std::array<int, 2> key{std::min(a, b), std::max(a, b)};
     return static_cast<int>(std::lower_bound(grid.rods.begin(), grid.rods.end(), key) - grid.rods.begin());
   };
-  std::vector<std::array<int, 2>> sides(grid.rods.size(), {-1, -1});
-  std::vector<std::array<int, 3>> tri_rods(grid.triangles.size());
+  // Triangles joined across braces (interior rods) make the clusters; a net rod bounds them.
+  std::vector<int> first_side(grid.rods.size(), -1);
+  UnionFind clusters;
+  for (size_t t = 0; t < grid.triangles.size(); ++t) clusters.add();
   for (size_t t = 0; t < grid.triangles.size(); ++t)
     for (int k = 0; k < 3; ++k) {
       const int r = rod_of(grid.triangles[t][k], grid.triangles[t][(k + 1) % 3]);
-      tri_rods[t][k] = r;
-      (sides[r][0] < 0 ? sides[r][0] : sides[r][1]) = static_cast<int>(t);
+      if (grid.rod_tags[r] != RodTag::interior) continue;
+      if (first_side[r] < 0)
+        first_side[r] = static_cast<int>(t);
+      else
+        clusters.join(first_side[r], static_cast<int>(t));
     }
-  auto net_rod = [&](int r) { return grid.rod_tags[r] != RodTag::interior; };
-  // A triangle of a cell has exactly one interior rod, the brace, shared with the cell's other half.
-  auto brace_of = [&](int t) {
-    int brace = -1;
-    for (int r : tri_rods[t]) {
-      if (net_rod(r)) continue;
-      if (brace >= 0) return -1;
-      brace = r;
+  std::map<int, std::vector<int>> members;  // by representative, in triangle order
+  for (size_t t = 0; t < grid.triangles.size(); ++t) members[clusters.find(static_cast<int>(t))].push_back(t);
+
+  NetCells out;
+  for (const auto& [rep, tris] : members) {
+    // The cluster's outline: its triangles' edges that no other of its triangles has, a -> b as
+    // the triangle runs (counter-clockwise).
+    std::set<std::array<int, 2>> edges;
+    std::set<int> nodes;
+    for (int t : tris)
+      for (int k = 0; k < 3; ++k) {
+        const int a = grid.triangles[t][k], b = grid.triangles[t][(k + 1) % 3];
+        nodes.insert(a);
+        if (!edges.erase({b, a})) edges.insert({a, b});
+      }
+    std::map<int, int> next;
+    bool simple = tris.size() >= 2 && edges.size() == nodes.size() && edges.size() <= kMaxCellSides;
+    for (const auto& [a, b] : edges) simple = simple && next.emplace(a, b).second;
+    std::vector<int> cycle;
+    if (simple) {
+      cycle.push_back(edges.begin()->at(0));
+      while (cycle.size() <= edges.size()) {
+        auto it = next.find(cycle.back());
+        if (it == next.end()) break;
+        if (it->second == cycle.front()) break;
+        cycle.push_back(it->second);
+      }
+      simple = cycle.size() == edges.size();
     }
-    return brace;
-  };
-  NetCells cells;
-  std::vector<char> paired(grid.triangles.size(), 0);
-  for (size_t t = 0; t < grid.triangles.size(); ++t) {
-    const int brace = brace_of(static_cast<int>(t));
-    if (brace < 0 || paired[t]) continue;
-    const int other = sides[brace][0] == static_cast<int>(t) ? sides[brace][1] : sides[brace][0];
-    if (other < 0 || paired[other] || brace_of(other) != brace) continue;
-    paired[t] = paired[other] = 1;
-    cells.quads.push_back({static_cast<int>(t), other});
+    if (simple) {
+      out.cells.push_back(std::move(cycle));
+      out.cell_triangles.push_back(tris);
+    } else {
+      out.other_triangles += static_cast<int>(tris.size());
+    }
   }
-  cells.other_triangles = static_cast<int>(std::count(paired.begin(), paired.end(), 0));
-  return cells;
+  return out;
 }
 
 void remove_braces(Grid& grid) {
   const NetCells cells = net_cells(grid);
   std::vector<char> merged(grid.triangles.size(), 0);
-  for (const auto& [t, u] : cells.quads) {
-    const auto &a = grid.triangles[t], &b = grid.triangles[u];
-    // t = (p, q, r) and u = (q, p, far) counter-clockwise: the cell is r, p, far, q.
-    auto in_b = [&](int v) { return std::find(b.begin(), b.end(), v) != b.end(); };
-    int k = 0;
-    while (!(in_b(a[k]) && in_b(a[(k + 1) % 3]))) ++k;
-    const int p = a[k], q = a[(k + 1) % 3];  // the brace p-q, in t's counter-clockwise order
-    int far = -1;
-    for (int v : b)
-      if (v != p && v != q) far = v;
-    grid.polygons.push_back({a[(k + 2) % 3], p, far, q});
-    merged[t] = merged[u] = 1;
+  for (size_t c = 0; c < cells.cells.size(); ++c) {
+    grid.polygons.push_back(cells.cells[c]);
+    for (int t : cells.cell_triangles[c]) merged[t] = 1;
   }
   std::vector<std::array<int, 3>> kept;
   for (size_t t = 0; t < grid.triangles.size(); ++t)

@@ -21,16 +21,18 @@ double principal_cell_size(const SizeField& size);
 constexpr double kNetSpacingMargin = 1.13;
 double principal_stop_ratio(const SizeField& size);
 
-//! The cells of a braced net: pairs of triangles whose shared rod is an interior rod (a brace) and
-//! whose four outer rods lie along trajectories or the boundary.
+//! The cells of a braced net: clusters of triangles joined across interior rods (braces) with no
+//! node inside, outlined by trajectory and boundary rods, of 4 to kMaxCellSides sides.
+constexpr size_t kMaxCellSides = 6;
 struct NetCells {
-  std::vector<std::array<int, 2>> quads;  //!< triangle pairs (indices into grid.triangles), first < second
-  int other_triangles = 0;                //!< triangles in no such pair: the front's fill
+  std::vector<std::vector<int>> cells;           //!< each cell's corners, counter-clockwise in (u,v)
+  std::vector<std::vector<int>> cell_triangles;  //!< each cell's triangles (indices into grid.triangles)
+  int other_triangles = 0;                       //!< triangles in no cell: the front's fill
 };
 NetCells net_cells(const Grid& grid);
 
-//! `brace = "none"`: every net cell becomes one quadrilateral panel (grid.polygons) and its brace
-//! goes; the other triangles stay. Rods are rebuilt (trajectory tags kept).
+//! `brace = "none"`: every net cell becomes one panel (grid.polygons) and its braces go; the other
+//! triangles stay. Rods are rebuilt (trajectory tags kept).
 void remove_braces(Grid& grid);
 
 //! Number of nodes with each valence (rods meeting there).

@@ -161,7 +161,7 @@ SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, const Bou
   af.size = options.size;
   af.layer_factor = options.layer_factor_per_h * options.size.h;
   af.layer_cap = options.layer_cap;
-  af.close_quads = options.close_quads;
+  af.close_holes = options.close_holes;
   progress.begin("advancing front");
   FrontMesh mesh = advance_front(face, std::move(uv), std::move(xyz), front, af, progress);
   progress.end();

@@ -19,7 +19,7 @@ struct MeshOptions {
   double boundary_kind = 10.0;  //!< v of the boundary's segments
   bool optimize = true;
   int optimize_rounds = 4;
-  bool close_quads = false;  //!< see AdvancingFrontOptions::close_quads
+  bool close_holes = false;  //!< see AdvancingFrontOptions::close_holes
 };
 
 struct MeshTimings {

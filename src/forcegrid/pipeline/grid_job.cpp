@@ -38,18 +38,24 @@ const char* method_name(GridLayout layout, bool membrane_free) {
   return layout == GridLayout::guided ? "trajectory_guided_advancing_front" : "principal_net_advancing_front";
 }
 
-//! The principal layout's own figures: its cells, braces and nodes (report.json grid.net).
+//! The principal layout's own figures: its cells by sides, the fill, the valences (report.json
+//! grid.net). Cells are counted before the braces are taken out (brace = "none": the panels).
 nlohmann::json net_section(const Grid& g, double cell, Bracing brace) {
-  const NetCells cells = net_cells(g);
-  int quad_panels = 0;
-  for (const auto& q : g.polygons) quad_panels += q.size() == 4;
+  nlohmann::json sides = nlohmann::json::object();
+  int fill = 0;
+  if (brace == Bracing::diagonal) {
+    const NetCells cells = net_cells(g);
+    for (const auto& c : cells.cells) sides[std::to_string(c.size())] = sides.value(std::to_string(c.size()), 0) + 1;
+    fill = cells.other_triangles;
+  } else {
+    for (const auto& q : g.polygons) sides[std::to_string(q.size())] = sides.value(std::to_string(q.size()), 0) + 1;
+    fill = static_cast<int>(g.triangles.size());
+  }
   nlohmann::json valence = nlohmann::json::object();
   for (const auto& [v, n] : valence_histogram(g)) valence[std::to_string(v)] = n;
-  return {{"cell_m", cell},
-          {"brace", name_of(brace)},
-          {"quad_cells", brace == Bracing::diagonal ? static_cast<int>(cells.quads.size()) : quad_panels},
-          {"other_triangles", cells.other_triangles},
-          {"valence_histogram", valence}};
+  return {{"cell_m", cell},          {"brace", name_of(brace)},
+          {"cells_by_sides", sides}, {"quad_cells", sides.value("4", 0)},
+          {"fill_triangles", fill},  {"valence_histogram", valence}};
 }
 
 }  // namespace
@@ -68,7 +74,7 @@ GridRun grid_project(const Project& p, const Face& face, Progress& progress) {
   o.layer_factor = p.layer_factor;
   if (principal) {
     o.mesh.size.h = cell;
-    o.mesh.close_quads = true;
+    o.mesh.close_holes = true;
   }
   // Without membrane force there is no flow to follow: the plain grid, as `forcegrid mesh` makes it.
   const bool plain = r.trace.analysis.membrane_free || p.layout == GridLayout::plain;

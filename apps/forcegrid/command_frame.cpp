@@ -33,10 +33,13 @@ void add_compare(CLI::App& app, Common& common) {
       app.add_subcommand("compare", "forcegrid's grid against another grid: same loads, supports and sizing rules");
   auto a = std::make_shared<ProjectArgs>();
   auto other = std::make_shared<std::string>();
+  auto layout = std::make_shared<LayoutFlags>();
   a->add(*cmd);
+  layout->add(*cmd);
   cmd->add_option("--against", *other, "the other grid: .obj or .msh on the same surface")->required();
-  cmd->callback([a, other, &common] {
+  cmd->callback([a, other, layout, &common] {
     Project p = read_project(a->project);
+    layout->apply(p);
     std::string out = a->out_dir(p.output_dir);
     Progress progress = common.progress();
     nlohmann::json r = run_compare_job(p, *other, out, progress);
@@ -58,6 +61,7 @@ void add_compare(CLI::App& app, Common& common) {
     for (const char* k :
          {"compliance_knm", "bending_energy_share", "max_displacement_m", "max_utilisation", "buckling_factor"})
       row((std::string("ref. ") + k).c_str(), F["reference"][k], O["reference"][k], R[std::string("reference_") + k]);
+    print_layout_table(c);
     std::printf(
         "outputs in %s/ (report.json with \"compare\", grid and frame files, other_members.csv, other_frame.vtu)\n",
         out.c_str());

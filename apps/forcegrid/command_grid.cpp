@@ -1,6 +1,6 @@
-// forcegrid grid PROJECT.toml and forcegrid run PROJECT.toml: the trajectory-guided grid from one
-// project file (shell analysis, trajectories, guided front, optimisation), every output and one
-// report.json; `run` goes on to the frame analysis and sizing.
+// forcegrid grid PROJECT.toml and forcegrid run PROJECT.toml: the grid of the project's layout
+// (plain, guided or principal) from one project file (shell analysis, trajectories, front,
+// optimisation), every output and one report.json; `run` goes on to the frame analysis and sizing.
 #include <cstdio>
 #include <filesystem>
 
@@ -26,9 +26,19 @@ void print_guided_summary(const GridRun& r, const std::string& dir) {
       "min angle %.1f deg, irregular valence %.1f%%\n",
       q.nodes, q.rods, q.triangles, q.rod_length.mean, 100 * q.rod_length.cv, 100 * q.rods_in_range, q.et_mean,
       q.min_angle_deg, 100 * q.irregular_valence_share);
+  if (g.contains("net")) {
+    const auto& n = g["net"];
+    std::string sides;
+    for (const auto& [k, v] : n["cells_by_sides"].items()) sides += (sides.empty() ? "" : ", ") + k + ": " + v.dump();
+    std::printf("net: cells %.3g m, %s; cells by sides %s; %d fill triangles\n", n["cell_m"].get<double>(),
+                n["brace"] == "none" ? "each a panel" : "braced", sides.c_str(), n["fill_triangles"].get<int>());
+  }
   if (!r.trace.analysis.membrane_free)
-    std::printf("alignment: %.1f%% of rod length within 10 deg of a principal direction, mean %.1f deg\n",
-                100 * r.alignment.aligned_share_10deg, r.alignment.mean_alignment_deg);
+    std::printf(
+        "alignment: %.1f%% of rod length within 10 deg of a principal direction (d1 %.1f%%, d2 %.1f%%), mean %.1f "
+        "deg\n",
+        100 * r.alignment.aligned_share_10deg, 100 * r.alignment.aligned_share_d1_10deg,
+        100 * r.alignment.aligned_share_d2_10deg, r.alignment.mean_alignment_deg);
   print_grid_checks(g);
   if (r.frame) print_frame(r.report["frame"]);
   std::printf(
@@ -42,9 +52,12 @@ namespace {
 void add_grid_command(CLI::App& app, Common& common, const char* name, const char* help, bool with_frame) {
   auto* cmd = app.add_subcommand(name, help);
   auto a = std::make_shared<ProjectArgs>();
+  auto layout = std::make_shared<LayoutFlags>();
   a->add(*cmd);
-  cmd->callback([a, &common, with_frame] {
+  layout->add(*cmd);
+  cmd->callback([a, layout, &common, with_frame] {
     Project p = read_project(a->project);
+    layout->apply(p);
     std::string out = a->out_dir(p.output_dir);
     Progress progress = common.progress();
     GridRun r = run_grid_job(p, out, progress, with_frame);
@@ -59,7 +72,7 @@ void add_grid_command(CLI::App& app, Common& common, const char* name, const cha
 
 void add_grid(CLI::App& app, Common& common) {
   add_grid_command(app, common, "grid",
-                   "shell analysis, trajectories and the trajectory-guided grid; stops after the grid", false);
+                   "shell analysis, trajectories and the grid of the project's layout; stops after the grid", false);
 }
 
 void add_run(CLI::App& app, Common& common) {

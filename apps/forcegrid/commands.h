@@ -4,6 +4,10 @@
 
 #include "forcegrid/core/progress.h"
 
+namespace forcegrid {
+struct Project;
+}
+
 namespace forcegrid::cli {
 
 //! Options every command shares.
@@ -33,6 +37,13 @@ struct ProjectArgs {
   void add(CLI::App& cmd);
   //! --out, or the project's [output] dir.
   std::string out_dir(const std::string& project_default) const { return out.empty() ? project_default : out; }
+};
+
+//! --layout and --brace: the project's [grid] layout and brace, overridden for this run.
+struct LayoutFlags {
+  std::string layout, brace;
+  void add(CLI::App& cmd);
+  void apply(Project& p) const;
 };
 
 //! Adds --size/--min/--max to a command; defaults h = 2.0 in [1.5, 3.0] (the stress-trajectory paper, §4.3.1).

@@ -6,6 +6,7 @@
 
 #include "commands.h"
 #include "forcegrid/core/errors.h"
+#include "forcegrid/io/project_file.h"
 
 namespace forcegrid::cli {
 
@@ -23,6 +24,19 @@ void SizeFlags::add(CLI::App& cmd) {
 void ProjectArgs::add(CLI::App& cmd) {
   cmd.add_option("PROJECT", project, "project file (.toml)")->required();
   cmd.add_option("--out", out, "output folder (default: [output] dir of the project)");
+}
+
+void LayoutFlags::add(CLI::App& cmd) {
+  cmd.add_option("--layout", layout, "grid layout, instead of the project's: plain, guided or principal")
+      ->check(CLI::IsMember({"plain", "guided", "principal"}));
+  cmd.add_option("--brace", brace, "the principal net's cells: diagonal (braced) or none (panels)")
+      ->check(CLI::IsMember({"diagonal", "none"}));
+}
+
+void LayoutFlags::apply(Project& p) const {
+  if (!layout.empty())
+    p.layout = layout == "plain" ? GridLayout::plain : layout == "guided" ? GridLayout::guided : GridLayout::principal;
+  if (!brace.empty()) p.brace = brace == "none" ? Bracing::none : Bracing::diagonal;
 }
 
 void SizeFlags::resolve() {

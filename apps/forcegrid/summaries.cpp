@@ -57,4 +57,44 @@ void print_frame(const nlohmann::json& f) {
                   c["required"].get<double>());
 }
 
+void print_layout_table(const nlohmann::json& c) {
+  if (!c.contains("layouts")) return;
+  std::vector<const nlohmann::json*> cols;
+  for (const auto& l : c["layouts"]) cols.push_back(&l);
+  cols.push_back(&c["other"]);
+  std::printf("\nevery layout, sized the same way:\n%-26s", "");
+  for (const auto* col : cols)
+    std::printf(" %11s", col->contains("layout") ? (*col)["layout"].get<std::string>().c_str() : "other");
+  std::printf("\n");
+  auto line = [&](const char* label, auto&& value) {
+    std::printf("%-26s", label);
+    for (const auto* col : cols) {
+      const nlohmann::json v = value(*col);
+      if (v.is_number())
+        std::printf(" %11.4g", v.get<double>());
+      else
+        std::printf(" %11s", "-");
+    }
+    std::printf("\n");
+  };
+  for (const auto& [key, label] :
+       std::vector<std::pair<std::string, std::string>>{{"members", "rods"},
+                                                        {"nodes", "nodes"},
+                                                        {"aligned_share_10deg", "aligned share (10 deg)"},
+                                                        {"steel_kg", "steel [kg]"},
+                                                        {"steel_above_floor_kg", "steel above floor [kg]"},
+                                                        {"failing_members", "failing members"},
+                                                        {"max_utilisation", "max utilisation"},
+                                                        {"buckling_factor", "buckling factor"},
+                                                        {"n_max_kn", "N max [kN]"},
+                                                        {"n_min_kn", "N min [kN]"},
+                                                        {"m_max_knm", "M max [kNm]"}})
+    line(label.c_str(), [&](const nlohmann::json& col) { return col.value(key, nlohmann::json()); });
+  for (const auto& [key, label] :
+       std::vector<std::pair<std::string, std::string>>{{"compliance_knm", "ref. compliance [kNm]"},
+                                                        {"bending_energy_share", "ref. bending share"},
+                                                        {"max_utilisation", "ref. max utilisation"}})
+    line(label.c_str(), [&](const nlohmann::json& col) { return col["reference"].value(key, nlohmann::json()); });
+}
+
 }  // namespace forcegrid::cli

@@ -22,4 +22,7 @@ void print_design_verdict(const nlohmann::json& frame);
 //! One line of the sized frame (report's "frame" section), and whether it meets its checks.
 void print_frame(const nlohmann::json& frame);
 
+//! The comparison of every layout and the other grid, one column each (report's "compare").
+void print_layout_table(const nlohmann::json& compare);
+
 }  // namespace forcegrid::cli

@@ -419,6 +419,20 @@ TEST(Cli, FrameSizesAnyGridAndCompareSetsTwoGridsSideBySide) {
               cmp["forcegrid"]["steel_kg"].get<double>() / cmp["other"]["steel_kg"].get<double>(), 1e-12);
   for (const char* k : {"reference_compliance_knm", "reference_bending_energy_share", "reference_buckling_factor"})
     EXPECT_TRUE(cmp["ratios"][k].is_number()) << k;
+  // Every layout, sized the same way: one column each, the project's own (guided) the "forcegrid" row.
+  ASSERT_EQ(cmp["layouts"].size(), 3u);
+  std::vector<std::string> names;
+  for (const auto& row : cmp["layouts"]) names.push_back(row["layout"]);
+  EXPECT_EQ(names, (std::vector<std::string>{"plain", "guided", "principal"}));
+  EXPECT_EQ(cmp["layouts"][1]["steel_kg"], cmp["forcegrid"]["steel_kg"]);
+  EXPECT_TRUE(cmp["other"]["aligned_share_10deg"].is_number());
+  // The principal column is the grid `grid --layout principal` makes, which follows the field more.
+  ASSERT_EQ(run("grid " + project + " --layout principal --out " + (dir / "p").string()).code, 0);
+  auto principal = nlohmann::json::parse(slurp(dir / "p" / "report.json"))["grid"];
+  EXPECT_EQ(principal["layout"], "principal");
+  EXPECT_EQ(cmp["layouts"][2]["members"], principal["rods"]);
+  EXPECT_GT(cmp["layouts"][2]["aligned_share_10deg"].get<double>(),
+            1.5 * cmp["layouts"][0]["aligned_share_10deg"].get<double>());
   // Bad input: a missing grid, a grid on another surface (no node on the supports' edge).
   Result missing =
       run("frame " + project + " --grid " + (dir / "none.obj").string() + " --out " + (dir / "g").string());

@@ -99,6 +99,30 @@ nlohmann::json run_compare_job(const Project& p, const std::string& other_path, 
                 {"load_transfer", name_of(p.frame.load_transfer)},
                 {"orientation", name_of(p.frame.orientation)},
                 {"reference_section", ours.report["reference"]["section"]}};
+  // Every layout forcegrid makes, each sized under the same loads, supports and checks, one
+  // column each; the other grid's alignment judged by the same field.
+  const PrincipalDirections field = principal_directions(own.trace.analysis);
+  nlohmann::json& columns = c["layouts"];
+  for (GridLayout layout : {GridLayout::plain, GridLayout::guided, GridLayout::principal}) {
+    nlohmann::json row;
+    if (layout == p.layout) {
+      row = compare_row(ours, name_of(layout));
+      row["aligned_share_10deg"] = own.alignment.aligned_share_10deg;
+    } else {
+      Project q = p;
+      q.layout = layout;
+      const GridRun g = grid_project(q, face, progress);
+      const SurfaceMesh& m = g.guided.mesh;
+      progress.begin(std::string("frame of the ") + name_of(layout) + " grid");
+      const FrameRun f = frame_project(q, m.grid, m.node_loop, m.node_edges);
+      progress.end();
+      row = compare_row(f, name_of(layout));
+      row["aligned_share_10deg"] = g.alignment.aligned_share_10deg;
+    }
+    row["layout"] = name_of(layout);
+    columns.push_back(row);
+  }
+  c["other"]["aligned_share_10deg"] = measure_alignment(other.grid, field).aligned_share_10deg;
   own.frame = ours;
   add_warnings(report, progress);
   write_report_files(figure_data(own, p.grid.h, p.grid.h_min, p.grid.h_max), report, out);

@@ -28,8 +28,10 @@ nlohmann::json compare_row(const FrameRun& run, const std::string& source);
 FrameRun run_frame_job(const Project& p, const std::string& grid_path, const std::filesystem::path& out,
                        Progress& progress);
 
-//! Runs the guided grid and sizes it and the other grid; writes forcegrid's grid and frame files,
-//! other_members.csv, other_frame.vtu and report.json with "compare". Returns the report.
+//! Runs the project's grid and sizes it and the other grid; writes forcegrid's grid and frame files,
+//! other_members.csv, other_frame.vtu and report.json with "compare": the project's grid against the
+//! other ("forcegrid", "other", "ratios"), and every layout (plain, guided, principal) sized the
+//! same way ("layouts"). Returns the report.
 nlohmann::json run_compare_job(const Project& p, const std::string& other_path, const std::filesystem::path& out,
                                Progress& progress);
 

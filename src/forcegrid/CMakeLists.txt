@@ -34,7 +34,7 @@ forcegrid_module(frame
 target_include_directories(forcegrid_frame SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
 
 forcegrid_module(trajectories
-  SOURCES trajectories/tensor_field.cpp trajectories/trace.cpp trajectories/on_surface.cpp
+  SOURCES trajectories/tensor_field.cpp trajectories/trace.cpp trajectories/on_surface.cpp trajectories/singular_points.cpp
   DEPS forcegrid::core forcegrid::geometry)
 
 forcegrid_module(io

@@ -1,5 +1,6 @@
 // Trajectories of analytic tensor fields: lines, circles, spacing and every stop condition.
 #include "forcegrid/trajectories/trace.h"
+#include "forcegrid/trajectories/singular_points.h"
 
 #include <gtest/gtest.h>
 
@@ -265,6 +266,45 @@ TEST(OnSurface, ACurveIsCutWhereItTurnsSharply) {
   EXPECT_EQ(pieces[0].stop_end, StopReason::sharp_turn);
   EXPECT_EQ(pieces[1].stop_start, StopReason::sharp_turn);
   EXPECT_LT(pieces[0].max_field_deviation_deg, 1.0) << "the first piece runs along the n1 direction";
+}
+
+}  // namespace
+}  // namespace forcegrid
+
+namespace forcegrid {
+namespace {
+
+// A line field turning by k times the polar angle round a point has index k there: on a triangulated
+// square, exactly the triangle holding the point is singular, with twice the index, and a field
+// without a singular point has none.
+TEST(SingularPoints, FindsTheIndexOfALineFieldRoundAPoint) {
+  std::vector<Vec3> xyz;
+  std::vector<std::array<int, 3>> triangles;
+  const int n = 12;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) xyz.emplace_back(-1.0 + 2.0 * i / n, -1.0 + 2.0 * j / n, 0.0);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int a = j * (n + 1) + i, b = a + 1, c = a + n + 2, d = a + n + 1;
+      triangles.push_back({a, b, c});
+      triangles.push_back({a, c, d});
+    }
+  const Vec3 centre(0.013, 0.021, 0.0);  // inside a triangle, off every node and edge
+  for (double k : {0.5, -0.5, 0.0}) {
+    std::vector<Vec3> d1;
+    for (const Vec3& p : xyz) {
+      const double phi = std::atan2(p.y() - centre.y(), p.x() - centre.x()), theta = k * phi + 0.3;
+      d1.emplace_back(std::cos(theta), std::sin(theta), 0.0);
+    }
+    const SingularPoints s = find_singular_points(xyz, triangles, d1, std::vector<char>(xyz.size(), 0));
+    if (k == 0.0) {
+      EXPECT_TRUE(s.at.empty()) << "a field that turns by less than 180 degrees round no point";
+      continue;
+    }
+    ASSERT_EQ(s.at.size(), 1u) << "k = " << k;
+    EXPECT_EQ(s.index2[0], k > 0 ? 1 : -1);
+    EXPECT_LT((s.at[0] - centre).norm(), 2.0 * 2.0 / n) << "the singular triangle holds the point";
+  }
 }
 
 }  // namespace

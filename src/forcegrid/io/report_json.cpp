@@ -22,9 +22,17 @@ nlohmann::json grid_section(const GridQuality& q, const QualityOptions& o) {
   j["et_total"] = q.et_total;
   j["min_angle_deg"] = q.min_angle_deg;
   j["irregular_valence_share"] = q.irregular_valence_share;
+  j["interior_valence"] = nlohmann::json::object();
+  for (const auto& [v, n] : q.interior_valence) j["interior_valence"][std::to_string(v)] = n;
   j["interior_nodes"] = q.interior_nodes;
   j["area_m2"] = q.area_m2;
   return j;
+}
+
+nlohmann::json alignment_section(const AlignmentStats& a) {
+  return {{"aligned_share_10deg", a.aligned_share_10deg},
+          {"aligned_share_by_direction_10deg", {{"d1", a.aligned_share_d1_10deg}, {"d2", a.aligned_share_d2_10deg}}},
+          {"mean_alignment_deg", a.mean_alignment_deg}};
 }
 
 nlohmann::json surface_section(const Face& face) {

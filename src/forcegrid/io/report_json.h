@@ -5,12 +5,15 @@
 
 #include "forcegrid/core/progress.h"
 #include "forcegrid/geometry/face.h"
+#include "forcegrid/meshing/alignment.h"
 #include "forcegrid/meshing/quality.h"
 
 namespace forcegrid {
 
 //! The "grid" section: counts, rod lengths, E(T), angles, valence, areas.
 nlohmann::json grid_section(const GridQuality& q, const QualityOptions& o);
+//! The alignment figures of the "grid" section (docs/guided-grid.md §5).
+nlohmann::json alignment_section(const AlignmentStats& a);
 //! The "surface" section: name, area, bounding box, loops.
 nlohmann::json surface_section(const Face& face);
 //! Adds the run's warnings as "warnings" (a list of lines), when there are any.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 #include "forcegrid/core/union_find.h"
@@ -85,12 +86,6 @@ void remove_braces(Grid& grid) {
     if (!merged[t]) kept.push_back(grid.triangles[t]);
   grid.triangles = std::move(kept);
   rebuild_rods(grid);
-}
-
-std::map<int, int> valence_histogram(const Grid& grid) {
-  std::map<int, int> h;
-  for (int v : node_valence(grid)) ++h[v];
-  return h;
 }
 
 }  // namespace forcegrid

@@ -3,7 +3,6 @@
 // stress trajectories, traced at the cell size and crossed into shared nodes; each quadrilateral
 // cell braced by one diagonal (the front closes it on the shorter one), or left a quad panel.
 #include <array>
-#include <map>
 
 #include "forcegrid/core/grid.h"
 #include "forcegrid/meshing/size_field.h"
@@ -34,8 +33,5 @@ NetCells net_cells(const Grid& grid);
 //! `brace = "none"`: every net cell becomes one panel (grid.polygons) and its braces go; the other
 //! triangles stay. Rods are rebuilt (trajectory tags kept).
 void remove_braces(Grid& grid);
-
-//! Number of nodes with each valence (rods meeting there).
-std::map<int, int> valence_histogram(const Grid& grid);
 
 }  // namespace forcegrid

@@ -72,6 +72,7 @@ GridQuality measure_quality(const Grid& grid, const QualityOptions& o) {
   for (int i = 0; i < q.nodes; ++i) {
     if (on_boundary[i] || valence[i] == 0) continue;
     ++interior;
+    ++q.interior_valence[valence[i]];
     if (valence[i] != 6) ++irregular;
   }
   q.interior_nodes = interior;

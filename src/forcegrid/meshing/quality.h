@@ -1,5 +1,6 @@
 #pragma once
 // Element and grid quality measures.
+#include <map>
 #include <vector>
 
 #include "forcegrid/core/grid.h"
@@ -29,7 +30,8 @@ struct GridQuality {
   double et_mean = 0, et_max = 0;              //!< E(T) with the target h
   double et_total = 0;
   double min_angle_deg = 0;
-  double irregular_valence_share = 0;  //!< interior nodes whose valence is not 6
+  double irregular_valence_share = 0;   //!< interior nodes whose valence is not 6
+  std::map<int, int> interior_valence;  //!< interior nodes by valence (rods meeting there)
   double area_m2 = 0;
   int interior_nodes = 0;
 };

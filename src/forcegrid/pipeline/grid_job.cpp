@@ -11,6 +11,7 @@
 #include "forcegrid/pipeline/mesh_job.h"
 #include "forcegrid/pipeline/project_surface.h"
 #include "forcegrid/pipeline/report_files.h"
+#include "forcegrid/trajectories/singular_points.h"
 
 namespace forcegrid {
 
@@ -38,7 +39,7 @@ const char* method_name(GridLayout layout, bool membrane_free) {
   return layout == GridLayout::guided ? "trajectory_guided_advancing_front" : "principal_net_advancing_front";
 }
 
-//! The principal layout's own figures: its cells by sides, the fill, the valences (report.json
+//! The principal layout's own figures: its cells by sides and the fill (report.json
 //! grid.net). Cells are counted before the braces are taken out (brace = "none": the panels).
 nlohmann::json net_section(const Grid& g, double cell, Bracing brace) {
   nlohmann::json sides = nlohmann::json::object();
@@ -51,11 +52,26 @@ nlohmann::json net_section(const Grid& g, double cell, Bracing brace) {
     for (const auto& q : g.polygons) sides[std::to_string(q.size())] = sides.value(std::to_string(q.size()), 0) + 1;
     fill = static_cast<int>(g.triangles.size());
   }
-  nlohmann::json valence = nlohmann::json::object();
-  for (const auto& [v, n] : valence_histogram(g)) valence[std::to_string(v)] = n;
-  return {{"cell_m", cell},          {"brace", name_of(brace)},
-          {"cells_by_sides", sides}, {"quad_cells", sides.value("4", 0)},
-          {"fill_triangles", fill},  {"valence_histogram", valence}};
+  return {{"cell_m", cell},
+          {"brace", name_of(brace)},
+          {"cells_by_sides", sides},
+          {"quad_cells", sides.value("4", 0)},
+          {"fill_triangles", fill}};
+}
+
+//! The guiding field's singular points (isotropic points the principal lines turn round) on the
+//! FE mesh: report.json grid.field.
+nlohmann::json field_section(const Analysis& a) {
+  const PrincipalDirections f = principal_directions(a);
+  const SingularPoints s = find_singular_points(f.xyz, a.model.triangles, f.d1, f.isotropic);
+  int plus = 0, minus = 0;
+  for (int i : s.index2) (i > 0 ? plus : minus) += 1;
+  int isotropic = 0;
+  for (char i : f.isotropic) isotropic += i != 0;
+  return {{"singular_points", s.at.size()},
+          {"singular_points_by_index", {{"+1/2", plus}, {"-1/2", minus}}},
+          {"isotropic_fe_nodes", isotropic},
+          {"fe_nodes", f.xyz.size()}};
 }
 
 }  // namespace
@@ -114,10 +130,8 @@ GridRun grid_project(const Project& p, const Face& face, Progress& progress) {
                           {"et_mean_after", opt.et_total_after / triangles},
                           {"moves", opt.moves},
                           {"swaps", opt.swaps}};
-  grid["aligned_share_10deg"] = r.alignment.aligned_share_10deg;
-  grid["aligned_share_by_direction_10deg"] = {{"d1", r.alignment.aligned_share_d1_10deg},
-                                              {"d2", r.alignment.aligned_share_d2_10deg}};
-  grid["mean_alignment_deg"] = r.alignment.mean_alignment_deg;
+  grid.update(alignment_section(r.alignment));
+  grid["field"] = field_section(r.trace.analysis);
   grid["trajectory"] = {{"chains", r.guided.curve_nodes.size()},
                         {"segments", chain_segments},
                         {"rods", trajectory_rods},

@@ -108,9 +108,7 @@ nlohmann::json quality_report(const std::string& grid_path, const QualityOptions
   j["grid"]["source"] = grid_path;
   if (!grid.polygons.empty()) j["quad"] = quad_quality_section(measure_quad_quality(grid));
   if (!field_path.empty()) {
-    AlignmentStats a = measure_alignment(grid, read_principal_directions(field_path));
-    j["grid"]["aligned_share_10deg"] = a.aligned_share_10deg;
-    j["grid"]["mean_alignment_deg"] = a.mean_alignment_deg;
+    j["grid"].update(alignment_section(measure_alignment(grid, read_principal_directions(field_path))));
     j["grid"]["field"] = field_path;
   }
   return j;

@@ -372,6 +372,60 @@ class Layout {
   std::map<int, int> pin_nodes_;
 };
 
+//! A free end that stops short of another piece (a trajectory stopped by the spacing rule just before
+//! it would cross, or meet, another) is carried onto it: the nearest point there becomes a node of
+//! both (a fixed point of the other piece), and end_nodes holds it; two free ends that face each
+//! other share one node (shared_end: it does not give way to a crossing next to it). Returns how many
+//! ends were carried.
+int carry_free_ends(const Face& face, const SizeField& size, const std::vector<Piece>& pieces, Layout& layout,
+                    std::vector<std::vector<FixedPoint>>& fixed, std::vector<std::array<int, 2>>& end_nodes,
+                    std::vector<std::array<char, 2>>& shared_end) {
+  int carried = 0;
+  for (size_t i = 0; i < pieces.size(); ++i) {
+    const Piece& p = pieces[i];
+    if (p.closed) continue;
+    for (int side = 0; side < 2; ++side) {
+      if ((side == 0 ? p.start_pin : p.end_pin) >= 0 || end_nodes[i][side] >= 0) continue;
+      const Vec3& x = side == 0 ? p.xyz.front() : p.xyz.back();
+      double best = kMergeDistance * size.at(x), best_r = 0;
+      size_t best_j = pieces.size(), best_b = 0;
+      for (size_t j = 0; j < pieces.size(); ++j) {
+        if (j == i) continue;
+        const Piece& Q = pieces[j];
+        for (size_t b = 0; b < (Q.closed ? Q.uv.size() : Q.uv.size() - 1); ++b) {
+          const Vec3 &q0 = Q.xyz[b], &q1 = Q.xyz[(b + 1) % Q.xyz.size()];
+          const Vec3 e = q1 - q0;
+          const double r = e.squaredNorm() > 0 ? std::clamp((x - q0).dot(e) / e.squaredNorm(), 0.0, 1.0) : 0.0;
+          if (const double d = (x - (q0 + r * e)).norm(); d < best) best = d, best_j = j, best_b = b, best_r = r;
+        }
+      }
+      if (best_j == pieces.size()) continue;
+      const Piece& Q = pieces[best_j];
+      ++carried;
+      // Two free ends that face each other meet at one node, the end of both (neither gives way).
+      const std::vector<double> sq = weighted_length(Q, size);
+      const double at_q = (1 - best_r) * sq[best_b] + best_r * sq[std::min(best_b + 1, sq.size() - 1)];
+      const int q_side = Q.closed ? -1 : at_q < kMergeDistance ? 0 : sq.back() - at_q < kMergeDistance ? 1 : -1;
+      if (q_side >= 0 && (q_side == 0 ? Q.start_pin : Q.end_pin) < 0) {
+        int& q_end = end_nodes[best_j][q_side];
+        if (q_end < 0) {
+          const size_t k = q_side == 0 ? 0 : Q.uv.size() - 1;
+          q_end = layout.new_node(Q.uv[k], Q.xyz[k]);
+          shared_end[best_j][q_side] = 1;
+        }
+        end_nodes[i][side] = q_end;
+        shared_end[i][side] = 1;
+        continue;
+      }
+      const Vec2 uv = (1 - best_r) * Q.uv[best_b] + best_r * Q.uv[(best_b + 1) % Q.uv.size()];
+      const int node = layout.new_node(uv, face.point(face.wrap(uv)));
+      fixed[best_j].push_back({double(best_b) + best_r, node, false});
+      end_nodes[i][side] = node;
+    }
+  }
+  return carried;
+}
+
 }  // namespace
 
 GuideLayout lay_out_guides(const Face& face, const SizeField& size, const std::vector<GuideCurve>& curves) {
@@ -434,52 +488,9 @@ GuideLayout lay_out_guides(const Face& face, const SizeField& size, const std::v
       }
     }
 
-  // A free end that stops short of another piece (a trajectory stopped by the spacing rule just before
-  // it would cross, or meet, another) is carried onto it: the nearest point there becomes a node of both.
   std::vector<std::array<int, 2>> end_nodes(pieces.size(), {-1, -1});
   std::vector<std::array<char, 2>> shared_end(pieces.size(), {0, 0});
-  for (size_t i = 0; i < pieces.size(); ++i) {
-    const Piece& p = pieces[i];
-    if (p.closed) continue;
-    for (int side = 0; side < 2; ++side) {
-      if ((side == 0 ? p.start_pin : p.end_pin) >= 0 || end_nodes[i][side] >= 0) continue;
-      const Vec3& x = side == 0 ? p.xyz.front() : p.xyz.back();
-      double best = kMergeDistance * size.at(x), best_r = 0;
-      size_t best_j = pieces.size(), best_b = 0;
-      for (size_t j = 0; j < pieces.size(); ++j) {
-        if (j == i) continue;
-        const Piece& Q = pieces[j];
-        for (size_t b = 0; b < segment_count(Q); ++b) {
-          const Vec3 &q0 = Q.xyz[b], &q1 = Q.xyz[(b + 1) % Q.xyz.size()];
-          const Vec3 e = q1 - q0;
-          const double r = e.squaredNorm() > 0 ? std::clamp((x - q0).dot(e) / e.squaredNorm(), 0.0, 1.0) : 0.0;
-          if (const double d = (x - (q0 + r * e)).norm(); d < best) best = d, best_j = j, best_b = b, best_r = r;
-        }
-      }
-      if (best_j == pieces.size()) continue;
-      const Piece& Q = pieces[best_j];
-      ++out.carried_ends;
-      // Two free ends that face each other meet at one node, the end of both (neither gives way).
-      const std::vector<double> sq = weighted_length(Q, size);
-      const double at_q = (1 - best_r) * sq[best_b] + best_r * sq[std::min(best_b + 1, sq.size() - 1)];
-      const int q_side = Q.closed ? -1 : at_q < kMergeDistance ? 0 : sq.back() - at_q < kMergeDistance ? 1 : -1;
-      if (q_side >= 0 && (q_side == 0 ? Q.start_pin : Q.end_pin) < 0) {
-        int& q_end = end_nodes[best_j][q_side];
-        if (q_end < 0) {
-          const size_t k = q_side == 0 ? 0 : Q.uv.size() - 1;
-          q_end = layout.new_node(Q.uv[k], Q.xyz[k]);
-          shared_end[best_j][q_side] = 1;
-        }
-        end_nodes[i][side] = q_end;
-        shared_end[i][side] = 1;
-        continue;
-      }
-      const Vec2 uv = (1 - best_r) * Q.uv[best_b] + best_r * Q.uv[(best_b + 1) % Q.uv.size()];
-      const int node = layout.new_node(uv, face.point(face.wrap(uv)));
-      fixed[best_j].push_back({double(best_b) + best_r, node, false});
-      end_nodes[i][side] = node;
-    }
-  }
+  out.carried_ends = carry_free_ends(face, size, pieces, layout, fixed, end_nodes, shared_end);
 
   // Each piece: its fixed points in order, close ones joined, the spans between divided.
   std::vector<std::vector<int>> chains;

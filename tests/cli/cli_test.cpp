@@ -332,6 +332,12 @@ TEST(Cli, RunAndGridAreByteIdenticalRunToRun) {
   for (const char* f : {"grid.obj", "nodes.csv", "grid.msh", "trajectories.csv"})
     EXPECT_EQ(slurp(a / f), slurp(g / f)) << "grid stops after the same grid: " << f;
   EXPECT_FALSE(fs::exists(g / "frame.vtu"));
+  // The principal layout too, with OpenBLAS on one thread and on two.
+  fs::path p1 = fresh("principal_1"), p2 = fresh("principal_2");
+  ASSERT_EQ(run("grid " + project + " --layout principal --out " + p1.string(), "OPENBLAS_NUM_THREADS=1").code, 0);
+  ASSERT_EQ(run("grid " + project + " --layout principal --out " + p2.string(), "OPENBLAS_NUM_THREADS=2").code, 0);
+  for (const char* f : {"grid.obj", "nodes.csv", "trajectories.csv"}) EXPECT_EQ(slurp(p1 / f), slurp(p2 / f)) << f;
+  EXPECT_NE(slurp(p1 / "grid.obj"), slurp(g / "grid.obj")) << "the layout is the principal one";
 }
 
 TEST(Cli, OutputsDoNotDependOnTheBlasThreadCount) {

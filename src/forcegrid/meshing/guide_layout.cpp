@@ -372,6 +372,124 @@ class Layout {
   std::map<int, int> pin_nodes_;
 };
 
+//! The chain of a closed piece: round from its first fixed point back to it, fixed points closer
+//! than kMergeDistance joined; with none, at least three rods round. s: its size-weighted arc
+//! length at each sample, closing: that of the chord from the last sample back to the first.
+std::vector<int> closed_chain(const Face& face, const Piece& p, std::vector<FixedPoint> f, const std::vector<double>& s,
+                              double closing, Layout& layout) {
+  const size_t n = p.uv.size();
+  auto s_at = [&](double at) {
+    size_t k = std::min(static_cast<size_t>(at), n - 1);
+    double w = at - double(k);
+    double next = k + 1 < n ? s[k + 1] : s.back() + closing;
+    return (1 - w) * s[k] + w * next;
+  };
+  std::vector<int> chain;
+  const double total = s.back() + closing;
+  if (f.empty()) {  // a closed curve with no crossing: at least three rods round
+    int segments = std::max(3, static_cast<int>(std::lround(total)));
+    for (int k = 0; k < segments; ++k) {
+      double target = total * k / segments;
+      size_t j = std::upper_bound(s.begin(), s.end(), target) - s.begin();
+      double at = j >= n ? double(n - 1) + (target - s.back()) / std::max(closing, 1e-300)
+                         : double(j - 1) + (target - s[j - 1]) / std::max(s[j] - s[j - 1], 1e-300);
+      Vec2 uv = layout.uv_at(p, at);
+      chain.push_back(layout.new_node(uv, face.point(face.wrap(uv))));
+    }
+    chain.push_back(chain.front());
+    return chain;
+  }
+  // Round from the first crossing back to it.
+  FixedPoint back = f.front();
+  back.at += double(n);
+  f.push_back(back);
+  auto s_round = [&](double at) { return at >= double(n) ? s_at(at - double(n)) + total : s_at(at); };
+  std::vector<FixedPoint> kept{f.front()};
+  for (size_t k = 1; k < f.size(); ++k) {
+    if (s_round(f[k].at) - s_round(kept.back().at) < kMergeDistance)
+      layout.join(kept.back().node, f[k].node);
+    else
+      kept.push_back(f[k]);
+  }
+  if (kept.size() == 1)
+    kept.push_back(back);
+  else
+    kept.back().node = back.node;
+  chain.push_back(kept.front().node);
+  for (size_t k = 0; k + 1 < kept.size(); ++k) {
+    layout.divide_span(p, kept[k], kept[k + 1], chain);
+    chain.push_back(kept[k + 1].node);
+  }
+  return chain;
+}
+
+//! The chains with their joined nodes resolved into layout.out; a chain crossing an earlier one
+//! without a shared node is left out (counted as dropped).
+void accept_chains(const std::vector<std::vector<int>>& chains, Layout& layout) {
+  std::vector<std::array<int, 2>> accepted;
+  for (auto chain : chains) {
+    for (int& v : chain) v = layout.find(v);
+    chain.erase(std::unique(chain.begin(), chain.end()), chain.end());
+    if (chain.size() < 2 || (chain.size() == 2 && chain.front() == chain.back())) {
+      ++layout.out.dropped_pieces;
+      continue;
+    }
+    bool crosses = false;
+    for (size_t k = 0; k + 1 < chain.size() && !crosses; ++k) {
+      int a = chain[k], b = chain[k + 1];
+      const Vec2 &pa = layout.out.nodes[a].uv, &pb = layout.out.nodes[b].uv;
+      for (size_t m = 0; m < accepted.size() && !crosses; ++m) {
+        auto [c, d] = accepted[m];
+        if (c == a || c == b || d == a || d == b) continue;
+        double s, r;
+        crosses = crossing(pa, pb, layout.out.nodes[c].uv, layout.out.nodes[d].uv, s, r);
+      }
+    }
+    if (crosses) {
+      ++layout.out.dropped_pieces;
+      continue;
+    }
+    for (size_t k = 0; k + 1 < chain.size(); ++k) accepted.push_back({chain[k], chain[k + 1]});
+    layout.out.chains.push_back(chain);
+  }
+}
+
+//! Proper crossings of two pieces in (u,v): each a new node, a fixed point of both. Returns how many.
+int mark_crossings(const Face& face, const std::vector<Piece>& pieces, Layout& layout,
+                   std::vector<std::vector<FixedPoint>>& fixed) {
+  int crossings = 0;
+  auto segment_count = [&](const Piece& p) { return p.closed ? p.uv.size() : p.uv.size() - 1; };
+  std::vector<Eigen::AlignedBox2d> boxes;
+  for (const Piece& p : pieces) {
+    Eigen::AlignedBox2d b;
+    for (const Vec2& q : p.uv) b.extend(q);
+    boxes.push_back(b);
+  }
+  for (size_t i = 0; i < pieces.size(); ++i)
+    for (size_t j = i + 1; j < pieces.size(); ++j) {
+      if (!boxes[i].intersects(boxes[j])) continue;
+      const Piece &P = pieces[i], &Q = pieces[j];
+      for (size_t a = 0; a < segment_count(P); ++a) {
+        const Vec2 &p0 = P.uv[a], &p1 = P.uv[(a + 1) % P.uv.size()];
+        Eigen::AlignedBox2d sa;
+        sa.extend(p0);
+        sa.extend(p1);
+        if (!sa.intersects(boxes[j])) continue;
+        for (size_t b = 0; b < segment_count(Q); ++b) {
+          const Vec2 &q0 = Q.uv[b], &q1 = Q.uv[(b + 1) % Q.uv.size()];
+          double s, r;
+          if (!crossing(p0, p1, q0, q1, s, r)) continue;
+          Vec2 uv = p0 + s * (p1 - p0);
+          int node = layout.new_node(uv, face.point(face.wrap(uv)));
+          fixed[i].push_back({double(a) + s, node, false});
+          fixed[j].push_back({double(b) + r, node, false});
+          ++crossings;
+        }
+      }
+    }
+  return crossings;
+}
+
 //! A free end that stops short of another piece (a trajectory stopped by the spacing rule just before
 //! it would cross, or meet, another) is carried onto it: the nearest point there becomes a node of
 //! both (a fixed point of the other piece), and end_nodes holds it; two free ends that face each
@@ -456,37 +574,8 @@ GuideLayout lay_out_guides(const Face& face, const SizeField& size, const std::v
     }
   }
 
-  // Crossings of two pieces: one node of both.
   std::vector<std::vector<FixedPoint>> fixed(pieces.size());
-  auto segment_count = [&](const Piece& p) { return p.closed ? p.uv.size() : p.uv.size() - 1; };
-  std::vector<Eigen::AlignedBox2d> boxes;
-  for (const Piece& p : pieces) {
-    Eigen::AlignedBox2d b;
-    for (const Vec2& q : p.uv) b.extend(q);
-    boxes.push_back(b);
-  }
-  for (size_t i = 0; i < pieces.size(); ++i)
-    for (size_t j = i + 1; j < pieces.size(); ++j) {
-      if (!boxes[i].intersects(boxes[j])) continue;
-      const Piece &P = pieces[i], &Q = pieces[j];
-      for (size_t a = 0; a < segment_count(P); ++a) {
-        const Vec2 &p0 = P.uv[a], &p1 = P.uv[(a + 1) % P.uv.size()];
-        Eigen::AlignedBox2d sa;
-        sa.extend(p0);
-        sa.extend(p1);
-        if (!sa.intersects(boxes[j])) continue;
-        for (size_t b = 0; b < segment_count(Q); ++b) {
-          const Vec2 &q0 = Q.uv[b], &q1 = Q.uv[(b + 1) % Q.uv.size()];
-          double s, r;
-          if (!crossing(p0, p1, q0, q1, s, r)) continue;
-          Vec2 uv = p0 + s * (p1 - p0);
-          int node = layout.new_node(uv, face.point(face.wrap(uv)));
-          fixed[i].push_back({double(a) + s, node, false});
-          fixed[j].push_back({double(b) + r, node, false});
-          ++out.crossings;
-        }
-      }
-    }
+  out.crossings = mark_crossings(face, pieces, layout, fixed);
 
   std::vector<std::array<int, 2>> end_nodes(pieces.size(), {-1, -1});
   std::vector<std::array<char, 2>> shared_end(pieces.size(), {0, 0});
@@ -510,43 +599,7 @@ GuideLayout lay_out_guides(const Face& face, const SizeField& size, const std::v
     };
     std::vector<int> chain;
     if (p.closed) {
-      const double total = s.back() + closing;
-      if (f.empty()) {  // a closed curve with no crossing: at least three rods round
-        int segments = std::max(3, static_cast<int>(std::lround(total)));
-        for (int k = 0; k < segments; ++k) {
-          double target = total * k / segments;
-          size_t j = std::upper_bound(s.begin(), s.end(), target) - s.begin();
-          double at = j >= n ? double(n - 1) + (target - s.back()) / std::max(closing, 1e-300)
-                             : double(j - 1) + (target - s[j - 1]) / std::max(s[j] - s[j - 1], 1e-300);
-          Vec2 uv = layout.uv_at(p, at);
-          chain.push_back(layout.new_node(uv, face.point(face.wrap(uv))));
-        }
-        chain.push_back(chain.front());
-        chains.push_back(chain);
-        continue;
-      }
-      // Round from the first crossing back to it.
-      FixedPoint back = f.front();
-      back.at += double(n);
-      f.push_back(back);
-      auto s_round = [&](double at) { return at >= double(n) ? s_at(at - double(n)) + total : s_at(at); };
-      std::vector<FixedPoint> kept{f.front()};
-      for (size_t k = 1; k < f.size(); ++k) {
-        if (s_round(f[k].at) - s_round(kept.back().at) < kMergeDistance)
-          layout.join(kept.back().node, f[k].node);
-        else
-          kept.push_back(f[k]);
-      }
-      if (kept.size() == 1)
-        kept.push_back(back);
-      else
-        kept.back().node = back.node;
-      chain.push_back(kept.front().node);
-      for (size_t k = 0; k + 1 < kept.size(); ++k) {
-        layout.divide_span(p, kept[k], kept[k + 1], chain);
-        chain.push_back(kept[k + 1].node);
-      }
-      chains.push_back(chain);
+      chains.push_back(closed_chain(face, p, f, s, closing, layout));
       continue;
     }
     auto end_point = [&](int side) {
@@ -583,33 +636,7 @@ GuideLayout lay_out_guides(const Face& face, const SizeField& size, const std::v
     chains.push_back(chain);
   }
 
-  // Joined nodes resolved; a chain crossing an earlier one without a shared node is left out.
-  std::vector<std::array<int, 2>> accepted;
-  for (auto chain : chains) {
-    for (int& v : chain) v = layout.find(v);
-    chain.erase(std::unique(chain.begin(), chain.end()), chain.end());
-    if (chain.size() < 2 || (chain.size() == 2 && chain.front() == chain.back())) {
-      ++out.dropped_pieces;
-      continue;
-    }
-    bool crosses = false;
-    for (size_t k = 0; k + 1 < chain.size() && !crosses; ++k) {
-      int a = chain[k], b = chain[k + 1];
-      const Vec2 &pa = out.nodes[a].uv, &pb = out.nodes[b].uv;
-      for (size_t m = 0; m < accepted.size() && !crosses; ++m) {
-        auto [c, d] = accepted[m];
-        if (c == a || c == b || d == a || d == b) continue;
-        double s, r;
-        crosses = crossing(pa, pb, out.nodes[c].uv, out.nodes[d].uv, s, r);
-      }
-    }
-    if (crosses) {
-      ++out.dropped_pieces;
-      continue;
-    }
-    for (size_t k = 0; k + 1 < chain.size(); ++k) accepted.push_back({chain[k], chain[k + 1]});
-    out.chains.push_back(chain);
-  }
+  accept_chains(chains, layout);
   return out;
 }
 

@@ -124,19 +124,31 @@ std::string compare_table(const nlohmann::json& c) {
       {"reference.bending_energy_share", "reference: bending energy share"},
       {"reference.max_displacement_m", "reference: max displacement [m]"},
       {"reference.max_utilisation", "reference: max utilisation"},
-      {"reference.buckling_factor", "reference: buckling factor"}};
-  std::string s = "<div><h2>Comparison</h2>\n<table>\n<tr><th></th><th>forcegrid</th><th>" +
-                  escape(c["other"].value("source", "other")) + "</th></tr>\n";
+      {"reference.buckling_factor", "reference: buckling factor"},
+      {"aligned_share_10deg", "aligned share (10&deg;)"}};
+  // One column per layout forcegrid made (compare.layouts; the project's own alone in older
+  // reports), then the other grid.
+  std::vector<std::pair<std::string, const nlohmann::json*>> columns;
+  if (c.contains("layouts"))
+    for (const auto& row : c["layouts"]) columns.emplace_back("forcegrid " + row.value("layout", std::string()), &row);
+  else
+    columns.emplace_back("forcegrid", &c["forcegrid"]);
+  columns.emplace_back(c["other"].value("source", "other"), &c["other"]);
+  std::string s = "<div><h2>Comparison</h2>\n<table>\n<tr><th></th>";
+  for (const auto& [name, row] : columns) s += "<th>" + escape(name) + "</th>";
+  s += "</tr>\n";
   auto get = [](const nlohmann::json& row, const std::string& key) {
     size_t dot = key.find('.');
     if (dot == std::string::npos) return row.value(key, nlohmann::json());
     return row.value(key.substr(0, dot), nlohmann::json::object()).value(key.substr(dot + 1), nlohmann::json());
   };
-  for (const auto& [key, label] : rows)
-    s += "<tr><th>" + label + "</th><td>" + cell(get(c["forcegrid"], key)) + "</td><td>" + cell(get(c["other"], key)) +
-         "</td></tr>\n";
-  return s + "</table>\n<p>steel ratio (forcegrid &divide; other): " + cell(c.value("steel_ratio", nlohmann::json())) +
-         "</p></div>\n";
+  for (const auto& [key, label] : rows) {
+    s += "<tr><th>" + label + "</th>";
+    for (const auto& [name, row] : columns) s += "<td>" + cell(get(*row, key)) + "</td>";
+    s += "</tr>\n";
+  }
+  return s + "</table>\n<p>steel ratio (the project's grid &divide; other): " +
+         cell(c.value("steel_ratio", nlohmann::json())) + "</p></div>\n";
 }
 
 const char* kStyle = R"(

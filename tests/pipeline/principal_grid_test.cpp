@@ -61,11 +61,12 @@ TEST(PrincipalGrid, DomeNetRunsAlongMeridiansAndHoops) {
       "%.1f deg), %.2f %% of their length within 2 deg\n",
       along, off, worst, 100 * within / length);
   ASSERT_GE(along, 300) << "both families make the net";
-  // The issue asks for every rod within 2 degrees. The rods along the lines are; the last rod of a
-  // line that stops at a hoop beside another line's end is bent onto the shared node (up to 25
-  // degrees, docs/principal-grid.md): a handful of rods, guarded here by count and length share.
-  EXPECT_LE(off, 10);
-  EXPECT_GE(within / length, 0.98);
+  // The issue asks for every rod within 2 degrees: all but two are; those two (2.1 and 2.6 degrees)
+  // lie near the crown, at the edge of the isotropic region, where the traced direction is least
+  // sure (docs/principal-grid.md). Guarded here by count, worst angle and length share.
+  EXPECT_LE(off, 2);
+  EXPECT_LE(worst, 3.0);
+  EXPECT_GE(within / length, 0.99);
   EXPECT_GE(r.alignment.aligned_share_d1_10deg, 0.15);
   EXPECT_GE(r.alignment.aligned_share_d2_10deg, 0.15);
 }
@@ -128,10 +129,10 @@ TEST(PrincipalGrid, SunValleyFollowsBothDirections) {
   EXPECT_GE(r.alignment.aligned_share_10deg, 0.50);
   EXPECT_GE(r.alignment.aligned_share_d1_10deg, 0.2);
   EXPECT_GE(r.alignment.aligned_share_d2_10deg, 0.2);
-  // Its bars of 95 % of rods in [h_min, h_max] and 25 degrees are not reached (0.92 and 22.5
+  // Its bars of 95 % of rods in [h_min, h_max] and 25 degrees are not reached (0.92 and 24.0
   // degrees, docs/principal-grid.md); these guard what is.
   EXPECT_GE(q.rods_in_range, 0.90);
-  EXPECT_GE(q.min_angle_deg, 20.0);
+  EXPECT_GE(q.min_angle_deg, 22.0);
 }
 
 }  // namespace

@@ -15,6 +15,7 @@ namespace {
 constexpr double kBoundaryClearance = 0.6;  //!< samples closer than this many sizes to the boundary are cut
 constexpr double kMinPiece = 0.75;          //!< shorter pieces (in sizes) guide nothing
 constexpr double kMergeDistance = 0.5;      //!< fixed points closer than this many sizes become one
+constexpr int kCutBack = -2;                //!< an end node that is none: the piece ends at its last node before it
 
 //! A stretch of a guide curve inside the domain, with its dense samples.
 struct Piece {
@@ -535,6 +536,20 @@ int carry_free_ends(const Face& face, const SizeField& size, const std::vector<P
         shared_end[i][side] = 1;
         continue;
       }
+      // Where the end would land beside a node the other piece has already (a crossing, another
+      // end), joining the two would bend one of the lines, and a free end there would make
+      // slivers: the piece is cut back to its last node before the end instead.
+      bool beside = false;
+      for (const FixedPoint& fp : fixed[best_j]) {
+        const size_t k = std::min(static_cast<size_t>(fp.at), sq.size() - 1);
+        const double at_fp = (1 - (fp.at - k)) * sq[k] + (fp.at - k) * sq[std::min(k + 1, sq.size() - 1)];
+        beside = beside || std::abs(at_fp - at_q) < kMergeDistance;
+      }
+      if (beside) {
+        --carried;
+        end_nodes[i][side] = kCutBack;
+        continue;
+      }
       const Vec2 uv = (1 - best_r) * Q.uv[best_b] + best_r * Q.uv[(best_b + 1) % Q.uv.size()];
       const int node = layout.new_node(uv, face.point(face.wrap(uv)));
       fixed[best_j].push_back({double(best_b) + best_r, node, false});
@@ -610,9 +625,12 @@ GuideLayout lay_out_guides(const Face& face, const SizeField& size, const std::v
       if (end_nodes[i][side] >= 0) return FixedPoint{double(sample), end_nodes[i][side], !shared_end[i][side]};
       return FixedPoint{double(sample), layout.new_node(p.uv[sample], p.xyz[sample]), true};
     };
-    FixedPoint start = end_point(0), end = end_point(1);
-    f.insert(f.begin(), start);
-    f.push_back(end);
+    if (end_nodes[i][0] != kCutBack) f.insert(f.begin(), end_point(0));
+    if (end_nodes[i][1] != kCutBack) f.push_back(end_point(1));
+    if (f.empty()) {
+      ++out.dropped_pieces;
+      continue;
+    }
     std::vector<FixedPoint> kept{f.front()};
     for (size_t k = 1; k < f.size(); ++k) {
       if (s_at(f[k].at) - s_at(kept.back().at) >= kMergeDistance) {

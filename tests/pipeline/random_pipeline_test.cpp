@@ -39,51 +39,18 @@ Project project_for(const Face& face, double h) {
 
 class RandomPipeline : public ::testing::TestWithParam<int> {};
 
-TEST_P(RandomPipeline, FinishesWithAValidGridAndAFrameInEquilibrium) {
+//! Runs check(face, h, project) on each face of a shard (rods of twice the mesher test's length: grids
+//! of a few thousand rods, as a roof has), which returns the problems it found; each problem and any
+//! exception fails the test, and no face may fail.
+template <class Check>
+void on_each_face(int shard, Check&& check) {
   int failures = 0;
   for (int k = 0; k < kFacesPerShard; ++k) {
-    const std::uint64_t seed = 1 + kStride * (GetParam() * kFacesPerShard + k);
+    const std::uint64_t seed = 1 + kStride * (shard * kFacesPerShard + k);
     testing::RandomFace rf = testing::random_face(seed);
-    // Rods twice the mesher test's length: grids of a few thousand rods, as a roof has.
     const double h = 2 * rf.size;
-    const Project p = project_for(rf.face, h);
-    Progress quiet;
     try {
-      GridRun r = grid_project(p, rf.face, quiet);
-      const SurfaceMesh& mesh = r.guided.mesh;
-      auto problems = testing::check_grid(rf.face, mesh.grid, h);
-      FrameRun f = frame_project(p, mesh.grid, mesh.node_loop, mesh.node_edges);
-      if (!(std::isfinite(f.sized.max_utilisation) && std::isfinite(f.sized.compliance_knm) &&
-            f.sized.compliance_knm > 0))
-        problems.push_back("frame figures not finite and positive: compliance " +
-                           std::to_string(f.sized.compliance_knm) + ", utilisation " +
-                           std::to_string(f.sized.max_utilisation));
-      if (f.model.members.size() != mesh.grid.rods.size() || f.sizing.utilisation.size() != mesh.grid.rods.size())
-        problems.push_back("not every rod is a sized member");
-      // Reactions balance the panels' loads and the steel's weight.
-      Vec3 applied = Vec3::Zero(), reactions = Vec3::Zero();
-      for (int i = 0; i < f.model.node_count(); ++i) {
-        applied += f.model.load.segment<3>(6 * i);
-        reactions += f.sizing.solution.reactions.segment<3>(6 * i);
-      }
-      for (const auto& m : f.model.members) applied += m.load * (f.model.xyz[m.b] - f.model.xyz[m.a]).norm();
-      if (!((reactions + applied).norm() <= 1e-8 * applied.norm()))
-        problems.push_back("reactions do not balance the loads: " + std::to_string((reactions + applied).norm()) +
-                           " kN");
-      // Trajectories follow the field and never fold (near a pole the mapping through (u,v) could).
-      double turn = 0, deviation = 0;
-      for (const SurfaceCurve& c : r.trace.curves) {
-        turn = std::max(turn, c.max_turn_deg);
-        deviation = std::max(deviation, c.max_field_deviation_deg);
-      }
-      if (turn > 30) problems.push_back("a trajectory turns by " + std::to_string(turn) + " deg between chords");
-      if (deviation > kMaxFieldDeviationDeg)
-        problems.push_back("a trajectory deviates from the field by " + std::to_string(deviation) + " deg");
-      std::printf(
-          "[ value    ] %s, rods %.3g m: %zu rods, %zu chains, %zu FE nodes, lambda_cr %.3g, "
-          "trajectories turn %.1f deg and deviate %.1f deg at most\n",
-          rf.description.c_str(), h, mesh.grid.rods.size(), r.guided.curve_nodes.size(),
-          r.trace.analysis.model.xyz.size(), f.buckling.factor, turn, deviation);
+      const std::vector<std::string> problems = check(rf, h, project_for(rf.face, h));
       for (const auto& problem : problems) ADD_FAILURE() << rf.description << ": " << problem;
       failures += !problems.empty();
     } catch (const std::exception& e) {
@@ -94,31 +61,58 @@ TEST_P(RandomPipeline, FinishesWithAValidGridAndAFrameInEquilibrium) {
   EXPECT_EQ(failures, 0);
 }
 
+TEST_P(RandomPipeline, FinishesWithAValidGridAndAFrameInEquilibrium) {
+  on_each_face(GetParam(), [](const testing::RandomFace& rf, double h, const Project& p) {
+    Progress quiet;
+    GridRun r = grid_project(p, rf.face, quiet);
+    const SurfaceMesh& mesh = r.guided.mesh;
+    auto problems = testing::check_grid(rf.face, mesh.grid, h);
+    FrameRun f = frame_project(p, mesh.grid, mesh.node_loop, mesh.node_edges);
+    if (!(std::isfinite(f.sized.max_utilisation) && std::isfinite(f.sized.compliance_knm) &&
+          f.sized.compliance_knm > 0))
+      problems.push_back("frame figures not finite and positive: compliance " + std::to_string(f.sized.compliance_knm) +
+                         ", utilisation " + std::to_string(f.sized.max_utilisation));
+    if (f.model.members.size() != mesh.grid.rods.size() || f.sizing.utilisation.size() != mesh.grid.rods.size())
+      problems.push_back("not every rod is a sized member");
+    // Reactions balance the panels' loads and the steel's weight.
+    Vec3 applied = Vec3::Zero(), reactions = Vec3::Zero();
+    for (int i = 0; i < f.model.node_count(); ++i) {
+      applied += f.model.load.segment<3>(6 * i);
+      reactions += f.sizing.solution.reactions.segment<3>(6 * i);
+    }
+    for (const auto& m : f.model.members) applied += m.load * (f.model.xyz[m.b] - f.model.xyz[m.a]).norm();
+    if (!((reactions + applied).norm() <= 1e-8 * applied.norm()))
+      problems.push_back("reactions do not balance the loads: " + std::to_string((reactions + applied).norm()) + " kN");
+    // Trajectories follow the field and never fold (near a pole the mapping through (u,v) could).
+    double turn = 0, deviation = 0;
+    for (const SurfaceCurve& c : r.trace.curves) {
+      turn = std::max(turn, c.max_turn_deg);
+      deviation = std::max(deviation, c.max_field_deviation_deg);
+    }
+    if (turn > 30) problems.push_back("a trajectory turns by " + std::to_string(turn) + " deg between chords");
+    if (deviation > kMaxFieldDeviationDeg)
+      problems.push_back("a trajectory deviates from the field by " + std::to_string(deviation) + " deg");
+    std::printf(
+        "[ value    ] %s, rods %.3g m: %zu rods, %zu chains, %zu FE nodes, lambda_cr %.3g, "
+        "trajectories turn %.1f deg and deviate %.1f deg at most\n",
+        rf.description.c_str(), h, mesh.grid.rods.size(), r.guided.curve_nodes.size(),
+        r.trace.analysis.model.xyz.size(), f.buckling.factor, turn, deviation);
+    return problems;
+  });
+}
+
 // The principal layout on the same faces: the net of both families, filled and braced, keeps every
 // invariant wherever its lines run (poles, seams, holes, free edges, isotropic points).
 TEST_P(RandomPipeline, PrincipalLayoutGivesAValidGrid) {
-  int failures = 0;
-  for (int k = 0; k < kFacesPerShard; ++k) {
-    const std::uint64_t seed = 1 + kStride * (GetParam() * kFacesPerShard + k);
-    testing::RandomFace rf = testing::random_face(seed);
-    const double h = 2 * rf.size;
-    Project p = project_for(rf.face, h);
+  on_each_face(GetParam(), [](const testing::RandomFace& rf, double h, Project p) {
     p.layout = GridLayout::principal;
     Progress quiet;
-    try {
-      GridRun r = grid_project(p, rf.face, quiet);
-      const auto problems = testing::check_grid(rf.face, r.guided.mesh.grid, h);
-      std::printf("[ value    ] %s principal, rods %.3g m: %zu rods, aligned %.1f %%, min angle %.1f deg\n",
-                  rf.description.c_str(), h, r.guided.mesh.grid.rods.size(), 100 * r.alignment.aligned_share_10deg,
-                  r.quality.min_angle_deg);
-      for (const auto& problem : problems) ADD_FAILURE() << rf.description << ": " << problem;
-      failures += !problems.empty();
-    } catch (const std::exception& e) {
-      ADD_FAILURE() << rf.description << ": threw " << e.what();
-      ++failures;
-    }
-  }
-  EXPECT_EQ(failures, 0);
+    GridRun r = grid_project(p, rf.face, quiet);
+    std::printf("[ value    ] %s principal, rods %.3g m: %zu rods, aligned %.1f %%, min angle %.1f deg\n",
+                rf.description.c_str(), h, r.guided.mesh.grid.rods.size(), 100 * r.alignment.aligned_share_10deg,
+                r.quality.min_angle_deg);
+    return testing::check_grid(rf.face, r.guided.mesh.grid, h);
+  });
 }
 
 INSTANTIATE_TEST_SUITE_P(Shards, RandomPipeline, ::testing::Range(0, kShards));

@@ -117,12 +117,27 @@ std::vector<Piece> split_at_seams(const Face& face, const BoundaryLocator& locat
   return pieces;
 }
 
+//! Chords of a piece: one per sample of a closed piece (the last back to the first), else one fewer.
+size_t segment_count(const Piece& p) { return p.closed ? p.uv.size() : p.uv.size() - 1; }
+
 //! Size-weighted arc length at each sample (in sizes).
 std::vector<double> weighted_length(const Piece& p, const SizeField& size) {
   std::vector<double> s(p.xyz.size(), 0.0);
   for (size_t i = 1; i < s.size(); ++i)
     s[i] = s[i - 1] + (p.xyz[i] - p.xyz[i - 1]).norm() * 2.0 / (size.at(p.xyz[i]) + size.at(p.xyz[i - 1]));
   return s;
+}
+
+//! The size-weighted arc length s (as weighted_length gives it) at sample k plus a fraction w of the
+//! next chord; past the last sample the chord back to the first counts closing (a closed piece).
+double length_at(const std::vector<double>& s, double closing, size_t k, double w) {
+  const double next = k + 1 < s.size() ? s[k + 1] : s.back() + closing;
+  return (1 - w) * s[k] + w * next;
+}
+//! The same at sample parameter at (index + fraction).
+double length_at(const std::vector<double>& s, double closing, double at) {
+  const size_t k = std::min(static_cast<size_t>(at), s.size() - 1);
+  return length_at(s, closing, k, at - double(k));
 }
 
 //! The stretches of a piece where keep holds. on_cut_end(stretch, at, inward, front) may carry an
@@ -238,7 +253,7 @@ class SegmentBuckets {
  public:
   explicit SegmentBuckets(double cell) : cell_(cell) {}
   void add(const Piece& p) {
-    const size_t m = p.closed ? p.xyz.size() : p.xyz.size() - 1;
+    const size_t m = segment_count(p);
     for (size_t k = 0; k < m; ++k) {
       const Vec3 &a = p.xyz[k], &b = p.xyz[(k + 1) % p.xyz.size()];
       segments_.push_back({a, b});
@@ -379,12 +394,7 @@ class Layout {
 std::vector<int> closed_chain(const Face& face, const Piece& p, std::vector<FixedPoint> f, const std::vector<double>& s,
                               double closing, Layout& layout) {
   const size_t n = p.uv.size();
-  auto s_at = [&](double at) {
-    size_t k = std::min(static_cast<size_t>(at), n - 1);
-    double w = at - double(k);
-    double next = k + 1 < n ? s[k + 1] : s.back() + closing;
-    return (1 - w) * s[k] + w * next;
-  };
+  auto s_at = [&](double at) { return length_at(s, closing, at); };
   std::vector<int> chain;
   const double total = s.back() + closing;
   if (f.empty()) {  // a closed curve with no crossing: at least three rods round
@@ -459,7 +469,6 @@ void accept_chains(const std::vector<std::vector<int>>& chains, Layout& layout) 
 int mark_crossings(const Face& face, const std::vector<Piece>& pieces, Layout& layout,
                    std::vector<std::vector<FixedPoint>>& fixed) {
   int crossings = 0;
-  auto segment_count = [&](const Piece& p) { return p.closed ? p.uv.size() : p.uv.size() - 1; };
   std::vector<Eigen::AlignedBox2d> boxes;
   for (const Piece& p : pieces) {
     Eigen::AlignedBox2d b;
@@ -511,7 +520,7 @@ int carry_free_ends(const Face& face, const SizeField& size, const std::vector<P
       for (size_t j = 0; j < pieces.size(); ++j) {
         if (j == i) continue;
         const Piece& Q = pieces[j];
-        for (size_t b = 0; b < (Q.closed ? Q.uv.size() : Q.uv.size() - 1); ++b) {
+        for (size_t b = 0; b < segment_count(Q); ++b) {
           const Vec3 &q0 = Q.xyz[b], &q1 = Q.xyz[(b + 1) % Q.xyz.size()];
           const Vec3 e = q1 - q0;
           const double r = e.squaredNorm() > 0 ? std::clamp((x - q0).dot(e) / e.squaredNorm(), 0.0, 1.0) : 0.0;
@@ -523,7 +532,7 @@ int carry_free_ends(const Face& face, const SizeField& size, const std::vector<P
       ++carried;
       // Two free ends that face each other meet at one node, the end of both (neither gives way).
       const std::vector<double> sq = weighted_length(Q, size);
-      const double at_q = (1 - best_r) * sq[best_b] + best_r * sq[std::min(best_b + 1, sq.size() - 1)];
+      const double at_q = length_at(sq, 0.0, best_b, best_r);
       const int q_side = Q.closed ? -1 : at_q < kMergeDistance ? 0 : sq.back() - at_q < kMergeDistance ? 1 : -1;
       if (q_side >= 0 && (q_side == 0 ? Q.start_pin : Q.end_pin) < 0) {
         int& q_end = end_nodes[best_j][q_side];
@@ -540,11 +549,8 @@ int carry_free_ends(const Face& face, const SizeField& size, const std::vector<P
       // end), joining the two would bend one of the lines, and a free end there would make
       // slivers: the piece is cut back to its last node before the end instead.
       bool beside = false;
-      for (const FixedPoint& fp : fixed[best_j]) {
-        const size_t k = std::min(static_cast<size_t>(fp.at), sq.size() - 1);
-        const double at_fp = (1 - (fp.at - k)) * sq[k] + (fp.at - k) * sq[std::min(k + 1, sq.size() - 1)];
-        beside = beside || std::abs(at_fp - at_q) < kMergeDistance;
-      }
+      for (const FixedPoint& fp : fixed[best_j])
+        beside = beside || std::abs(length_at(sq, 0.0, fp.at) - at_q) < kMergeDistance;
       if (beside) {
         --carried;
         end_nodes[i][side] = kCutBack;
@@ -606,12 +612,7 @@ GuideLayout lay_out_guides(const Face& face, const SizeField& size, const std::v
     std::vector<double> s = weighted_length(p, size);
     const double closing =
         p.closed ? (p.xyz.back() - p.xyz.front()).norm() * 2.0 / (size.at(p.xyz.back()) + size.at(p.xyz.front())) : 0.0;
-    auto s_at = [&](double at) {
-      size_t k = std::min(static_cast<size_t>(at), n - 1);
-      double w = at - double(k);
-      double next = k + 1 < n ? s[k + 1] : s.back() + closing;
-      return (1 - w) * s[k] + w * next;
-    };
+    auto s_at = [&](double at) { return length_at(s, closing, at); };
     std::vector<int> chain;
     if (p.closed) {
       chains.push_back(closed_chain(face, p, f, s, closing, layout));

@@ -111,7 +111,7 @@ nlohmann::json run_compare_job(const Project& p, const std::string& other_path, 
     } else {
       Project q = p;
       q.layout = layout;
-      const GridRun g = grid_project(q, face, progress);
+      const GridRun g = grid_project(q, face, own.trace.analysis, progress);
       const SurfaceMesh& m = g.guided.mesh;
       progress.begin(std::string("frame of the ") + name_of(layout) + " grid");
       const FrameRun f = frame_project(q, m.grid, m.node_loop, m.node_edges);

@@ -61,8 +61,7 @@ nlohmann::json net_section(const Grid& g, double cell, Bracing brace) {
 
 //! The guiding field's singular points (isotropic points the principal lines turn round) on the
 //! FE mesh: report.json grid.field.
-nlohmann::json field_section(const Analysis& a) {
-  const PrincipalDirections f = principal_directions(a);
+nlohmann::json field_section(const Analysis& a, const PrincipalDirections& f) {
   const SingularPoints s = find_singular_points(f.xyz, a.model.triangles, f.d1, f.isotropic);
   int plus = 0, minus = 0;
   for (int i : s.index2) (i > 0 ? plus : minus) += 1;
@@ -77,11 +76,16 @@ nlohmann::json field_section(const Analysis& a) {
 }  // namespace
 
 GridRun grid_project(const Project& p, const Face& face, Progress& progress) {
+  return grid_project(p, face, analyze(p, face, progress), progress);
+}
+
+GridRun grid_project(const Project& p, const Face& face, Analysis analysis, Progress& progress) {
   GridRun r;
   const bool principal = p.layout == GridLayout::principal;
   const double cell = principal_cell_size(p.grid);
-  r.trace = principal ? trace_project(p, face, progress, {TrajectoryFamilies::both, cell, principal_stop_ratio(p.grid)})
-                      : trace_project(p, face, progress);
+  r.trace = trace_analysis(p, face, std::move(analysis), progress,
+                           principal ? TraceRequest{TrajectoryFamilies::both, cell, principal_stop_ratio(p.grid)}
+                                     : project_trace_request(p));
   auto t0 = Clock::now();
   GuidedMeshOptions o;
   o.mesh.size = p.grid;
@@ -106,7 +110,8 @@ GridRun grid_project(const Project& p, const Face& face, Progress& progress) {
   const Grid& g = r.guided.mesh.grid;
   QualityOptions qo{p.grid.h, p.grid.h_min, p.grid.h_max};
   r.quality = measure_quality(g, qo);
-  r.alignment = measure_alignment(g, principal_directions(r.trace.analysis));
+  const PrincipalDirections field = principal_directions(r.trace.analysis);
+  r.alignment = measure_alignment(g, field);
 
   int trajectory_rods = 0;
   for (RodTag t : g.rod_tags) trajectory_rods += t == RodTag::trajectory;
@@ -131,7 +136,7 @@ GridRun grid_project(const Project& p, const Face& face, Progress& progress) {
                           {"moves", opt.moves},
                           {"swaps", opt.swaps}};
   grid.update(alignment_section(r.alignment));
-  grid["field"] = field_section(r.trace.analysis);
+  grid["field"] = field_section(r.trace.analysis, field);
   grid["trajectory"] = {{"chains", r.guided.curve_nodes.size()},
                         {"segments", chain_segments},
                         {"rods", trajectory_rods},

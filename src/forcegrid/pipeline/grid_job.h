@@ -31,6 +31,8 @@ std::vector<GuideCurve> guide_curves(const std::vector<SurfaceCurve>& curves);
 
 //! Analysis, trajectories and guided grid; fills everything but the timings of loading and writing.
 GridRun grid_project(const Project& p, const Face& face, Progress& progress);
+//! The same on an analysis already made of p on face (the layouts of `compare` share one).
+GridRun grid_project(const Project& p, const Face& face, Analysis analysis, Progress& progress);
 
 //! Writes the analysis, trajectory and grid outputs and report.json into out, all or nothing; with
 //! with_frame (`forcegrid run`), the frame analysis and sizing too (members.csv with sections and

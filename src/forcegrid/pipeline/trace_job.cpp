@@ -21,8 +21,13 @@ TraceRun trace_project(const Project& p, const Face& face, Progress& progress) {
 }
 
 TraceRun trace_project(const Project& p, const Face& face, Progress& progress, const TraceRequest& request) {
+  return trace_analysis(p, face, analyze(p, face, progress), progress, request);
+}
+
+TraceRun trace_analysis(const Project& p, const Face& face, Analysis analysis, Progress& progress,
+                        const TraceRequest& request) {
   TraceRun r;
-  r.analysis = analyze(p, face, progress);
+  r.analysis = std::move(analysis);
   auto t0 = Clock::now();
   progress.begin("trajectories");
   TensorField field;

@@ -28,6 +28,9 @@ TraceRequest project_trace_request(const Project& p);
 //! request (the principal net asks for both families at its cell size).
 TraceRun trace_project(const Project& p, const Face& face, Progress& progress);
 TraceRun trace_project(const Project& p, const Face& face, Progress& progress, const TraceRequest& request);
+//! The trajectories of request on an analysis already made of p on face.
+TraceRun trace_analysis(const Project& p, const Face& face, Analysis analysis, Progress& progress,
+                        const TraceRequest& request);
 //! Writes the analysis files and trajectories.csv/.obj/.vtu; fills report's "fem", "trajectories"
 //! and their "timings".
 void write_trace_files(const Face& face, const TraceRun& run, const StagedOutput& out, nlohmann::json& report);

@@ -34,9 +34,11 @@ void LayoutFlags::add(CLI::App& cmd) {
 }
 
 void LayoutFlags::apply(Project& p) const {
-  if (!layout.empty())
-    p.layout = layout == "plain" ? GridLayout::plain : layout == "guided" ? GridLayout::guided : GridLayout::principal;
-  if (!brace.empty()) p.brace = brace == "none" ? Bracing::none : Bracing::diagonal;
+  // The names as the project file spells them (CLI11 has checked that they are among them).
+  for (GridLayout l : {GridLayout::plain, GridLayout::guided, GridLayout::principal})
+    if (layout == name_of(l)) p.layout = l;
+  for (Bracing b : {Bracing::diagonal, Bracing::none})
+    if (brace == name_of(b)) p.brace = b;
 }
 
 void SizeFlags::resolve() {

@@ -1,5 +1,6 @@
 #include "summaries.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 
@@ -7,19 +8,31 @@ namespace forcegrid::cli {
 
 void print_loads(const Project& p) {
   if (p.loads.empty()) return;
+  const CombinationSpec guiding = guiding_combination(p);
+  const std::vector<CombinationSpec> all = combinations_of(p);
+  const bool one = all.size() == 1;
   std::string used, left;
   for (const LoadSpec& l : p.loads) {
-    const double factor = load_factor(p, l);
-    std::string& list = p.combination.empty() || p.combination.count(l.name) ? used : left;
+    const bool named =
+        std::any_of(all.begin(), all.end(), [&](const CombinationSpec& c) { return c.factors.count(l.name) > 0; });
+    std::string& list = named ? used : left;
     char item[160];
-    if (&list == &used)
-      std::snprintf(item, sizeof item, "%s x%g (%s)", l.name.c_str(), factor, name_of(l.type));
+    if (&list == &used && one)
+      std::snprintf(item, sizeof item, "%s x%g (%s)", l.name.c_str(), load_factor(guiding, l), name_of(l.type));
     else
       std::snprintf(item, sizeof item, "%s (%s)", l.name.c_str(), name_of(l.type));
     list += (list.empty() ? "" : ", ") + std::string(item);
   }
   std::printf("loads: %s%s%s\n", used.empty() ? "none" : used.c_str(),
-              left.empty() ? "" : "; left out of the combination: ", left.c_str());
+              left.empty() ? ""
+              : one        ? "; left out of the combination: "
+                           : "; in no combination: ",
+              left.c_str());
+  if (one) return;
+  int ultimate = 0;
+  for (const CombinationSpec& c : all) ultimate += c.kind == LimitState::ultimate;
+  std::printf("combinations: %d ultimate, %d serviceability; the shell analysis that guides the grid carries '%s'\n",
+              ultimate, static_cast<int>(all.size()) - ultimate, guiding.name.c_str());
 }
 
 void print_grid_checks(const nlohmann::json& g) {

@@ -58,12 +58,12 @@ TEST(InputChecks, ALoadTheCombinationLeavesOutIsNamedInTheSummaryAndTheReport) {
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("loads: G x1.35 (self_weight); left out of the combination: S (snow)"), std::string::npos)
       << r.out;
-  EXPECT_NE(r.err.find("warning: the [combination] leaves out load 'S'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("warning: no combination names load 'S'"), std::string::npos) << r.err;
   const auto j = report(dir / "out");
   EXPECT_EQ(j["fem"]["loads_left_out"], nlohmann::json::array({"S"}));
   EXPECT_EQ(j["fem"]["load_cases"][1]["factor"].get<double>(), 0.0);
   ASSERT_TRUE(j.contains("warnings"));
-  EXPECT_NE(j["warnings"][0].get<std::string>().find("leaves out load 'S'"), std::string::npos);
+  EXPECT_NE(j["warnings"][0].get<std::string>().find("no combination names load 'S'"), std::string::npos);
 }
 
 TEST(InputChecks, LoopAndEdgeIndicesAreCheckedAgainstTheFaceWithTheValidRange) {
@@ -346,7 +346,8 @@ TEST(InputChecks, PointsOffTheSurfaceAreWarnedOf) {
 }
 
 TEST(InputChecks, AFrameTheCatalogueCannotStiffenIsSaidFirst) {
-  // The dome in RHS 40x120x6 buckles at 5.84 times its design load (two elements per rod): below
+  // The dome in RHS 40x120x6 buckles at 5.67 times its design load (two elements per rod; the steel's
+  // own weight with the self-weight's factor 1.35, as all of G): below
   // the alpha_cr >= 10 that EN 1993-1-1 5.2.1(3) asks of a first-order design. With a catalogue of one
   // section nothing can be stiffened, so the run says first that the design is not verified.
   fs::path dir = fresh("unsafe");
@@ -358,7 +359,7 @@ TEST(InputChecks, AFrameTheCatalogueCannotStiffenIsSaidFirst) {
   fs::path p = write(dir, "dome1.toml", text);
   Result r = run("run " + p.string() + " --out " + (dir / "run").string());
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(r.out.rfind("NOT A VERIFIED DESIGN: the frame buckles at 5.8", 0), 0u) << r.out;
+  EXPECT_EQ(r.out.rfind("NOT A VERIFIED DESIGN: the frame buckles at 5.67 ", 0), 0u) << r.out;
   EXPECT_NE(r.err.find("warning: the sized frame is not a verified design"), std::string::npos) << r.err;
   auto f = report(dir / "run")["frame"];
   EXPECT_FALSE(f["design_ok"].get<bool>());

@@ -42,14 +42,14 @@ FrameModel lattice_dome(double load) {
 TEST(Stiffening, RaisesLambdaCrToItsTargetByGrowingTheMembersThatCarryTheModes) {
   FrameModel m = lattice_dome(40.0);
   SizingOptions so;
-  const std::vector<Vec3> base(m.members.size(), Vec3::Zero());
-  SizingResult sizing = size_members(m, so);
+  const LoadSet loads = own_loads(m);
+  SizingResult sizing = size_members(m, so, loads);
   std::vector<int> strength;
   for (const auto& e : m.members) strength.push_back(e.section);
   const double before = refined_buckling(m, 2, 1).factor;
   StiffeningOptions o;
   o.buckling_factor_min = 1.5 * before;
-  StiffeningResult r = stiffen_for_buckling(m, sizing, base, so, {}, {}, o);
+  StiffeningResult r = stiffen_for_buckling(m, sizing, loads, 0, so, {}, {}, o);
   std::printf("[ value    ] lambda_cr %.3f -> %.3f (target %.3f) in %d rounds, %d of %zu members grown\n", before,
               r.buckling.factor, o.buckling_factor_min, r.rounds, r.members_stiffened, m.members.size());
   ASSERT_TRUE(r.met) << r.why;
@@ -68,11 +68,11 @@ TEST(Stiffening, SaysWhyWhenTheCatalogueHasNothingStiffer) {
   FrameModel m = lattice_dome(40.0);
   m.sections = {rhs(0.04, 0.12, 0.006)};  // one section: nothing to grow into
   SizingOptions so;
-  SizingResult sizing = size_members(m, so);
+  const LoadSet loads = own_loads(m);
+  SizingResult sizing = size_members(m, so, loads);
   StiffeningOptions o;
   o.buckling_factor_min = 2 * refined_buckling(m, 2, 1).factor;
-  StiffeningResult r =
-      stiffen_for_buckling(m, sizing, std::vector<Vec3>(m.members.size(), Vec3::Zero()), so, {}, {}, o);
+  StiffeningResult r = stiffen_for_buckling(m, sizing, loads, 0, so, {}, {}, o);
   EXPECT_FALSE(r.met);
   EXPECT_NE(r.why.find("no section in the catalogue"), std::string::npos) << r.why;
   EXPECT_EQ(r.members_stiffened, 0);

@@ -60,7 +60,10 @@ W = 1.5
   EXPECT_FALSE((*p.supports[0].select.where)(Vec3(5, 5, 0.02)));
   ASSERT_EQ(p.loads.size(), 1u);
   EXPECT_EQ(p.loads[0].type, LoadType::wind);
-  EXPECT_DOUBLE_EQ(p.combination.at("W"), 1.5);
+  ASSERT_EQ(p.combinations.size(), 1u);
+  EXPECT_EQ(p.combinations[0].name, "ULS");
+  EXPECT_EQ(p.combinations[0].kind, LimitState::ultimate);
+  EXPECT_DOUBLE_EQ(p.combinations[0].factors.at("W"), 1.5);
 }
 
 TEST(ProjectFile, ErrorsNameFileLineAndKey) {

@@ -50,12 +50,15 @@ TEST(FrameJob, DomeFrameIsInEquilibriumAndSized) {
     for (int i = 0; i < m.node_count(); ++i) reactions += s.reactions.segment<3>(6 * i);
     const Vec3 f = applied(m);
     EXPECT_LT((reactions + f).norm(), 1e-9 * f.norm()) << name_of(transfer);
-    // The applied load is the project's: 1.35 G + 1.5 S on the panels, plus the steel's weight.
+    // The applied load is the project's: 1.35 G + 1.5 S on the panels, plus the steel's weight with
+    // the self-weight's factor 1.35.
     double panels = 0;
     for (const auto& c : d.run.report["load_cases"])
       panels += c["factor"].get<double>() * c["resultant_kn"][2].get<double>();
     const double steel_kn = d.run.report["steel_kg"].get<double>() * 9.81e-3;
-    EXPECT_NEAR(f.z(), panels - steel_kn, 1e-6 * std::abs(f.z())) << name_of(transfer);
+    ASSERT_EQ(d.run.report["combinations"].size(), 1u);
+    EXPECT_DOUBLE_EQ(d.run.report["combinations"][0]["member_weight_factor"].get<double>(), 1.35);
+    EXPECT_NEAR(f.z(), panels - 1.35 * steel_kn, 1e-6 * std::abs(f.z())) << name_of(transfer);
     EXPECT_TRUE(d.run.sizing.converged);
     for (size_t i = 0; i < m.members.size(); ++i) {
       if (d.run.sizing.failing[i]) continue;

@@ -1,5 +1,6 @@
 #include "forcegrid/core/area_loads.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace forcegrid {
@@ -62,6 +63,25 @@ std::vector<Vec3> line_load_forces(const std::vector<Vec3>& xyz, const std::vect
     for (int k : e) f[k] += per_length * (0.5 * L);
   }
   return f;
+}
+
+Vec3 plan_centroid(const std::vector<Vec3>& xyz, const Triangles& t) {
+  Vec3 sum = Vec3::Zero();
+  double area = 0;
+  for (const auto& tri : t) {
+    const Vec3 a = xyz[tri[0]], b = xyz[tri[1]], c = xyz[tri[2]];
+    const double plan = 0.5 * std::abs((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+    sum += plan * (a + b + c) / 3;
+    area += plan;
+  }
+  if (!(area > 0)) {
+    sum = Vec3::Zero();
+    for (const Vec3& p : xyz) sum += p;
+    area = std::max<double>(1, static_cast<double>(xyz.size()));
+  }
+  Vec3 c = sum / area;
+  c.z() = 0;
+  return c;
 }
 
 }  // namespace forcegrid

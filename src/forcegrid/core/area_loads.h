@@ -26,6 +26,9 @@ std::vector<Vec3> snow_forces(const std::vector<Vec3>& xyz, const Triangles& t, 
 //! Wind: dynamic pressure q blowing toward d; per unit area f = q (n . d) n with n the triangle's unit
 //! normal (the sign of n cancels): pressure on the windward side, suction on the leeward side.
 std::vector<Vec3> wind_forces(const std::vector<Vec3>& xyz, const Triangles& t, double q, const Vec3& d);
+//! The centroid of the triangles' plan (their projections on z = 0, weighted by plan area), at
+//! height 0; the mean of the nodes when the plan has no area.
+Vec3 plan_centroid(const std::vector<Vec3>& xyz, const Triangles& t);
 //! Line load along edges (node pairs): vector [kN/m] plus radial [kN/m], horizontal and outward from
 //! the vertical axis through axis_point; each edge's share to its two end nodes.
 std::vector<Vec3> line_load_forces(const std::vector<Vec3>& xyz, const std::vector<std::array<int, 2>>& edges,

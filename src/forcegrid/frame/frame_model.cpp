@@ -209,22 +209,12 @@ Eigen::VectorXd FreeFreedoms::translations(const Eigen::VectorXd& r) const {
   return t;
 }
 
-FrameSolution solve_frame(const FrameModel& m) {
+FrameSolution frame_response(const FrameModel& m, const Eigen::SparseMatrix<double>& K, const FreeFreedoms& free,
+                             const Eigen::VectorXd& u, const Eigen::VectorXd& f, const std::vector<Vec12>& equivalent) {
   const int n = m.node_count();
-  const FreeFreedoms free(m);
-  const int dofs = free.count();
-  std::vector<Vec12> equivalent;
-  const Eigen::VectorXd f = load_vector(m, &equivalent);
-  Eigen::SparseMatrix<double> K = frame_stiffness(m);
-  add_skew_springs(m, K);
-  const Eigen::SparseMatrix<double> Kf = free.reduce(K);
-  const Eigen::VectorXd ff = free.reduce(f);
-  Eigen::VectorXd x = SparseCholesky(Kf).solve(ff);
-  if (!x.allFinite()) throw SolverError("frame solve failed");
-
   FrameSolution s;
-  s.dofs = dofs;
-  s.u = free.expand(x);
+  s.dofs = free.count();
+  s.u = u;
   s.reactions = K * s.u - f;
   for (int i = 0; i < 6 * n; ++i)
     if (free.index(i) >= 0) s.reactions(i) = 0;
@@ -254,6 +244,17 @@ FrameSolution solve_frame(const FrameModel& m) {
     s.bending_energy += energy({1, 5, 7, 11}) + energy({2, 4, 8, 10});
   }
   return s;
+}
+
+FrameSolution solve_frame(const FrameModel& m) {
+  const FreeFreedoms free(m);
+  std::vector<Vec12> equivalent;
+  const Eigen::VectorXd f = load_vector(m, &equivalent);
+  Eigen::SparseMatrix<double> K = frame_stiffness(m);
+  add_skew_springs(m, K);
+  Eigen::VectorXd x = SparseCholesky(free.reduce(K)).solve(free.reduce(f));
+  if (!x.allFinite()) throw SolverError("frame solve failed");
+  return frame_response(m, K, free, free.expand(x), f, equivalent);
 }
 
 }  // namespace forcegrid

@@ -86,6 +86,12 @@ class FreeFreedoms {
   int count_ = 0;
 };
 
+//! The solution that displacements u (6 #nodes) of the loads f (6 #nodes, with the members'
+//! equivalent end forces, local axes) give: reactions from K (all freedoms, rollers' springs added),
+//! member forces with the members' own line loads, strain energies.
+FrameSolution frame_response(const FrameModel& model, const Eigen::SparseMatrix<double>& K, const FreeFreedoms& free,
+                             const Eigen::VectorXd& u, const Eigen::VectorXd& f, const std::vector<Vec12>& equivalent);
+
 //! Solves K u = f. Throws InvalidInput naming the free motion and the nodes it moves when the
 //! supports leave the frame (or a part of it) a mechanism.
 FrameSolution solve_frame(const FrameModel& model);

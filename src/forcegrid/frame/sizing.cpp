@@ -55,27 +55,61 @@ bool covers(const Section& a, const Section& b) {
   return a.A >= b.A * (1 - tol) && a.Iy >= b.Iy * (1 - tol) && a.Iz >= b.Iz * (1 - tol);
 }
 
+namespace {
+
+//! r's primary solution, utilisations and governing combinations from its analyses r.combinations.
+void take_envelope(FrameModel& m, const SizingOptions& o, const LoadSet& loads, SizingResult& r) {
+  const std::vector<double> length = member_lengths(m);
+  r.solution = r.combinations.at(loads.primary);
+  apply_combination(m, loads, loads.primary, o.member_weight);
+  const size_t count = m.members.size();
+  r.utilisation.assign(count, 0);
+  r.governing.assign(count, loads.primary);
+  for (int c : ultimate_combinations(loads))
+    for (size_t i = 0; i < count; ++i) {
+      const double u =
+          utilisation(m.sections[m.members[i].section], r.combinations[c].members[i], m.material.E, length[i], o);
+      if (u > r.utilisation[i]) r.utilisation[i] = u, r.governing[i] = c;
+    }
+}
+
+}  // namespace
+
+void analyse_combinations(FrameModel& m, const SizingOptions& o, const LoadSet& loads, SizingResult& r) {
+  r.combinations = solve_combinations(m, loads, o.member_weight);
+  take_envelope(m, o, loads, r);
+}
+
 SizingResult size_members(FrameModel& m, const SizingOptions& o, const std::vector<int>& member_catalogue,
                           std::vector<std::vector<int>> catalogues, const std::vector<int>& floor) {
+  return size_members(m, o, own_loads(m), member_catalogue, std::move(catalogues), floor);
+}
+
+SizingResult size_members(FrameModel& m, const SizingOptions& o, const LoadSet& loads,
+                          const std::vector<int>& member_catalogue, std::vector<std::vector<int>> catalogues,
+                          const std::vector<int>& floor) {
   SizingResult r;
-  std::vector<Vec3> base;
-  for (const auto& e : m.members) base.push_back(e.load);
   const size_t count = m.members.size();
   const std::vector<double> length = member_lengths(m);
+  const std::vector<int> ultimate = ultimate_combinations(loads);
   catalogues = sorted_catalogues(m, std::move(catalogues));
   auto allowed = [&](size_t i, int k) { return floor.empty() || covers(m.sections[k], m.sections[floor[i]]); };
+  auto carries = [&](size_t i, int k, const std::vector<FrameSolution>& by_combination) {
+    for (int c : ultimate)
+      if (utilisation(m.sections[k], by_combination[c].members[i], m.material.E, length[i], o) > 1.0) return false;
+    return true;
+  };
   for (size_t i = 0; i < count; ++i)
     m.members[i].section = floor.empty() ? catalogue_of(catalogues, member_catalogue, i).front() : floor[i];
   r.failing.assign(count, 0);
   for (r.iterations = 1; r.iterations <= o.max_iterations; ++r.iterations) {
-    if (o.member_weight > 0) apply_member_weight(m, base, o.member_weight);
-    r.solution = solve_frame(m);
+    std::vector<FrameSolution> by_combination = solve_combinations(m, loads, o.member_weight);
     bool changed = false;
     for (size_t i = 0; i < count; ++i) {
       const std::vector<int>& by_mass = catalogue_of(catalogues, member_catalogue, i);
       int pick = -1;
       for (int k : by_mass)
-        if (allowed(i, k) && utilisation(m.sections[k], r.solution.members[i], m.material.E, length[i], o) <= 1.0) {
+        if (allowed(i, k) && carries(i, k, by_combination)) {
           pick = k;
           break;
         }
@@ -90,19 +124,15 @@ SizingResult size_members(FrameModel& m, const SizingOptions& o, const std::vect
         changed = true;
       }
     }
-    if (!changed) {
+    if (!changed) {  // the last analysis is of the final sections
       r.converged = true;
-      break;
+      r.combinations = std::move(by_combination);
+      take_envelope(m, o, loads, r);
+      return r;
     }
   }
-  if (!r.converged) {
-    r.iterations = o.max_iterations;
-    if (o.member_weight > 0) apply_member_weight(m, base, o.member_weight);
-    r.solution = solve_frame(m);
-  }
-  r.utilisation.resize(count);
-  for (size_t i = 0; i < count; ++i)
-    r.utilisation[i] = utilisation(m.sections[m.members[i].section], r.solution.members[i], m.material.E, length[i], o);
+  r.iterations = o.max_iterations;
+  analyse_combinations(m, o, loads, r);
   return r;
 }
 

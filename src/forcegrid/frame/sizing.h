@@ -5,7 +5,7 @@
 // member); re-analyse and re-size until no section changes.
 #include <vector>
 
-#include "forcegrid/frame/frame_model.h"
+#include "forcegrid/frame/load_cases.h"
 
 namespace forcegrid {
 
@@ -33,22 +33,33 @@ double utilisation(const Section& s, const MemberForces& f, double E, double len
 const char* governing_term(const Section& s, const MemberForces& f, double E, double length, const SizingOptions& o);
 
 struct SizingResult {
-  FrameSolution solution;           //!< the analysis with the final sections
-  std::vector<double> utilisation;  //!< #members
-  std::vector<char> failing;        //!< #members: no section of the catalogue satisfies u <= 1
+  FrameSolution solution;                   //!< the analysis of the primary combination, final sections
+  std::vector<FrameSolution> combinations;  //!< the analysis of every combination of the load set
+  std::vector<double> utilisation;          //!< #members: the largest over the ultimate combinations
+  std::vector<int> governing;               //!< #members: the combination of that largest u
+  std::vector<char> failing;                //!< #members: no section of the catalogue satisfies u <= 1
   int iterations = 0;
   bool converged = false;
 };
 
-//! Sizes model's members in place: each takes the lightest section of its catalogue. catalogues:
-//! lists of indices into model.sections (empty: one catalogue of all sections); member_catalogue:
-//! #members index into catalogues (empty: all 0). With member_weight, each member's uniform load is
-//! the load it came with plus its own weight. floor (#members section indices, or empty): each
-//! member starts there and only takes sections at least as large in A, Iy and Iz (the stiffening
-//! for stability is kept while the strength is checked again).
+//! Sizes model's members in place for every ultimate combination of loads: each takes the lightest
+//! section of its catalogue with u <= 1 in all of them. catalogues: lists of indices into
+//! model.sections (empty: one catalogue of all sections); member_catalogue: #members index into
+//! catalogues (empty: all 0). With member_weight, the members' own weight is a load case of each
+//! combination (its weight factor). floor (#members section indices, or empty): each member starts
+//! there and only takes sections at least as large in A, Iy and Iz (the stiffening for stability is
+//! kept while the strength is checked again). The model is left carrying the primary combination.
+SizingResult size_members(FrameModel& model, const SizingOptions& options, const LoadSet& loads,
+                          const std::vector<int>& member_catalogue = {}, std::vector<std::vector<int>> catalogues = {},
+                          const std::vector<int>& floor = {});
+//! The same for the model's own loads (one case, one combination; own_loads).
 SizingResult size_members(FrameModel& model, const SizingOptions& options,
                           const std::vector<int>& member_catalogue = {}, std::vector<std::vector<int>> catalogues = {},
                           const std::vector<int>& floor = {});
+
+//! r's analyses, utilisations and governing combinations for the model's sections as they are
+//! (the model is left carrying the primary combination).
+void analyse_combinations(FrameModel& model, const SizingOptions& options, const LoadSet& loads, SizingResult& r);
 
 //! The catalogues as size_members reads them: one of every section of m when empty; each lightest first.
 std::vector<std::vector<int>> sorted_catalogues(const FrameModel& m, std::vector<std::vector<int>> catalogues);

@@ -70,7 +70,7 @@ std::vector<MemberForces> worst_of_elements(const RefinedFrame& r, const std::ve
 
 }  // namespace
 
-StabilityDesign design_for_stability(FrameModel& m, SizingResult& sizing, const std::vector<Vec3>& base,
+StabilityDesign design_for_stability(FrameModel& m, SizingResult& sizing, const LoadSet& loads, int combination,
                                      const SizingOptions& so, const std::vector<int>& member_catalogue,
                                      const std::vector<std::vector<int>>& catalogues, const StabilityDesignOptions& o) {
   StabilityDesign d;
@@ -87,7 +87,7 @@ StabilityDesign design_for_stability(FrameModel& m, SizingResult& sizing, const 
   }
   d.imperfection_rule = rule;
   StiffeningOptions st = o.stiffening;
-  d.stiffening = stiffen_for_buckling(m, sizing, base, so, member_catalogue, catalogues, st);
+  d.stiffening = stiffen_for_buckling(m, sizing, loads, combination, so, member_catalogue, catalogues, st);
   if (!o.second_order) return d;
   const auto t0 = Clock::now();
   for (d.rounds = 1; d.rounds <= o.max_rounds; ++d.rounds) {
@@ -95,6 +95,7 @@ StabilityDesign design_for_stability(FrameModel& m, SizingResult& sizing, const 
     // Elements per rod in the nonlinear analyses: one where the lowest mode is global (one element's
     // lambda_cr within 2 % of the refined one's: no member buckles between its joints, and the
     // strength check's column curve covers each member's own buckling), else the refined count.
+    apply_combination(m, loads, combination, so.member_weight);
     const double one = refined_buckling(m, 1, 1).factor, refined = d.stiffening.buckling.factor;
     d.path_elements_per_rod =
         std::isfinite(one) && std::isfinite(refined) && std::abs(one / refined - 1) < 0.02 ? 1 : st.elements_per_member;
@@ -127,8 +128,7 @@ StabilityDesign design_for_stability(FrameModel& m, SizingResult& sizing, const 
         }
       }
       if (!grown) break;
-      for (int i = 0; i < count; ++i) m.members[i].load = base[i];
-      if (so.member_weight > 0) apply_member_weight(m, base, so.member_weight);
+      apply_combination(m, loads, combination, so.member_weight);
       for (int e = 0; e < count * imp.frame.elements_per_member; ++e)
         imp.frame.model.members[e].section = m.members[e / imp.frame.elements_per_member].section,
         imp.frame.model.members[e].load = m.members[e / imp.frame.elements_per_member].load;
@@ -149,15 +149,39 @@ StabilityDesign design_for_stability(FrameModel& m, SizingResult& sizing, const 
     const double lambda = d.stiffening.buckling.factor;
     if (!(limit > 0) || !std::isfinite(lambda)) break;
     st.buckling_factor_min = std::max(st.buckling_factor_min, 1.05 * lambda * o.stability_factor_min / limit);
-    for (int i = 0; i < count; ++i) m.members[i].load = base[i];
-    d.stiffening = stiffen_for_buckling(m, sizing, base, so, member_catalogue, catalogues, st);
+    d.stiffening = stiffen_for_buckling(m, sizing, loads, combination, so, member_catalogue, catalogues, st);
     if (!d.stiffening.met) break;  // the catalogue can stiffen no further
   }
   d.seconds_path = seconds_since(t0);
-  for (int i = 0; i < count; ++i) m.members[i].load = base[i];
-  if (so.member_weight > 0) apply_member_weight(m, base, so.member_weight);
-  sizing.solution = solve_frame(m);
+  analyse_combinations(m, so, loads, sizing);
   return d;
+}
+
+CombinedStability design_for_combinations(FrameModel& m, SizingResult& sizing, const LoadSet& loads,
+                                          const SizingOptions& so, const std::vector<int>& member_catalogue,
+                                          const std::vector<std::vector<int>>& catalogues,
+                                          const StabilityDesignOptions& o, int max_passes) {
+  CombinedStability out;
+  out.by_combination.resize(loads.combinations.size());
+  auto sections = [&] {
+    std::vector<int> s;
+    for (const FrameMember& e : m.members) s.push_back(e.section);
+    return s;
+  };
+  for (out.passes = 1; out.passes <= max_passes; ++out.passes) {
+    const std::vector<int> before = sections();
+    for (int c : ultimate_combinations(loads))
+      out.by_combination[c] = design_for_stability(m, sizing, loads, c, so, member_catalogue, catalogues, o);
+    out.settled = sections() == before;
+    if (out.settled) break;
+    // One combination alone needs no second pass: nothing else was designed before it changed.
+    if (ultimate_combinations(loads).size() == 1) {
+      out.settled = true;
+      break;
+    }
+  }
+  out.passes = std::min(out.passes, max_passes);
+  return out;
 }
 
 }  // namespace forcegrid

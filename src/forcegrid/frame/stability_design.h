@@ -51,10 +51,25 @@ struct StabilityDesign {
 //! The horizontal span of the nodes: the largest extent of their plan over 180 directions.
 double plan_span(const std::vector<Vec3>& xyz);
 
-//! Sizes m (already sized for strength in sizing; base: member line loads without their weight)
-//! for stability as described above. sizing keeps the last first-order analysis.
-StabilityDesign design_for_stability(FrameModel& m, SizingResult& sizing, const std::vector<Vec3>& base,
+//! Sizes m (already sized for strength in sizing under loads) for stability under combination
+//! `combination` of loads as described above; the strength is kept for every ultimate combination.
+//! sizing keeps the last first-order analyses; m is left carrying the primary combination.
+StabilityDesign design_for_stability(FrameModel& m, SizingResult& sizing, const LoadSet& loads, int combination,
                                      const SizingOptions& so, const std::vector<int>& member_catalogue,
                                      const std::vector<std::vector<int>>& catalogues, const StabilityDesignOptions& o);
+
+//! The stability design for every ultimate combination of loads: design_for_stability for each in
+//! turn, sections only growing, and again until a pass over all of them changes no section (at most
+//! max_passes). Returns one design per combination of loads (those of serviceability ones empty);
+//! passes: how many were made, settled: whether the last changed nothing.
+struct CombinedStability {
+  std::vector<StabilityDesign> by_combination;
+  int passes = 0;
+  bool settled = false;
+};
+CombinedStability design_for_combinations(FrameModel& m, SizingResult& sizing, const LoadSet& loads,
+                                          const SizingOptions& so, const std::vector<int>& member_catalogue,
+                                          const std::vector<std::vector<int>>& catalogues,
+                                          const StabilityDesignOptions& o, int max_passes = 3);
 
 }  // namespace forcegrid

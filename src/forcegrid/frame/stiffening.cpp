@@ -40,7 +40,7 @@ BucklingResult refined_buckling(const FrameModel& m, int n, int modes) {
   return b;
 }
 
-StiffeningResult stiffen_for_buckling(FrameModel& m, SizingResult& sizing, const std::vector<Vec3>& base,
+StiffeningResult stiffen_for_buckling(FrameModel& m, SizingResult& sizing, const LoadSet& loads, int combination,
                                       const SizingOptions& so, const std::vector<int>& member_catalogue,
                                       const std::vector<std::vector<int>>& given, const StiffeningOptions& o) {
   StiffeningResult out;
@@ -50,6 +50,7 @@ StiffeningResult stiffen_for_buckling(FrameModel& m, SizingResult& sizing, const
   std::vector<int> start(count);
   for (int i = 0; i < count; ++i) start[i] = m.members[i].section;
   for (out.rounds = 1;; ++out.rounds) {
+    apply_combination(m, loads, combination, so.member_weight);
     const RefinedFrame r = refine_members(m, o.elements_per_member);
     const FrameSolution solution = solve_frame(r.model);
     out.buckling = buckling_factor(r.model, solution, o.modes);
@@ -126,9 +127,9 @@ StiffeningResult stiffen_for_buckling(FrameModel& m, SizingResult& sizing, const
     // The strength again, sections only growing: stiffer members draw more force.
     std::vector<int> floor(count);
     for (int i = 0; i < count; ++i) floor[i] = m.members[i].section;
-    for (int i = 0; i < count; ++i) m.members[i].load = base[i];
-    sizing = size_members(m, so, member_catalogue, catalogues, floor);
+    sizing = size_members(m, so, loads, member_catalogue, catalogues, floor);
   }
+  apply_combination(m, loads, loads.primary, so.member_weight);
   for (int i = 0; i < count; ++i) out.members_stiffened += m.members[i].section != start[i];
   out.elements_per_member = o.elements_per_member;
   if (!out.buckling.modes.empty()) out.refined_mode = out.buckling.modes[0];

@@ -35,12 +35,13 @@ struct StiffeningResult {
   std::string why;   //!< when not met: what stopped the stiffening
 };
 
-//! The buckling factors of m with each member cut into n elements, under m's loads.
+//! The buckling factors of m with each member cut into n elements, under m's loads as they are.
 BucklingResult refined_buckling(const FrameModel& m, int n, int modes);
 
-//! Stiffens m (sized for strength in sizing, member line loads base without their weight) until
-//! lambda_cr >= o.buckling_factor_min; sizing is updated with the final analysis.
-StiffeningResult stiffen_for_buckling(FrameModel& m, SizingResult& sizing, const std::vector<Vec3>& base,
+//! Stiffens m (sized for strength in sizing under loads) until lambda_cr under combination
+//! `combination` of loads is at least o.buckling_factor_min; the strength is checked again for every
+//! ultimate combination, and sizing is updated with the final analysis.
+StiffeningResult stiffen_for_buckling(FrameModel& m, SizingResult& sizing, const LoadSet& loads, int combination,
                                       const SizingOptions& so, const std::vector<int>& member_catalogue,
                                       const std::vector<std::vector<int>>& catalogues, const StiffeningOptions& o);
 

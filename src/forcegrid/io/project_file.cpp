@@ -308,18 +308,72 @@ void read_supports(const toml::table& root, const Reader& r, Project& p) {
   }
 }
 
+//! The suffix that names a direction of a load ("+x" along an axis, else its number from 1).
+std::string direction_suffix(const Vec3& d, size_t index) {
+  const Vec3 u = d.normalized();
+  for (int axis = 0; axis < 3; ++axis)
+    if (std::abs(std::abs(u(axis)) - 1) < 1e-9) return std::string(u(axis) > 0 ? "+" : "-") + "xyz"[axis];
+  return std::to_string(index + 1);
+}
+
+//! The loads one [[load]] table stands for: itself, or one per wind direction (`directions`) or
+//! per half of the plan (snow, `pattern = "half"`), named group/suffix.
+std::vector<LoadSpec> expand_load(const toml::table& l, const Reader& r, LoadSpec spec) {
+  const std::vector<Vec3> directions = r.points(l, "directions", 3, "load", "[x, y, z]", false);
+  const std::string pattern = r.text(l, "pattern", "uniform", "load");
+  if (!directions.empty()) {
+    if (spec.type != LoadType::wind) r.fail(l.get("directions"), "load.directions is for wind loads only");
+    if (l.get("direction")) r.fail(l.get("directions"), "load: give direction or directions, not both");
+    std::vector<LoadSpec> out;
+    for (size_t k = 0; k < directions.size(); ++k) {
+      if (directions[k].norm() == 0) r.fail(l.get("directions"), "load.directions must not hold a zero direction");
+      LoadSpec one = spec;
+      one.direction = directions[k];
+      one.group = spec.name;
+      one.name = spec.name + "/" + direction_suffix(directions[k], k);
+      out.push_back(one);
+    }
+    return out;
+  }
+  if (pattern != "uniform" && pattern != "half")
+    r.fail(l.get("pattern"), "load.pattern must be \"uniform\" or \"half\", not \"" + pattern + "\"");
+  const Vec3 axis = r.vec3(l, "half_axis", Vec3::UnitX(), "load");
+  if (l.get("half_axis") && pattern != "half") r.fail(l.get("half_axis"), "load.half_axis needs pattern = \"half\"");
+  if (pattern == "uniform") return {spec};
+  if (spec.type != LoadType::snow) r.fail(l.get("pattern"), "load.pattern = \"half\" is for snow loads only");
+  if (Vec3(axis.x(), axis.y(), 0).norm() < 1e-9 * axis.norm() || axis.norm() == 0)
+    r.fail(l.get("half_axis"), "load.half_axis must be a horizontal direction (the plan is split normal to it)");
+  spec.half_axis = Vec3(axis.x(), axis.y(), 0).normalized();
+  const std::string label = direction_suffix(spec.half_axis, 0);
+  std::vector<LoadSpec> out;
+  for (int side : {-1, 1}) {
+    LoadSpec one = spec;
+    one.half = side;
+    one.group = spec.name;
+    one.name =
+        spec.name + "/" +
+        (label.size() == 2 ? std::string(1, label[1]) + (side < 0 ? "-" : "+") : std::to_string(side < 0 ? 1 : 2));
+    out.push_back(one);
+  }
+  return out;
+}
+
 //! [[load]]: the load cases; their names are unique.
 void read_loads(const toml::table& root, const Reader& r, Project& p) {
   const std::vector<const toml::table*> load_tables = tables_of(root, r, "load");
+  std::vector<const toml::table*> table_of;  // the [[load]] of each expanded load
   for (const toml::table* l : load_tables) {
     std::string where = p.path + ":" + std::to_string(l->source().begin.line) + " [[load]]";
     r.only(*l, "[[load]]",
-           {"name", "type", "value", "direction", "vector", "point", "radial", "where", "loops", "edges"});
+           {"name", "type", "value", "direction", "directions", "pattern", "half_axis", "vector", "point", "radial",
+            "where", "loops", "edges"});
     LoadSpec spec;
     spec.describe = where;
     spec.type =
         r.choice(*l, "type", LoadType::self_weight, "load", {"self_weight", "snow", "wind", "point", "line"}, l);
     spec.name = r.text(*l, "name", name_of(spec.type), "load");
+    if (spec.name.empty() || spec.name.find('/') != std::string::npos)
+      r.fail(l->get("name"), "load.name must be a name without '/' (it separates a load's directions or halves)");
     spec.value = r.number(*l, "value", 0.0, "load");
     spec.direction = r.vec3(*l, "direction", Vec3::UnitX(), "load");
     if (spec.type == LoadType::wind && spec.direction.norm() == 0)
@@ -331,38 +385,166 @@ void read_loads(const toml::table& root, const Reader& r, Project& p) {
     if (spec.type == LoadType::point && !l->get("point")) r.fail(l, "a point load needs point = [x, y, z]");
     if (spec.type == LoadType::line && !spec.select.where && spec.select.loops.empty() && spec.select.edges.empty())
       r.fail(l, "a line load needs where, loops or edges");
-    p.loads.push_back(spec);
+    for (LoadSpec& one : expand_load(*l, r, spec)) {
+      p.loads.push_back(std::move(one));
+      table_of.push_back(l);
+    }
   }
-  // Load names are what a combination refers to: each must be unique.
+  // Load names are what a combination refers to: each must be unique, and no load may be named as
+  // another's group.
   for (size_t i = 0; i < p.loads.size(); ++i) {
     for (size_t j = 0; j < i; ++j)
-      if (p.loads[j].name == p.loads[i].name)
-        r.fail(load_tables[i], "load.name '" + p.loads[i].name + "' is used by two loads (the other: " +
-                                   p.loads[j].describe + "); a combination could not tell them apart");
+      if (p.loads[j].name == p.loads[i].name || p.loads[j].group == p.loads[i].name ||
+          (!p.loads[i].group.empty() && p.loads[j].name == p.loads[i].group && table_of[i] != table_of[j]))
+        r.fail(table_of[i], "load.name '" + (p.loads[i].group.empty() ? p.loads[i].name : p.loads[i].group) +
+                                "' is used by two loads (the other: " + p.loads[j].describe +
+                                "); a combination could not tell them apart");
   }
 }
 
-//! [combination]: a factor for each load, every key naming one.
-void read_combination(const toml::table& root, const Reader& r, Project& p) {
+//! "G, S (S/x-, S/x+), W (W/+x, W/-x)": the names a combination may use, for messages.
+std::string load_names(const Project& p) {
+  if (p.loads.empty()) return "the project defines none";
   std::string names;
-  for (size_t i = 0; i < p.loads.size(); ++i) names += (i ? ", " : "") + p.loads[i].name;
-  if (const toml::table* c = table(root, "combination", r))
-    for (const auto& [k, v] : *c) {
+  for (size_t i = 0; i < p.loads.size(); ++i) {
+    const LoadSpec& l = p.loads[i];
+    const bool first_of_group = !l.group.empty() && (i == 0 || p.loads[i - 1].group != l.group);
+    const bool last_of_group = !l.group.empty() && (i + 1 == p.loads.size() || p.loads[i + 1].group != l.group);
+    if (l.group.empty() || first_of_group)
+      names += std::string(names.empty() ? "" : ", ") + (l.group.empty() ? l.name : l.group);
+    if (first_of_group) names += " (";
+    if (!l.group.empty()) names += (first_of_group ? "" : ", ") + l.name;
+    if (last_of_group) names += ")";
+  }
+  return "the loads are: " + names;
+}
+
+//! A combination as written: factors by load or group name, and where it stands.
+struct WrittenCombination {
+  CombinationSpec spec;
+  std::vector<std::pair<std::string, const toml::node*>> keys;
+};
+
+//! The loads a factor's key names: one load, or every load of a group. Fails naming the loads.
+std::vector<const LoadSpec*> named_loads(const Project& p, const Reader& r, const std::string& key,
+                                         const toml::node* at, const std::string& where) {
+  std::vector<const LoadSpec*> out;
+  for (const LoadSpec& l : p.loads)
+    if (l.name == key || l.group == key) out.push_back(&l);
+  if (out.empty()) r.fail(at, where + key + " names no load (" + load_names(p) + ")");
+  return out;
+}
+
+//! Expands c over the groups it names: one combination per choice of a member of each group.
+void expand_combination(const Project& p, const Reader& r, const WrittenCombination& c, const std::string& where,
+                        std::vector<CombinationSpec>& out) {
+  std::vector<CombinationSpec> partial{c.spec};
+  partial[0].factors.clear();
+  std::vector<std::string> suffix{""};
+  for (const auto& [key, node] : c.keys) {
+    const double factor = c.spec.factors.at(key);
+    const std::vector<const LoadSpec*> loads = named_loads(p, r, key, node, where);
+    if (loads.size() == 1) {
+      for (CombinationSpec& s : partial) s.factors[loads[0]->name] = factor;
+      continue;
+    }
+    std::vector<CombinationSpec> next;
+    std::vector<std::string> next_suffix;
+    for (size_t i = 0; i < partial.size(); ++i)
+      for (const LoadSpec* l : loads) {
+        next.push_back(partial[i]);
+        next.back().factors[l->name] = factor;
+        next_suffix.push_back(suffix[i] + (suffix[i].empty() ? "" : ", ") + l->name);
+      }
+    partial = std::move(next);
+    suffix = std::move(next_suffix);
+  }
+  for (size_t i = 0; i < partial.size(); ++i) {
+    if (!suffix[i].empty()) partial[i].name += " (" + suffix[i] + ")";
+    out.push_back(partial[i]);
+  }
+}
+
+//! [[combination]] (name, kind, factors) or a single [combination] table of factors (one ultimate
+//! combination, "ULS"); none: one ultimate combination of every load at factor 1.
+void read_combination(const toml::table& root, const Reader& r, Project& p) {
+  std::vector<WrittenCombination> written;
+  auto factors_of = [&](const toml::table& t, WrittenCombination& c, const std::string& where) {
+    for (const auto& [k, v] : t) {
       const std::string key(k.str());
       auto d = v.value<double>();
-      if (!d || !std::isfinite(*d)) r.fail(&v, "combination." + key + " must be a number");
-      const bool known = std::any_of(p.loads.begin(), p.loads.end(), [&](const LoadSpec& l) { return l.name == key; });
-      if (!known)
-        r.fail(&v, "combination." + key + " names no load (" +
-                       (p.loads.empty() ? std::string("the project defines none") : "the loads are: " + names) + ")");
-      p.combination[key] = *d;
+      if (!d || !std::isfinite(*d) || !(v.is_floating_point() || v.is_integer()))
+        r.fail(&v, where + key + " must be a number");
+      c.spec.factors[key] = *d;
+      c.keys.push_back({key, &v});
     }
+  };
+  const toml::node* n = root.get("combination");
+  if (!n) {
+    WrittenCombination c;
+    c.spec.name = "ULS";
+    c.spec.describe = p.path + ": every load at factor 1 (no [combination])";
+    for (const LoadSpec& l : p.loads) {
+      const std::string key = l.group.empty() ? l.name : l.group;
+      if (!c.spec.factors.count(key)) c.keys.push_back({key, nullptr});
+      c.spec.factors[key] = 1.0;
+    }
+    written.push_back(c);
+  } else if (const toml::table* t = n->as_table()) {
+    WrittenCombination c;
+    c.spec.name = "ULS";
+    c.spec.describe = p.path + ":" + std::to_string(t->source().begin.line) + " [combination]";
+    factors_of(*t, c, "combination.");
+    written.push_back(c);
+  } else {
+    for (const toml::table* t : tables_of(root, r, "combination")) {
+      const size_t index = written.size() + 1;
+      r.only(*t, "[[combination]]", {"name", "kind", "factors"});
+      WrittenCombination c;
+      c.spec.name = r.text(*t, "name", "C" + std::to_string(index), "combination");
+      c.spec.kind = r.choice(*t, "kind", LimitState::ultimate, "combination", {"uls", "sls"});
+      c.spec.describe =
+          p.path + ":" + std::to_string(t->source().begin.line) + " [[combination]] '" + c.spec.name + "'";
+      const toml::node* f = t->get("factors");
+      if (!f || !f->is_table() || f->as_table()->empty())
+        r.fail(f ? f : t, "[[combination]] '" + c.spec.name + "' needs factors = { LOAD = factor, ... }");
+      factors_of(*f->as_table(), c, "combination '" + c.spec.name + "' factors.");
+      written.push_back(c);
+    }
+  }
+  for (const WrittenCombination& c : written) {
+    const std::string where = c.spec.describe.find("[[combination]]") != std::string::npos
+                                  ? "combination '" + c.spec.name + "' factors."
+                                  : "combination.";
+    expand_combination(p, r, c, where, p.combinations);
+  }
+  for (size_t i = 0; i < p.combinations.size(); ++i)
+    for (size_t j = 0; j < i; ++j)
+      if (p.combinations[i].name == p.combinations[j].name)
+        r.fail(n, "two combinations are named '" + p.combinations[i].name + "' (" + p.combinations[j].describe +
+                      " and " + p.combinations[i].describe + ")");
 }
 
 //! [trajectories]: family, spacing and manual seeds.
 void read_trajectories(const toml::table& root, const Reader& r, Project& p) {
   if (const toml::table* t = table(root, "trajectories", r)) {
-    r.only(*t, "[trajectories]", {"family", "spacing", "seeds", "seeds_uv"});
+    r.only(*t, "[trajectories]", {"family", "spacing", "seeds", "seeds_uv", "combination"});
+    p.trajectory_combination = r.text(*t, "combination", "", "trajectories");
+    if (t->get("combination")) {
+      std::string names, expanded;
+      bool found = false;
+      for (const CombinationSpec& c : p.combinations) {
+        names += (names.empty() ? "" : ", ") + c.name;
+        found = found || c.name == p.trajectory_combination;
+        if (c.name.rfind(p.trajectory_combination + " (", 0) == 0) expanded += (expanded.empty() ? "" : ", ") + c.name;
+      }
+      if (!found && !expanded.empty())
+        r.fail(t->get("combination"), "trajectories.combination '" + p.trajectory_combination +
+                                          "' stands for several combinations (" + expanded + "): name one");
+      if (!found)
+        r.fail(t->get("combination"), "trajectories.combination '" + p.trajectory_combination +
+                                          "' names no combination (the combinations are: " + names + ")");
+    }
     p.trajectory_family = r.choice(*t, "family", p.trajectory_family, "trajectories", {"n1", "n2", "dominant", "both"});
     p.trajectory_spacing = r.number(*t, "spacing", 0.0, "trajectories");
     if (p.trajectory_spacing < 0) r.fail(t->get("spacing"), "trajectories.spacing must be positive");
@@ -379,7 +561,7 @@ void read_frame(const toml::table& root, const Reader& r, Project& p) {
     r.only(*f, "[frame]",
            {"design_strength", "yield_strength", "catalogue", "boundary_catalogue", "orientation", "load_transfer",
             "self_weight", "reference_section", "buckling_factor_min", "elements_per_rod", "analysis",
-            "stability_factor_min", "imperfection_amplitude", "imperfection_modes"});
+            "stability_factor_min", "imperfection_amplitude", "imperfection_modes", "deflection_limit"});
     FrameSpec& fs = p.frame;
     fs.design_strength = r.number(*f, "design_strength", fs.design_strength, "frame");
     fs.yield_strength = r.number(*f, "yield_strength", fs.yield_strength, "frame");
@@ -418,19 +600,24 @@ void read_frame(const toml::table& root, const Reader& r, Project& p) {
     if (!(fs.stability_factor_min > 0))
       r.fail(f->get("stability_factor_min"), "frame.stability_factor_min must be positive");
     fs.buckling_factor_min = fs.second_order ? fs.stability_factor_min : 10.0;
-    if (const toml::node* a = f->get("imperfection_amplitude")) {
+    // A length in metres, or "span/N" kept as -N.
+    auto length_or_span = [&](const char* key, double& value) {
+      const toml::node* a = f->get(key);
+      if (!a) return;
       if (a->is_string()) {
         const std::string text = *a->value<std::string>();
         char* end = nullptr;
         const double n = text.rfind("span/", 0) == 0 ? std::strtod(text.c_str() + 5, &end) : 0;
         if (!(n > 0) || !end || *end)
-          r.fail(a, "frame.imperfection_amplitude must be metres or \"span/N\", not \"" + text + "\"");
-        fs.imperfection = -n;
+          r.fail(a, std::string("frame.") + key + " must be metres or \"span/N\", not \"" + text + "\"");
+        value = -n;
       } else {
-        fs.imperfection = r.number(*f, "imperfection_amplitude", 0, "frame");
-        if (!(fs.imperfection >= 0)) r.fail(a, "frame.imperfection_amplitude must not be negative [m] (or \"span/N\")");
+        value = r.number(*f, key, 0, "frame");
+        if (!(value >= 0)) r.fail(a, std::string("frame.") + key + " must not be negative [m] (or \"span/N\")");
       }
-    }
+    };
+    length_or_span("imperfection_amplitude", fs.imperfection);
+    length_or_span("deflection_limit", fs.deflection_limit);
     if (const toml::node* n = f->get("imperfection_modes")) {
       const auto count = n->value<int64_t>();
       if (!n->is_integer() || !count || *count < 1 || *count > 10)
@@ -543,17 +730,34 @@ Project read_table(const toml::table& root, const std::string& path) {
 
 namespace forcegrid {
 
-double load_factor(const Project& p, const LoadSpec& l) {
-  if (p.combination.empty()) return 1.0;
-  auto it = p.combination.find(l.name);
-  return it == p.combination.end() ? 0.0 : it->second;
+double load_factor(const CombinationSpec& c, const LoadSpec& l) {
+  auto it = c.factors.find(l.name);
+  return it == c.factors.end() ? 0.0 : it->second;
+}
+
+std::vector<CombinationSpec> combinations_of(const Project& p) {
+  if (!p.combinations.empty()) return p.combinations;
+  CombinationSpec all;
+  all.name = "ULS";
+  for (const LoadSpec& l : p.loads) all.factors[l.name] = 1.0;
+  return {all};
+}
+
+CombinationSpec guiding_combination(const Project& p) {
+  const std::vector<CombinationSpec> all = combinations_of(p);
+  for (const CombinationSpec& c : all)
+    if (c.name == p.trajectory_combination) return c;
+  for (const CombinationSpec& c : all)
+    if (c.kind == LimitState::ultimate) return c;
+  return all.front();
 }
 
 std::vector<std::string> loads_left_out(const Project& p) {
   std::vector<std::string> out;
-  if (p.combination.empty()) return out;
+  const std::vector<CombinationSpec> all = combinations_of(p);
   for (const LoadSpec& l : p.loads)
-    if (!p.combination.count(l.name)) out.push_back(l.name);
+    if (std::none_of(all.begin(), all.end(), [&](const CombinationSpec& c) { return c.factors.count(l.name) > 0; }))
+      out.push_back(l.name);
   return out;
 }
 
@@ -570,5 +774,6 @@ const char* name_of(LoadTransfer t) { return std::array{"nodes", "rods"}[static_
 const char* name_of(TrajectoryFamilies f) { return std::array{"n1", "n2", "dominant", "both"}[static_cast<int>(f)]; }
 const char* name_of(GridLayout l) { return std::array{"plain", "guided", "principal"}[static_cast<int>(l)]; }
 const char* name_of(Bracing b) { return std::array{"diagonal", "none"}[static_cast<int>(b)]; }
+const char* name_of(LimitState k) { return std::array{"uls", "sls"}[static_cast<int>(k)]; }
 
 }  // namespace forcegrid

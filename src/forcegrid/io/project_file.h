@@ -1,6 +1,6 @@
 #pragma once
 // The project file (TOML): one design — surface, grid size, shell material, supports, loads and
-// their combination, trajectories, frame, output. Keys: README.md and docs/; an unknown
+// their combinations, trajectories, frame, output. Keys: README.md and docs/; an unknown
 // key, a value of the wrong type or a missing file is InvalidInput naming file, line and key.
 #include <map>
 #include <optional>
@@ -58,7 +58,23 @@ struct LoadSpec {
   Vec3 point = Vec3::Zero();       //!< point load position [m]
   double radial = 0;               //!< line: outward horizontal [kN/m]
   BoundarySelection select;        //!< line loads
+  //! A [[load]] with `directions` (wind) or `pattern = "half"` (snow) becomes one load per direction
+  //! or half, named group/suffix ("W/+x", "S/x-"); group is the [[load]]'s own name, empty otherwise.
+  std::string group;
+  int half = 0;                    //!< snow on half the plan: -1 or +1, the side of half_axis (0: all of it)
+  Vec3 half_axis = Vec3::UnitX();  //!< horizontal; the plan is split through its centroid, normal to it
   std::string describe;
+};
+
+enum class LimitState { ultimate, serviceability };  //!< `kind = "uls" | "sls"`
+const char* name_of(LimitState k);
+
+//! One combination of the loads: a factor per load name (a load it does not name has factor 0).
+struct CombinationSpec {
+  std::string name;
+  LimitState kind = LimitState::ultimate;
+  std::map<std::string, double> factors;
+  std::string describe;  //!< "project.toml:40 [[combination]] 'ULS1'" for messages
 };
 
 //! The [frame] table: how the grid's rods are analysed and sized (docs/frame.md).
@@ -86,6 +102,9 @@ struct FrameSpec {
   int imperfection_modes = 1;
   //! Beam elements per rod in the stability analyses (one overestimates a member's own buckling).
   int elements_per_rod = 2;
+  //! The largest displacement the serviceability combinations may cause [m]; negative: span / |value|
+  //! (`deflection_limit = "span/250"`); 0: not checked.
+  double deflection_limit = 0;
 };
 
 //! The [quadgrid] table: the quadrilateral grid of the flattening paper (docs/quadgrid.md).
@@ -118,9 +137,13 @@ struct Project {
   ShellSection material;
   std::vector<SupportSpec> supports;
   std::vector<LoadSpec> loads;
-  //! Factor per load name; every key names a load. Empty: every load with factor 1; otherwise a load
-  //! it does not name has factor 0 (see loads_left_out).
-  std::map<std::string, double> combination;
+  //! The combinations, expanded: one that names a load of several directions or halves becomes one
+  //! per direction or half, "NAME (W/+x)". Never empty: a project without any has one ultimate
+  //! combination of every load with factor 1; a single `[combination]` table is one named "ULS".
+  std::vector<CombinationSpec> combinations;
+  //! `[trajectories] combination`: the combination whose membrane field guides the grid; empty: the
+  //! first ultimate one (see guiding_combination).
+  std::string trajectory_combination;
   TrajectoryFamilies trajectory_family = TrajectoryFamilies::dominant;
   double trajectory_spacing = 0;          //!< [m]; 0: 8 h
   std::vector<Vec3> trajectory_seeds;     //!< manual seeds [m] (`seeds`); none: automatic
@@ -132,9 +155,15 @@ struct Project {
 
 Project read_project(const std::string& path);
 
-//! The factor of load l in the project's combination (see Project::combination).
-double load_factor(const Project& p, const LoadSpec& l);
-//! Names of the defined loads that a [combination] leaves out (factor 0 by omission), in file order.
+//! The factor of load l in combination c (0 when c does not name it).
+double load_factor(const CombinationSpec& c, const LoadSpec& l);
+//! The project's combinations; a Project built without any (not read from a file) has one ultimate
+//! combination of every load at factor 1.
+std::vector<CombinationSpec> combinations_of(const Project& p);
+//! The combination whose loads the shell pre-analysis carries: [trajectories] combination, or the
+//! first ultimate one (the first of all when none is ultimate).
+CombinationSpec guiding_combination(const Project& p);
+//! Names of the defined loads that no combination names (factor 0 everywhere), in file order.
 std::vector<std::string> loads_left_out(const Project& p);
 //! The same from the text of a project file; name stands for the file in messages, and relative
 //! surface paths are taken against its folder.

@@ -9,6 +9,7 @@
 
 #include "forcegrid/core/errors.h"
 #include "forcegrid/core/stopwatch.h"
+#include "forcegrid/frame/serviceability.h"
 #include "forcegrid/frame/stability_design.h"
 #include "forcegrid/io/catalogue_file.h"
 #include "forcegrid/meshing/boundary_locator.h"
@@ -130,10 +131,11 @@ void apply_supports(const Project& p, const GridBoundary& g, const std::vector<V
   for (const auto& [node, n] : r.skew) m.skew.push_back({node, n});
 }
 
-//! Loads combined with their factors, to the nodes by tributary area, or to the rods (an equal share
-//! of each panel's load along each of its n rods, uniform). Returns the report's load_cases; the
-//! members' line loads (before their own weight is added) are left in member_load.
-nlohmann::json apply_loads(const Project& p, const GridBoundary& g, FrameModel& m, std::vector<Vec3>& member_load) {
+//! The project's loads on the frame, one case each: on the nodes by tributary area, or on the rods
+//! (an equal share of each panel's load along each of its n rods, uniform); and the project's
+//! combinations over them, the members' weight with the largest factor of the combination's
+//! self-weight loads (1 when the project defines none). Returns the report's load_cases in cases.
+LoadSet frame_loads(const Project& p, const GridBoundary& g, const FrameModel& m, nlohmann::json& cases) {
   const Grid& grid = g.grid;
   // Area loads act on the panels cut into triangles (a polygon of n corners gives n - 2 of them, in
   // panel order), once for all load cases.
@@ -143,14 +145,17 @@ nlohmann::json apply_loads(const Project& p, const GridBoundary& g, FrameModel& 
   for (const auto& q : grid.polygons) panels.push_back(q);
   std::map<std::array<int, 2>, int> member_of;
   for (size_t i = 0; i < grid.rods.size(); ++i) member_of[grid.rods[i]] = static_cast<int>(i);
-  member_load.assign(m.members.size(), Vec3::Zero());
+  LoadSet set;
   std::vector<Vec3> resultants;
   for (const NodalLoad& l : loads) {
+    LoadCase c{l.spec->name, Eigen::VectorXd::Zero(6 * m.node_count()), {}};
     if (l.per_triangle.empty() || p.frame.load_transfer == LoadTransfer::nodes) {
-      for (int i = 0; i < m.node_count(); ++i) m.load.segment<3>(6 * i) += l.factor * l.nodal[i];
+      for (int i = 0; i < m.node_count(); ++i) c.nodal.segment<3>(6 * i) = l.nodal[i];
       resultants.push_back(l.resultant);
+      set.cases.push_back(std::move(c));
       continue;
     }
+    c.member_load.assign(m.members.size(), Vec3::Zero());
     std::vector<Vec3> per_panel(panels.size(), Vec3::Zero());
     for (size_t t = 0, panel = 0; panel < panels.size(); ++panel)
       for (size_t k = 2; k < panels[panel].size(); ++k) per_panel[panel] += l.per_triangle[t++];
@@ -160,25 +165,39 @@ nlohmann::json apply_loads(const Project& p, const GridBoundary& g, FrameModel& 
         int a = pn[k], b = pn[(k + 1) % pn.size()];
         int e = member_of.at({std::min(a, b), std::max(a, b)});
         const double L = (grid.xyz[b] - grid.xyz[a]).norm();
-        member_load[e] += l.factor * per_panel[q] / (double(pn.size()) * L);
+        c.member_load[e] += per_panel[q] / (double(pn.size()) * L);
       }
     }
     Vec3 total = Vec3::Zero();
     for (const auto& f : l.per_triangle) total += f;
     resultants.push_back(total);
+    set.cases.push_back(std::move(c));
   }
-  for (size_t i = 0; i < m.members.size(); ++i) m.members[i].load = member_load[i];
-  return load_cases_json(loads, resultants);
+  cases = load_cases_json(loads, resultants);
+  const bool any_self_weight =
+      std::any_of(p.loads.begin(), p.loads.end(), [](const LoadSpec& l) { return l.type == LoadType::self_weight; });
+  const CombinationSpec guiding = guiding_combination(p);
+  for (const CombinationSpec& spec : combinations_of(p)) {
+    Combination c{spec.name, spec.kind == LimitState::ultimate, {}, any_self_weight ? 0.0 : 1.0};
+    for (const LoadSpec& l : p.loads) {
+      c.factors.push_back(load_factor(spec, l));
+      if (l.type == LoadType::self_weight && spec.factors.count(l.name))
+        c.weight_factor = std::max(c.weight_factor, c.factors.back());
+    }
+    if (spec.name == guiding.name) set.primary = static_cast<int>(set.combinations.size());
+    set.combinations.push_back(std::move(c));
+  }
+  return set;
 }
 
-//! The figures of every member at one reference section, under the same loads (member_load: the
-//! members' line loads without their weight) and rules; the members weigh what the section weighs.
-FrameFigures reference_run(const FrameModel& m, const std::vector<Vec3>& member_load, const Section& reference,
+//! The figures of every member at one reference section, under the same loads (the primary
+//! combination) and rules; the members weigh what the section weighs.
+FrameFigures reference_run(const FrameModel& m, const LoadSet& loads, const Section& reference,
                            const SizingOptions& so) {
   FrameModel ref = m;
   ref.sections.push_back(reference);
   for (auto& e : ref.members) e.section = static_cast<int>(ref.sections.size()) - 1;
-  apply_member_weight(ref, member_load, so.member_weight);
+  apply_combination(ref, loads, loads.primary, so.member_weight);
   FrameSolution solution = solve_frame(ref);
   std::vector<double> u;
   for (size_t i = 0; i < ref.members.size(); ++i) {
@@ -205,17 +224,27 @@ nlohmann::json design_checks(const FrameSpec& spec, const FrameRun& r, int faili
   check("strength", r.sized.max_utilisation, 1.0, failing == 0, text);
   std::snprintf(text, sizeof text, "the sizing did not converge in %d iterations", r.sizing.iterations);
   check("sizing_converged", r.sizing.converged, true, r.sizing.converged, text);
-  const double lambda = r.buckling.factor;  // infinite: nothing is in compression
+  // With several combinations, the one a stability figure belongs to.
+  auto under = [&](int c) {
+    return r.combinations.size() > 1 ? " under combination '" + r.combinations[c].name + "'" : std::string();
+  };
+  int lowest = r.critical;  // the combination of the lowest lambda_cr
+  for (size_t c = 0; c < r.combinations.size(); ++c)
+    if (r.combinations[c].ultimate && r.combinations[c].buckling_factor < r.combinations[lowest].buckling_factor)
+      lowest = static_cast<int>(c);
+  const StiffeningResult& stiffening = r.combinations[lowest].stability.stiffening;
+  const double lambda = r.combinations[lowest].buckling_factor;  // infinite: nothing is in compression
   if (spec.second_order)
-    std::snprintf(text, sizeof text, "the perfect frame buckles at %.3g times its design load, below the %.3g required",
-                  lambda, spec.buckling_factor_min);
+    std::snprintf(text, sizeof text,
+                  "the perfect frame buckles at %.3g times its design load%s, below the %.3g required", lambda,
+                  under(lowest).c_str(), spec.buckling_factor_min);
   else
     std::snprintf(text, sizeof text,
-                  "the frame buckles at %.3g times its design load, below the %.3g that first-order sizing needs "
+                  "the frame buckles at %.3g times its design load%s, below the %.3g that first-order sizing needs "
                   "(EN 1993-1-1 5.2.1(3))",
-                  lambda, spec.buckling_factor_min);
-  if (!r.stiffening.met && !r.stiffening.why.empty()) {
-    const std::string more = std::string(text) + ", and stiffening cannot raise it: " + r.stiffening.why;
+                  lambda, under(lowest).c_str(), spec.buckling_factor_min);
+  if (!stiffening.met && !stiffening.why.empty()) {
+    const std::string more = std::string(text) + ", and stiffening cannot raise it: " + stiffening.why;
     std::snprintf(text, sizeof text, "%s", more.c_str());
   }
   check("buckling_factor", std::isfinite(lambda) ? nlohmann::json(lambda) : nlohmann::json(nullptr),
@@ -223,26 +252,52 @@ nlohmann::json design_checks(const FrameSpec& spec, const FrameRun& r, int faili
   bool unstable = false;
   if (spec.second_order) {
     const StabilityDesign& d = r.stability;
-    check("carries_design_load", d.carried, true, d.carried,
-          "the imperfect frame finds no equilibrium at its design load (second-order analysis)");
+    check(
+        "carries_design_load", d.carried, true, d.carried,
+        "the imperfect frame finds no equilibrium at its design load" + under(r.critical) + " (second-order analysis)");
     const double limit = d.carried ? d.path.limit_factor : 0.0;
     if (d.carried) {
       std::snprintf(text, sizeof text,
-                    "the imperfect frame's load path %s at %.3g times its design load, below the %.3g required "
+                    "the imperfect frame's load path %s at %.3g times its design load%s, below the %.3g required "
                     "(JGJ 7-2010 4.3.4)",
-                    d.path.reached_stop ? "ends" : "turns", limit, spec.stability_factor_min);
+                    d.path.reached_stop ? "ends" : "turns", limit, under(r.critical).c_str(),
+                    spec.stability_factor_min);
       check("limit_load_factor", limit, spec.stability_factor_min, d.limit_met, text);
     }
     unstable = !d.carried || limit < 1;
   }
+  if (!r.stability_settled) {
+    std::snprintf(text, sizeof text,
+                  "the stability design of the combinations still changed sections after %d passes, so the first "
+                  "ones' figures are of lighter sections",
+                  r.stability_passes);
+    check("combinations_settled", false, true, false, text);
+  }
+  const std::string safety = why;
+  bool serviceable = true;
+  if (r.deflection_limit_m > 0) {
+    int worst = -1;
+    for (size_t c = 0; c < r.combinations.size(); ++c)
+      if (!r.combinations[c].ultimate &&
+          (worst < 0 || r.combinations[c].max_displacement_m > r.combinations[worst].max_displacement_m))
+        worst = static_cast<int>(c);
+    if (worst >= 0) {
+      const double largest = r.combinations[worst].max_displacement_m;
+      serviceable = r.deflection.met;
+      std::snprintf(text, sizeof text, "combination '%s' deflects %.3g m, more than the limit %.3g m%s%s",
+                    r.combinations[worst].name.c_str(), largest, r.deflection_limit_m,
+                    r.deflection.why.empty() ? "" : ", and stiffening cannot reduce it: ", r.deflection.why.c_str());
+      check("deflection", largest, r.deflection_limit_m, serviceable, text);
+    }
+  }
   // Unsafe: members fail, the frame buckles below its design load, or (second order) it misses the
   // limit load factor; unverified: a first-order design with lambda_cr in [1, 10), which a
-  // second-order analysis might show safe.
+  // second-order analysis might show safe; unserviceable: safe, but it deflects more than the limit.
   const bool unsafe = failing > 0 || !r.sizing.converged || lambda < 1 || unstable || spec.second_order;
   return {{"ok", why.empty()},
-          {"verdict", why.empty() ? "safe"
-                      : unsafe    ? "unsafe"
-                                  : "unverified"},
+          {"verdict", why.empty()       ? "safe"
+                      : !safety.empty() ? (unsafe ? "unsafe" : "unverified")
+                                        : "unserviceable"},
           {"checks", checks},
           {"fails", why}};
 }
@@ -263,7 +318,9 @@ nlohmann::json stability_json(const FrameSpec& spec, const FrameRun& r, double s
                       {"stiffening_rounds", r.stiffening.rounds},
                       {"members_stiffened", r.stiffening.members_stiffened},
                       {"steel_for_strength_kg", r.steel_for_strength_kg},
-                      {"steel_added_for_stability_kg", steel - r.steel_for_strength_kg},
+                      {"steel_added_for_stability_kg", steel - r.steel_for_strength_kg - r.steel_for_serviceability_kg},
+                      {"combination", r.combinations[r.critical].name},
+                      {"passes", r.stability_passes},
                       {"target_met", r.stiffening.met},
                       {"analysis", spec.second_order ? "second_order" : "first_order"}};
   if (!r.stiffening.met) j["why"] = r.stiffening.why;
@@ -296,6 +353,47 @@ nlohmann::json stability_json(const FrameSpec& spec, const FrameRun& r, double s
     j["path_s"] = d.seconds_path;
   }
   return j;
+}
+
+std::string number_text(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", x);
+  return text;
+}
+
+//! report.json's frame.combinations: per combination its factors and figures.
+nlohmann::json combinations_json(const FrameSpec& spec, const FrameRun& r) {
+  nlohmann::json out = nlohmann::json::array();
+  auto finite_or_null = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(nullptr); };
+  for (size_t c = 0; c < r.combinations.size(); ++c) {
+    const CombinationResult& cr = r.combinations[c];
+    const Combination& comb = r.loads.combinations[c];
+    nlohmann::json factors = nlohmann::json::object();
+    for (size_t k = 0; k < r.loads.cases.size(); ++k)
+      if (comb.factors[k] != 0) factors[r.loads.cases[k].name] = comb.factors[k];
+    nlohmann::json j = {{"name", cr.name},
+                        {"kind", cr.ultimate ? "uls" : "sls"},
+                        {"factors", factors},
+                        {"member_weight_factor", comb.weight_factor},
+                        {"max_displacement_m", cr.max_displacement_m}};
+    if (!cr.ultimate) {
+      if (r.deflection_limit_m > 0) j["deflection_ok"] = cr.max_displacement_m <= r.deflection_limit_m * (1 + 1e-9);
+      out.push_back(j);
+      continue;
+    }
+    const StabilityDesign& d = cr.stability;
+    j["max_utilisation"] = cr.max_utilisation;
+    j["governs_members"] = cr.governs_members;
+    j["buckling_factor"] = finite_or_null(cr.buckling_factor);
+    j["buckling_factor_met"] = !(cr.buckling_factor < spec.buckling_factor_min);
+    if (spec.second_order) {
+      j["carries_design_load"] = d.carried;
+      j["limit_load_factor"] = d.carried ? nlohmann::json(d.path.limit_factor) : nlohmann::json(nullptr);
+      j["limit_load_factor_met"] = d.limit_met;
+    }
+    out.push_back(j);
+  }
+  return out;
 }
 
 //! The steel take-off and the frame's figures: report.json's "frame" section.
@@ -343,6 +441,16 @@ nlohmann::json frame_report(const FrameSpec& spec, const FrameRun& r, const Cata
                       {"element", "Euler-Bernoulli 3D beam, rigid joints, Saint-Venant torsion"}};
   if (!spec.boundary_catalogue.empty()) j["boundary_catalogue"] = spec.boundary_catalogue;
   j["stability"] = stability_json(spec, r, steel);
+  j["combinations"] = combinations_json(spec, r);
+  j["primary_combination"] = r.loads.combinations[r.loads.primary].name;
+  if (r.deflection_limit_m > 0)
+    j["deflection"] = {{"limit_m", r.deflection_limit_m},
+                       {"rule", spec.deflection_limit < 0 ? "span/" + number_text(-spec.deflection_limit)
+                                                          : number_text(spec.deflection_limit) + " m"},
+                       {"met", r.deflection.met},
+                       {"members_stiffened", r.deflection.members_stiffened},
+                       {"rounds", r.deflection.rounds},
+                       {"steel_added_kg", r.steel_for_serviceability_kg}};
   j["design"] = design_checks(spec, r, failing);
   j["design_ok"] = j["design"]["ok"];
   return j;
@@ -358,6 +466,50 @@ void warn_if_unsafe(const FrameRun& run, Progress& progress) {
                   d["fails"].get<std::string>());
 }
 
+namespace {
+
+//! Per combination: its figures, and which members and checks it governs.
+void combination_results(const FrameSpec& spec, const LoadSet& loads, const CombinedStability& st, FrameRun& r) {
+  const FrameModel& m = r.model;
+  const std::vector<double> length = member_lengths(m);
+  r.combinations.assign(loads.combinations.size(), {});
+  for (size_t c = 0; c < loads.combinations.size(); ++c) {
+    CombinationResult& out = r.combinations[c];
+    out.name = loads.combinations[c].name;
+    out.ultimate = loads.combinations[c].ultimate;
+    out.max_displacement_m = largest_displacement(r.sizing.combinations[c]);
+    if (!out.ultimate) continue;
+    out.stability = st.by_combination[c];
+    out.buckling_factor = out.stability.stiffening.buckling.factor;
+  }
+  for (size_t i = 0; i < m.members.size(); ++i) ++r.combinations[r.sizing.governing[i]].governs_members;
+  for (int c : ultimate_combinations(loads)) {
+    double largest = 0;
+    for (size_t i = 0; i < m.members.size(); ++i) {
+      const MemberForces& f = spec.second_order && r.combinations[c].stability.carried
+                                  ? r.combinations[c].stability.forces[i]
+                                  : r.sizing.combinations[c].members[i];
+      largest = std::max(largest, utilisation(m.sections[m.members[i].section], f, m.material.E, length[i], r.options));
+    }
+    r.combinations[c].max_utilisation = largest;
+  }
+}
+
+//! The combination of the lowest lambda_cr (first order) or limit load factor (second order).
+int critical_combination(const FrameSpec& spec, const LoadSet& loads, const FrameRun& r) {
+  int critical = -1;
+  auto margin = [&](int c) {
+    const StabilityDesign& d = r.combinations[c].stability;
+    if (spec.second_order) return d.carried ? d.path.limit_factor : -1.0;
+    return d.stiffening.buckling.factor;
+  };
+  for (int c : ultimate_combinations(loads))
+    if (critical < 0 || margin(c) < margin(critical)) critical = c;
+  return critical < 0 ? loads.primary : critical;
+}
+
+}  // namespace
+
 FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int>& node_loop,
                        const std::vector<NodeEdges>& node_edges) {
   const auto t0 = Clock::now();
@@ -371,16 +523,23 @@ FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int
   const std::vector<Vec3> normal = node_normals(grid);
   add_members(spec, grid, normal, m, catalogues);
   apply_supports(p, on_face, normal, m);
-  std::vector<Vec3> member_load;
-  const nlohmann::json cases = apply_loads(p, on_face, m, member_load);
+  nlohmann::json cases;
+  r.loads = frame_loads(p, on_face, m, cases);
+  const LoadSet& loads = r.loads;
 
-  // Sizing, then stability of the sized frame.
-  SizingOptions so;
+  // Strength for every ultimate combination, then the deflection of the serviceability ones, then
+  // stability for every ultimate combination; sections only grow after the first step.
+  SizingOptions& so = r.options;
   so.design_strength = spec.design_strength;
   so.yield_strength = spec.yield_strength;
   so.member_weight = spec.self_weight ? kSteelWeight : 0.0;
-  r.sizing = size_members(m, so, catalogues.of_member, catalogues.lists);
+  r.sizing = size_members(m, so, loads, catalogues.of_member, catalogues.lists);
   r.steel_for_strength_kg = steel_kg(m);
+  r.deflection_limit_m = spec.deflection_limit < 0 ? plan_span(m.xyz) / -spec.deflection_limit : spec.deflection_limit;
+  if (r.deflection_limit_m > 0)
+    r.deflection =
+        stiffen_for_deflection(m, r.sizing, loads, so, catalogues.of_member, catalogues.lists, r.deflection_limit_m);
+  r.steel_for_serviceability_kg = steel_kg(m) - r.steel_for_strength_kg;
   StabilityDesignOptions sd;
   sd.stiffening.buckling_factor_min = spec.buckling_factor_min;
   sd.stiffening.elements_per_member = spec.elements_per_rod;
@@ -388,25 +547,57 @@ FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int
   sd.stability_factor_min = spec.stability_factor_min;
   sd.imperfection = spec.imperfection;
   sd.imperfection_modes = spec.imperfection_modes;
-  r.stability = design_for_stability(m, r.sizing, member_load, so, catalogues.of_member, catalogues.lists, sd);
+  const CombinedStability st =
+      design_for_combinations(m, r.sizing, loads, so, catalogues.of_member, catalogues.lists, sd);
+  r.stability_passes = st.passes;
+  r.stability_settled = st.settled;
+  // The design forces: with second order those of the imperfect frame at the design load, the worst
+  // over the ultimate combinations.
+  if (spec.second_order) {
+    for (int c : ultimate_combinations(loads)) {
+      const StabilityDesign& d = st.by_combination[c];
+      if (!d.carried) continue;
+      for (size_t i = 0; i < m.members.size(); ++i) {
+        const bool first = c == ultimate_combinations(loads).front();
+        if (first || d.utilisation[i] > r.sizing.utilisation[i]) {
+          r.sizing.utilisation[i] = d.utilisation[i];
+          r.sizing.governing[i] = c;
+        }
+      }
+    }
+  }
+  r.design_forces.resize(m.members.size());
+  for (size_t i = 0; i < m.members.size(); ++i) {
+    const int c = r.sizing.governing[i];
+    r.design_forces[i] = spec.second_order && st.by_combination[c].carried ? st.by_combination[c].forces[i]
+                                                                           : r.sizing.combinations[c].members[i];
+  }
+  if (spec.second_order && st.by_combination[loads.primary].carried)
+    r.sizing.solution.members = st.by_combination[loads.primary].forces;
+  combination_results(spec, loads, st, r);
+  if (r.deflection_limit_m > 0) {  // the final sections' displacements
+    r.deflection.met = true;
+    for (size_t c = 0; c < loads.combinations.size(); ++c)
+      if (!loads.combinations[c].ultimate) {
+        r.deflection.largest[c] = r.combinations[c].max_displacement_m;
+        r.deflection.met = r.deflection.met && r.deflection.largest[c] <= r.deflection_limit_m * (1 + 1e-9);
+      }
+  }
+  r.critical = critical_combination(spec, loads, r);
+  r.stability = r.combinations[r.critical].stability;
   r.stiffening = r.stability.stiffening;
   r.buckling = r.stiffening.buckling;
-  // The design forces: with second order those of the imperfect frame at the design load.
-  if (spec.second_order && r.stability.carried) {
-    r.sizing.utilisation = r.stability.utilisation;
-    r.sizing.solution.members = r.stability.forces;
-  }
   for (size_t i = 0; i < m.members.size(); ++i) {
     const FrameMember& e = m.members[i];
-    r.governing.push_back(governing_term(m.sections[e.section], r.sizing.solution.members[i], m.material.E,
-                                         (m.xyz[e.b] - m.xyz[e.a]).norm(), so));
+    r.governing.push_back(
+        governing_term(m.sections[e.section], r.design_forces[i], m.material.E, (m.xyz[e.b] - m.xyz[e.a]).norm(), so));
   }
   for (size_t i = 0; i < m.members.size(); ++i) r.sizing.failing[i] = r.sizing.utilisation[i] > 1 + 1e-9;
   r.sized = figures_of(m, r.sizing.solution, r.sizing.utilisation, r.buckling.factor);
   const double sized_s = seconds_since(t0);
 
   const Section reference = rhs_from_text(spec.reference_section);
-  r.reference = reference_run(m, member_load, reference, so);
+  r.reference = reference_run(m, loads, reference, so);
 
   r.report = frame_report(spec, r, catalogues);
   r.report["load_cases"] = cases;

@@ -13,6 +13,7 @@
 #include "forcegrid/core/grid.h"
 #include "forcegrid/core/progress.h"
 #include "forcegrid/frame/buckling.h"
+#include "forcegrid/frame/serviceability.h"
 #include "forcegrid/frame/sizing.h"
 #include "forcegrid/frame/stability_design.h"
 #include "forcegrid/geometry/face.h"
@@ -36,14 +37,35 @@ struct FrameFigures {
   double n_max_kn = 0, n_min_kn = 0, m_max_knm = 0;
 };
 
+//! One combination's share of the design.
+struct CombinationResult {
+  std::string name;
+  bool ultimate = true;
+  double max_utilisation = 0;     //!< ultimate: the largest u of any member under it
+  int governs_members = 0;        //!< ultimate: members whose largest u is this combination's
+  double max_displacement_m = 0;  //!< of the first-order analysis
+  double buckling_factor = 0;     //!< ultimate: lambda_cr
+  StabilityDesign stability;      //!< ultimate: its stiffening and (second order) imperfection and path
+};
+
 struct FrameRun {
   FrameModel model;  //!< members in the grid's rod order, sections sized
-  SizingResult sizing;
-  double steel_for_strength_kg = 0;  //!< after the sizing for strength, before the stiffening
-  StiffeningResult stiffening;
-  StabilityDesign stability;           //!< imperfection, second-order forces, limit load
+  LoadSet loads;     //!< the project's load cases and combinations on the frame
+  SizingOptions options;
+  SizingResult sizing;                      //!< utilisation, governing: the envelope over the ultimate combinations
+  std::vector<MemberForces> design_forces;  //!< #members: the forces of each member's governing combination
+  double steel_for_strength_kg = 0;         //!< after the sizing for strength, before any stiffening
+  double steel_for_serviceability_kg = 0;   //!< added for the deflection limit
+  double deflection_limit_m = 0;            //!< 0: not checked
+  DeflectionResult deflection;
+  std::vector<CombinationResult> combinations;  //!< one per combination of loads
+  int critical = 0;                             //!< the combination of the lowest stability margin
+  int stability_passes = 0;
+  bool stability_settled = true;
+  StiffeningResult stiffening;         //!< of the critical combination
+  StabilityDesign stability;           //!< of the critical combination: imperfection, second-order forces, limit load
   std::vector<std::string> governing;  //!< #members: u's largest term (members.csv)
-  BucklingResult buckling;             //!< of the sized frame, members cut into elements
+  BucklingResult buckling;             //!< of the sized frame under the critical combination, members cut into elements
   FrameFigures sized, reference;       //!< with the sized sections, and with the uniform reference section
   nlohmann::json report;               //!< the "frame" section
 };

@@ -22,8 +22,8 @@ Face load_project_surface(const Project& p, Progress& progress, bool check_grid_
   for (const std::string& name : loads_left_out(p))
     for (const LoadSpec& l : p.loads)
       if (l.name == name)
-        progress.warn("the [combination] leaves out load '" + name + "' (" + name_of(l.type) + ", " + l.describe +
-                      "): it acts with factor 0");
+        progress.warn("no combination names load '" + name + "' (" + name_of(l.type) + ", " + l.describe +
+                      "): it acts in none");
   return face;
 }
 

@@ -9,7 +9,7 @@ namespace forcegrid {
 
 //! Loads p.surface and checks the grid size against it (with check_grid_size) and each support's
 //! and line load's loops and edges (InvalidInput naming the key and the valid range). Warns of the
-//! defined loads that the [combination] leaves out.
+//! defined loads that no combination names.
 Face load_project_surface(const Project& p, Progress& progress, bool check_grid_size = true);
 
 }  // namespace forcegrid

@@ -44,17 +44,26 @@ std::vector<NodalLoad> nodal_loads(const Project& p, const GridBoundary& g,
   Vec3 centroid = Vec3::Zero();
   for (const auto& x : grid.xyz) centroid += x;
   centroid /= std::max<double>(1, static_cast<double>(n));
+  const Vec3 plan_centre = plan_centroid(grid.xyz, triangles);
+  const CombinationSpec guiding = guiding_combination(p);
   std::vector<NodalLoad> out;
   for (const LoadSpec& l : p.loads) {
     NodalLoad c;
     c.spec = &l;
-    c.factor = load_factor(p, l);
+    c.factor = load_factor(guiding, l);
     c.nodal.assign(n, Vec3::Zero());
     if (l.type == LoadType::self_weight || l.type == LoadType::snow || l.type == LoadType::wind) {
       const AreaLoad type = l.type == LoadType::self_weight ? AreaLoad::self_weight
                             : l.type == LoadType::snow      ? AreaLoad::snow
                                                             : AreaLoad::wind;
       c.per_triangle = triangle_forces(grid.xyz, triangles, type, l.value, l.direction);
+      if (l.half != 0) {  // snow on one half: the triangles whose centroid lies on that side
+        c.split_through = plan_centre;
+        for (size_t t = 0; t < triangles.size(); ++t) {
+          const Vec3 mid = (grid.xyz[triangles[t][0]] + grid.xyz[triangles[t][1]] + grid.xyz[triangles[t][2]]) / 3;
+          if ((mid - plan_centre).dot(l.half_axis) * l.half < 0) c.per_triangle[t] = Vec3::Zero();
+        }
+      }
       c.nodal = lump_to_nodes(triangles, c.per_triangle, n);
     } else if (l.type == LoadType::point) {
       const int best = nearest_node(grid.xyz, l.point);
@@ -81,10 +90,18 @@ nlohmann::json load_cases_json(const std::vector<NodalLoad>& loads, const std::v
   nlohmann::json cases = nlohmann::json::array();
   for (size_t i = 0; i < loads.size(); ++i) {
     const Vec3& t = resultant[i];
-    cases.push_back({{"name", loads[i].spec->name},
-                     {"type", name_of(loads[i].spec->type)},
+    const LoadSpec& l = *loads[i].spec;
+    cases.push_back({{"name", l.name},
+                     {"type", name_of(l.type)},
                      {"factor", loads[i].factor},
                      {"resultant_kn", {t.x(), t.y(), t.z()}}});
+    if (!l.group.empty()) cases.back()["group"] = l.group;
+    if (l.type == LoadType::wind) cases.back()["direction"] = {l.direction.x(), l.direction.y(), l.direction.z()};
+    if (l.half != 0) {
+      const Vec3& c = loads[i].split_through;
+      const Vec3 side = l.half * l.half_axis;
+      cases.back()["half"] = {{"side", {side.x(), side.y(), side.z()}}, {"split_through_m", {c.x(), c.y(), c.z()}}};
+    }
   }
   return cases;
 }

@@ -36,10 +36,13 @@ Restraints support_restraints(const Project& p, const GridBoundary& g, const std
 //! One load of the project on g, as nodal forces.
 struct NodalLoad {
   const LoadSpec* spec = nullptr;
-  double factor = 1;               //!< its factor in the combination
+  double factor = 1;               //!< its factor in the guiding combination (guiding_combination)
   std::vector<Vec3> nodal;         //!< #nodes forces [kN], area loads lumped to the corners by thirds
   std::vector<Vec3> per_triangle;  //!< area loads: #panel triangles forces [kN] (panel_triangles order)
   Vec3 resultant = Vec3::Zero();   //!< sum of nodal [kN]
+  //! Snow on half the plan: the plan's centroid, where the vertical plane normal to the load's
+  //! half_axis splits it (a triangle is loaded when its centroid lies on the load's side).
+  Vec3 split_through = Vec3::Zero();
 };
 
 //! Every load of the project on g. triangles: the panels as triangles. A point load farther than
@@ -48,7 +51,8 @@ std::vector<NodalLoad> nodal_loads(const Project& p, const GridBoundary& g,
                                    const std::vector<std::array<int, 3>>& triangles, double tolerance,
                                    Progress* progress);
 
-//! report.json's load_cases: [{name, type, factor, resultant_kn}]; resultant: each case's [kN].
+//! report.json's load_cases: [{name, type, factor, resultant_kn, group, direction, half}]; resultant:
+//! each case's [kN].
 nlohmann::json load_cases_json(const std::vector<NodalLoad>& loads, const std::vector<Vec3>& resultant);
 
 }  // namespace forcegrid

@@ -1,0 +1,108 @@
+#include "forcegrid/frame/serviceability.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace forcegrid {
+namespace {
+
+//! a_i . K_i(s) b_i for member i with section s: a and b its end displacements (6 #nodes vectors).
+double member_work(const FrameModel& m, int i, const Section& s, const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+  const FrameMember& e = m.members[i];
+  const double L = (m.xyz[e.b] - m.xyz[e.a]).norm();
+  const Mat12 T = beam_rotation(member_axes(m.xyz[e.a], m.xyz[e.b], e.y_hint));
+  Vec12 ag, bg;
+  ag << a.segment<6>(6 * e.a), a.segment<6>(6 * e.b);
+  bg << b.segment<6>(6 * e.a), b.segment<6>(6 * e.b);
+  return (T * ag).dot(beam_stiffness_local(s, m.material, L) * (T * bg));
+}
+
+}  // namespace
+
+double largest_displacement(const FrameSolution& s, int* node) {
+  double largest = 0;
+  for (Eigen::Index i = 0; 6 * i < s.u.size(); ++i)
+    if (const double d = s.u.segment<3>(6 * i).norm(); d > largest) {
+      largest = d;
+      if (node) *node = static_cast<int>(i);
+    }
+  return largest;
+}
+
+DeflectionResult stiffen_for_deflection(FrameModel& m, SizingResult& sizing, const LoadSet& loads,
+                                        const SizingOptions& so, const std::vector<int>& member_catalogue,
+                                        const std::vector<std::vector<int>>& given, double limit, int max_rounds) {
+  DeflectionResult out;
+  out.limit = limit;
+  const std::vector<std::vector<int>> catalogues = sorted_catalogues(m, given);
+  const int count = static_cast<int>(m.members.size());
+  const std::vector<double> length = member_lengths(m);
+  std::vector<int> start(count);
+  for (int i = 0; i < count; ++i) start[i] = m.members[i].section;
+  for (out.rounds = 1;; ++out.rounds) {
+    // The serviceability combination farthest over the limit, and its worst node.
+    out.largest.assign(loads.combinations.size(), 0.0);
+    int worst = -1, node = -1;
+    for (size_t c = 0; c < loads.combinations.size(); ++c) {
+      if (loads.combinations[c].ultimate) continue;
+      int at = -1;
+      out.largest[c] = largest_displacement(sizing.combinations[c], &at);
+      if (out.largest[c] > limit && (worst < 0 || out.largest[c] > out.largest[worst]))
+        worst = static_cast<int>(c), node = at;
+    }
+    out.met = worst < 0;
+    if (out.met || limit <= 0) break;
+    if (out.rounds >= max_rounds) {
+      char text[160];
+      std::snprintf(text, sizeof text, "%d rounds of stiffening left a displacement of %.3g m", max_rounds,
+                    out.largest[worst]);
+      out.why = text;
+      break;
+    }
+    const Eigen::VectorXd& u = sizing.combinations[worst].u;
+    FrameModel unit = m;  // the unit load along the worst node's displacement
+    unit.load = Eigen::VectorXd::Zero(6 * m.node_count());
+    unit.load.segment<3>(6 * node) = u.segment<3>(6 * node).normalized();
+    for (FrameMember& e : unit.members) e.load = Vec3::Zero();
+    const Eigen::VectorXd v = solve_frame(unit).u;
+    const double need = out.largest[worst] - 0.98 * limit;
+    struct Choice {
+      int member, section;
+      double gain, per_kg;
+    };
+    std::vector<Choice> upgrades;
+    for (int i = 0; i < count; ++i) {
+      const Section& now = m.sections[m.members[i].section];
+      const double here = member_work(m, i, now, v, u);
+      Choice best{i, -1, 0.0, 0.0};
+      for (int k : catalogue_of(catalogues, member_catalogue, i)) {
+        const Section& s = m.sections[k];
+        if (!(s.A > now.A) || !covers(s, now)) continue;
+        const double gain = member_work(m, i, s, v, u) - here;
+        const double per_kg = gain / ((s.mass_per_m() - now.mass_per_m()) * length[i]);
+        if (per_kg > best.per_kg) best = {i, k, gain, per_kg};
+      }
+      if (best.section >= 0) upgrades.push_back(best);
+    }
+    if (upgrades.empty()) {
+      out.why = "no section in the catalogue is stiffer where the frame deflects";
+      break;
+    }
+    std::sort(upgrades.begin(), upgrades.end(), [](const Choice& a, const Choice& b) {
+      return a.per_kg != b.per_kg ? a.per_kg > b.per_kg : a.member < b.member;
+    });
+    double gained = 0;
+    for (const Choice& c : upgrades) {
+      if (gained >= need) break;
+      m.members[c.member].section = c.section;
+      gained += c.gain;
+    }
+    std::vector<int> floor(count);
+    for (int i = 0; i < count; ++i) floor[i] = m.members[i].section;
+    sizing = size_members(m, so, loads, member_catalogue, catalogues, floor);
+  }
+  for (int i = 0; i < count; ++i) out.members_stiffened += m.members[i].section != start[i];
+  return out;
+}
+
+}  // namespace forcegrid

@@ -114,6 +114,15 @@ TEST(PrincipalGrid, EveryBuiltinFaceGivesAValidNet) {
 TEST(PrincipalGrid, SunValleyFollowsBothDirections) {
   Project p = read_project(std::string(FORCEGRID_SOURCE_DIR) + "/examples/sun_valley.toml");
   p.layout = GridLayout::principal;
+  // The paper's load case, G + W from +x, on which the bars below were measured. (The example's
+  // guiding combination, 0.81 G + 0.83 W, gives a smallest angle of 18.5 degrees:
+  // docs/principal-grid.md.)
+  LoadSpec g, w;
+  g.name = "G", g.type = LoadType::self_weight, g.value = 1.0;
+  w.name = "W", w.type = LoadType::wind, w.value = 1.0, w.direction = Vec3::UnitX();
+  p.loads = {g, w};
+  p.combinations = {CombinationSpec{"G+W", LimitState::ultimate, {{"G", 1.0}, {"W", 1.0}}, "the paper's"}};
+  p.trajectory_combination.clear();
   const Face face = builtin_surface("sun-valley");
   Progress quiet;
   const GridRun r = grid_project(p, face, quiet);

@@ -168,17 +168,17 @@ CombinedStability design_for_combinations(FrameModel& m, SizingResult& sizing, c
     for (const FrameMember& e : m.members) s.push_back(e.section);
     return s;
   };
+  // The sections each combination's design was last made for: it is current while they hold.
+  std::vector<std::vector<int>> made_for(loads.combinations.size());
+  const std::vector<int> ultimate = ultimate_combinations(loads);
   for (out.passes = 1; out.passes <= max_passes; ++out.passes) {
-    const std::vector<int> before = sections();
-    for (int c : ultimate_combinations(loads))
-      out.by_combination[c] = design_for_stability(m, sizing, loads, c, so, member_catalogue, catalogues, o);
-    out.settled = sections() == before;
+    for (int c : ultimate)
+      if (made_for[c] != sections()) {
+        out.by_combination[c] = design_for_stability(m, sizing, loads, c, so, member_catalogue, catalogues, o);
+        made_for[c] = sections();
+      }
+    out.settled = std::all_of(ultimate.begin(), ultimate.end(), [&](int c) { return made_for[c] == sections(); });
     if (out.settled) break;
-    // One combination alone needs no second pass: nothing else was designed before it changed.
-    if (ultimate_combinations(loads).size() == 1) {
-      out.settled = true;
-      break;
-    }
   }
   out.passes = std::min(out.passes, max_passes);
   return out;

@@ -59,9 +59,10 @@ StabilityDesign design_for_stability(FrameModel& m, SizingResult& sizing, const 
                                      const std::vector<std::vector<int>>& catalogues, const StabilityDesignOptions& o);
 
 //! The stability design for every ultimate combination of loads: design_for_stability for each in
-//! turn, sections only growing, and again until a pass over all of them changes no section (at most
-//! max_passes). Returns one design per combination of loads (those of serviceability ones empty);
-//! passes: how many were made, settled: whether the last changed nothing.
+//! turn, sections only growing, and again for those whose design was made for sections that have
+//! changed since, until every one is of the final sections (at most max_passes). Returns one design
+//! per combination of loads (those of serviceability ones empty); passes: how many were made,
+//! settled: whether every design is of the final sections.
 struct CombinedStability {
   std::vector<StabilityDesign> by_combination;
   int passes = 0;

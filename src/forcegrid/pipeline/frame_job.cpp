@@ -316,7 +316,7 @@ nlohmann::json stability_json(const FrameSpec& spec, const FrameRun& r, double s
                       {"buckling_factor_min", spec.buckling_factor_min},
                       {"elements_per_rod", spec.elements_per_rod},
                       {"stiffening_rounds", r.stiffening.rounds},
-                      {"members_stiffened", r.stiffening.members_stiffened},
+                      {"members_stiffened", r.members_stiffened},
                       {"steel_for_strength_kg", r.steel_for_strength_kg},
                       {"steel_added_for_stability_kg", steel - r.steel_for_strength_kg - r.steel_for_serviceability_kg},
                       {"combination", r.combinations[r.critical].name},
@@ -540,6 +540,8 @@ FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int
     r.deflection =
         stiffen_for_deflection(m, r.sizing, loads, so, catalogues.of_member, catalogues.lists, r.deflection_limit_m);
   r.steel_for_serviceability_kg = steel_kg(m) - r.steel_for_strength_kg;
+  std::vector<int> before_stability;
+  for (const FrameMember& e : m.members) before_stability.push_back(e.section);
   StabilityDesignOptions sd;
   sd.stiffening.buckling_factor_min = spec.buckling_factor_min;
   sd.stiffening.elements_per_member = spec.elements_per_rod;
@@ -549,6 +551,7 @@ FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int
   sd.imperfection_modes = spec.imperfection_modes;
   const CombinedStability st =
       design_for_combinations(m, r.sizing, loads, so, catalogues.of_member, catalogues.lists, sd);
+  for (size_t i = 0; i < m.members.size(); ++i) r.members_stiffened += m.members[i].section != before_stability[i];
   r.stability_passes = st.passes;
   r.stability_settled = st.settled;
   // The design forces: with second order those of the imperfect frame at the design load, the worst

@@ -137,3 +137,133 @@ TEST(ProjectFile, ReadsTheGuidedFrontPriorities) {
 
 }  // namespace
 }  // namespace forcegrid
+
+namespace forcegrid {
+namespace {
+
+const char* kLoads = R"([surface]
+source = "builtin:dome"
+[[support]]
+loops = [0]
+[[load]]
+name = "G"
+type = "self_weight"
+value = 1.0
+[[load]]
+name = "S"
+type = "snow"
+value = 0.8
+pattern = "half"
+half_axis = [0.0, 1.0, 0.0]
+[[load]]
+name = "W"
+type = "wind"
+value = 0.6
+directions = [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [1.0, 1.0, 0.0]]
+)";
+
+TEST(ProjectFile, DirectionsAndHalvesBecomeLoadsAndCombinationsExpandOverThem) {
+  const Project p = parse_project(std::string(kLoads) + R"toml(
+[[combination]]
+name = "G+S"
+factors = { G = 1.35, S = 1.5 }
+[[combination]]
+name = "G+W+S"
+kind = "uls"
+factors = { G = 1.35, W = 1.5, S = 0.75 }
+[[combination]]
+name = "char"
+kind = "sls"
+factors = { G = 1, "S/y-" = 1 }
+[trajectories]
+combination = "G+W+S (S/y+, W/-y)"
+)toml",
+                                  "p.toml");
+  std::vector<std::string> names;
+  for (const LoadSpec& l : p.loads) names.push_back(l.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"G", "S/y-", "S/y+", "W/+x", "W/-y", "W/3"}));
+  EXPECT_EQ(p.loads[1].half, -1);
+  EXPECT_EQ(p.loads[2].group, "S");
+  EXPECT_TRUE(p.loads[5].direction.isApprox(Vec3(1, 1, 0)));
+  std::vector<std::string> combinations;
+  for (const CombinationSpec& c : p.combinations) combinations.push_back(c.name);
+  // Named after the loads they take, in the order of the loads in the file.
+  EXPECT_EQ(combinations, (std::vector<std::string>{"G+S (S/y-)", "G+S (S/y+)", "G+W+S (S/y-, W/+x)",
+                                                    "G+W+S (S/y-, W/-y)", "G+W+S (S/y-, W/3)", "G+W+S (S/y+, W/+x)",
+                                                    "G+W+S (S/y+, W/-y)", "G+W+S (S/y+, W/3)", "char"}));
+  const CombinationSpec& c = p.combinations[6];
+  EXPECT_EQ(c.factors, (std::map<std::string, double>{{"G", 1.35}, {"W/-y", 1.5}, {"S/y+", 0.75}}));
+  EXPECT_EQ(p.combinations.back().kind, LimitState::serviceability);
+  EXPECT_EQ(guiding_combination(p).name, "G+W+S (S/y+, W/-y)");
+  // Without [trajectories] combination the first ultimate one guides.
+  EXPECT_EQ(guiding_combination(parse_project(std::string(kLoads) + "[combination]\nG = 1\n", "q.toml")).name, "ULS");
+  // Without any combination: every load at 1, one combination per direction and half.
+  EXPECT_EQ(parse_project(kLoads, "r.toml").combinations.size(), 6u);
+}
+
+TEST(ProjectFile, EveryNameACombinationUsesMustExist) {
+  auto error = [](const std::string& more) {
+    try {
+      parse_project(std::string(kLoads) + more, "p.toml");
+    } catch (const InvalidInput& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error("[[combination]]\nname = \"U\"\nfactors = { G = 1.35, Q = 1.5 }\n"),
+            "p.toml:22: combination 'U' factors.Q names no load (the loads are: G, S (S/y-, S/y+), W (W/+x, W/-y, "
+            "W/3))");
+  EXPECT_EQ(error("[combination]\nG = 1\nSNOW = 2\n"),
+            "p.toml:22: combination.SNOW names no load (the loads are: G, S (S/y-, S/y+), W (W/+x, W/-y, W/3))");
+  EXPECT_NE(error("[[combination]]\nname = \"U\"\nkind = \"ult\"\nfactors = { G = 1 }\n")
+                .find("p.toml:22: combination.kind must be uls or sls"),
+            std::string::npos);
+  EXPECT_NE(error("[[combination]]\nname = \"U\"\n").find("needs factors = { LOAD = factor, ... }"), std::string::npos);
+  EXPECT_NE(error("[[combination]]\nname = \"U\"\nfactors = { G = 1 }\n[[combination]]\nname = \"U\"\nfactors = { "
+                  "S = 1 }\n")
+                .find("two combinations are named 'U'"),
+            std::string::npos);
+  EXPECT_NE(error("[combination]\nG = 1\n[trajectories]\ncombination = \"ULS2\"\n")
+                .find("p.toml:23: trajectories.combination 'ULS2' names no combination (the combinations are: ULS)"),
+            std::string::npos);
+  EXPECT_NE(error("[combination]\nG = 1\nW = 1\n[trajectories]\ncombination = \"ULS\"\n")
+                .find("trajectories.combination 'ULS' stands for several combinations (ULS (W/+x), ULS (W/-y), ULS "
+                      "(W/3)): name one"),
+            std::string::npos);
+  auto load_error = [](const std::string& load) {
+    try {
+      parse_project("[surface]\nsource = \"builtin:dome\"\n[[load]]\n" + load, "l.toml");
+    } catch (const InvalidInput& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(load_error("type = \"snow\"\ndirections = [[1.0, 0.0, 0.0]]\n").find("directions is for wind loads only"),
+            std::string::npos);
+  EXPECT_NE(load_error("type = \"wind\"\npattern = \"half\"\n").find("pattern = \"half\" is for snow loads only"),
+            std::string::npos);
+  EXPECT_NE(load_error("type = \"snow\"\npattern = \"halves\"\n").find("load.pattern must be \"uniform\" or \"half\""),
+            std::string::npos);
+  EXPECT_NE(load_error("type = \"snow\"\npattern = \"half\"\nhalf_axis = [0.0, 0.0, 1.0]\n")
+                .find("half_axis must be a horizontal direction"),
+            std::string::npos);
+  EXPECT_NE(load_error("name = \"W/1\"\ntype = \"wind\"\n").find("without '/'"), std::string::npos);
+  EXPECT_NE(load_error("type = \"wind\"\ndirection = [1.0, 0.0, 0.0]\ndirections = [[1.0, 0.0, 0.0]]\n")
+                .find("give direction or directions, not both"),
+            std::string::npos);
+}
+
+TEST(ProjectFile, DeflectionLimitIsMetresOrASpanFraction) {
+  const std::string head = "[surface]\nsource = \"builtin:dome\"\n[frame]\n";
+  EXPECT_DOUBLE_EQ(parse_project(head + "deflection_limit = \"span/250\"\n", "a.toml").frame.deflection_limit, -250);
+  EXPECT_DOUBLE_EQ(parse_project(head + "deflection_limit = 0.12\n", "b.toml").frame.deflection_limit, 0.12);
+  try {
+    parse_project(head + "deflection_limit = \"L/250\"\n", "c.toml");
+    ADD_FAILURE() << "accepted L/250";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("frame.deflection_limit must be metres or \"span/N\""), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace forcegrid

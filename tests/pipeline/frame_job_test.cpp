@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
 
 #include "forcegrid/geometry/builtin_surfaces.h"
 #include "forcegrid/io/project_file.h"
@@ -67,6 +70,81 @@ TEST(FrameJob, DomeFrameIsInEquilibriumAndSized) {
     EXPECT_GE(d.run.report["steel_kg"].get<double>(), d.run.report["steel_floor_kg"].get<double>());
     EXPECT_GT(d.run.report["buckling_factor"].get<double>(), 0.0);
   }
+}
+
+TEST(FrameJob, EveryCombinationIsCheckedAndEachMemberSizedForItsWorst) {
+  // The dome with snow on the whole plan and on either half, and wind from two sides.
+  std::ifstream file(std::string(FORCEGRID_SOURCE_DIR) + "/examples/dome.toml");
+  std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  const std::string combination = "[combination]\nG = 1.35\nS = 1.5\n";
+  ASSERT_NE(text.find(combination), std::string::npos);
+  text.replace(text.find(combination), combination.size(), R"toml([[load]]
+name = "Sh"
+type = "snow"
+value = 0.8
+pattern = "half"
+[[load]]
+name = "W"
+type = "wind"
+value = 0.5
+directions = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]
+[[combination]]
+name = "G+S"
+factors = { G = 1.35, S = 1.5 }
+[[combination]]
+name = "G+Sh"
+factors = { G = 1.35, Sh = 1.5 }
+[[combination]]
+name = "G+W"
+factors = { G = 1.35, W = 1.5 }
+[[combination]]
+name = "SLS"
+kind = "sls"
+factors = { G = 1.0, S = 1.0 }
+[frame]
+deflection_limit = "span/300"
+)toml");
+  Project p = parse_project(text, "dome_combinations.toml");
+  const Face face = builtin_surface("dome");
+  MeshOptions mo;
+  mo.size = p.grid;
+  Progress quiet;
+  const SurfaceMesh mesh = mesh_surface(face, mo, quiet);
+  const FrameRun run = frame_project(p, mesh.grid, mesh.node_loop, mesh.node_edges);
+  // Each triangle of the plan takes the half snow on exactly one side: the halves add up to the
+  // whole, and on the symmetric dome each is half of it (to the grid's asymmetry).
+  std::map<std::string, double> down;
+  for (const auto& c : run.report["load_cases"]) down[c["name"]] = c["resultant_kn"][2].get<double>();
+  EXPECT_NEAR(down["Sh/x-"] + down["Sh/x+"], down["S"], 1e-9 * std::abs(down["S"]));
+  EXPECT_NEAR(down["Sh/x-"], 0.5 * down["S"], 0.05 * std::abs(down["S"]));
+  const auto& combinations = run.report["combinations"];
+  ASSERT_EQ(combinations.size(), 6u);
+  int governed = 0;
+  for (const auto& c : combinations) {
+    if (c["kind"] == "sls") {
+      EXPECT_TRUE(c.contains("deflection_ok"));
+      continue;
+    }
+    governed += c["governs_members"].get<int>();
+    EXPECT_LE(c["max_utilisation"].get<double>(), run.sized.max_utilisation + 1e-12) << c["name"];
+    EXPECT_GT(c["buckling_factor"].get<double>(), 0.0) << c["name"];
+  }
+  EXPECT_EQ(governed, static_cast<int>(run.model.members.size()));
+  // Every member within its strength under every ultimate combination, not only the one it follows.
+  const std::vector<double> length = member_lengths(run.model);
+  for (int c : ultimate_combinations(run.loads))
+    for (size_t i = 0; i < run.model.members.size(); ++i) {
+      if (run.sizing.failing[i]) continue;
+      EXPECT_LE(utilisation(run.model.sections[run.model.members[i].section], run.sizing.combinations[c].members[i],
+                            run.model.material.E, length[i], run.options),
+                1.0 + 1e-9)
+          << "member " << i << " under " << run.loads.combinations[c].name;
+    }
+  // The reported lambda_cr is the lowest of the combinations', and the report names it.
+  double lowest = 1e300;
+  for (const auto& c : combinations)
+    if (c["kind"] == "uls") lowest = std::min(lowest, c["buckling_factor"].get<double>());
+  EXPECT_DOUBLE_EQ(run.report["buckling_factor"].get<double>(), lowest);
 }
 
 TEST(FrameJob, LoadsCarriedByTheRodsBendThemMore) {

@@ -440,8 +440,16 @@ void expand_combination(const Project& p, const Reader& r, const WrittenCombinat
                         std::vector<CombinationSpec>& out) {
   std::vector<CombinationSpec> partial{c.spec};
   partial[0].factors.clear();
+  // Keys in the order of the loads they name, so that "NAME (W/+x, S/x-)" reads in file order.
+  std::vector<std::pair<size_t, std::pair<std::string, const toml::node*>>> keys;
+  for (const auto& key : c.keys) {
+    const std::vector<const LoadSpec*> loads = named_loads(p, r, key.first, key.second, where);
+    keys.push_back({static_cast<size_t>(loads.front() - p.loads.data()), key});
+  }
+  std::stable_sort(keys.begin(), keys.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::vector<std::string> suffix{""};
-  for (const auto& [key, node] : c.keys) {
+  for (const auto& [first, named] : keys) {
+    const auto& [key, node] = named;
     const double factor = c.spec.factors.at(key);
     const std::vector<const LoadSpec*> loads = named_loads(p, r, key, node, where);
     if (loads.size() == 1) {
@@ -512,6 +520,11 @@ void read_combination(const toml::table& root, const Reader& r, Project& p) {
       written.push_back(c);
     }
   }
+  for (size_t i = 0; i < written.size(); ++i)
+    for (size_t j = 0; j < i; ++j)
+      if (written[i].spec.name == written[j].spec.name)
+        r.fail(n, "two combinations are named '" + written[i].spec.name + "' (" + written[j].spec.describe + " and " +
+                      written[i].spec.describe + ")");
   for (const WrittenCombination& c : written) {
     const std::string where = c.spec.describe.find("[[combination]]") != std::string::npos
                                   ? "combination '" + c.spec.name + "' factors."

@@ -60,7 +60,7 @@ struct FrameRun {
   DeflectionResult deflection;
   std::vector<CombinationResult> combinations;  //!< one per combination of loads
   int critical = 0;                             //!< the combination of the lowest stability margin
-  int members_stiffened = 0;  //!< for stability, over all combinations
+  int members_stiffened = 0;                    //!< for stability, over all combinations
   int stability_passes = 0;
   bool stability_settled = true;
   StiffeningResult stiffening;         //!< of the critical combination

@@ -415,7 +415,7 @@ TEST(Cli, FrameSizesAnyGridAndCompareSetsTwoGridsSideBySide) {
   for (const char* f : {"members.csv", "frame.vtu", "report.json"}) EXPECT_TRUE(fs::exists(dir / "f" / f)) << f;
   std::string csv = slurp(dir / "f" / "members.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "id,node_a,node_b,length_m,tag,section,N_kn,My_knm,Mz_knm,T_knm,utilisation,governing");
+            "id,node_a,node_b,length_m,tag,section,N_kn,My_knm,Mz_knm,T_knm,utilisation,governing,combination");
   auto j = nlohmann::json::parse(slurp(dir / "f" / "report.json"))["frame"];
   for (const char* k : {"members", "nodes", "n_max_kn", "n_min_kn", "m_max_knm", "width_mm", "height_mm", "steel_kg",
                         "steel_floor_kg", "members_above_floor", "iterations", "failing_members", "max_displacement_m",

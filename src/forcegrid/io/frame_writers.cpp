@@ -6,17 +6,20 @@
 
 namespace forcegrid {
 
-void write_frame_members_csv(const Grid& grid, const FrameModel& m, const SizingResult& s,
-                             const std::vector<std::string>& governing, const std::filesystem::path& path) {
+void write_frame_members_csv(const Grid& grid, const FrameModel& m, const std::vector<MemberForces>& forces,
+                             const std::vector<double>& utilisation, const std::vector<std::string>& governing,
+                             const std::vector<std::string>& combination, const std::filesystem::path& path) {
   TextFile out(path);
-  std::fprintf(out.f, "id,node_a,node_b,length_m,tag,section,N_kn,My_knm,Mz_knm,T_knm,utilisation,governing\n");
+  std::fprintf(out.f,
+               "id,node_a,node_b,length_m,tag,section,N_kn,My_knm,Mz_knm,T_knm,utilisation,governing,combination\n");
   for (size_t i = 0; i < m.members.size(); ++i) {
     const FrameMember& e = m.members[i];
-    const MemberForces& f = s.solution.members[i];
-    std::fprintf(out.f, "%zu,%d,%d,%.9g,%s,%s,%.6g,%.6g,%.6g,%.6g,%.4f,%s\n", i, e.a, e.b,
+    const MemberForces& f = forces.at(i);
+    std::fprintf(out.f, "%zu,%d,%d,%.9g,%s,%s,%.6g,%.6g,%.6g,%.6g,%.4f,%s,%s\n", i, e.a, e.b,
                  (m.xyz[e.b] - m.xyz[e.a]).norm(), std::string(to_string(grid.rod_tags[i])).c_str(),
-                 m.sections[e.section].name.c_str(), f.N, f.My_max, f.Mz_max, f.T, s.utilisation[i],
-                 i < governing.size() ? governing[i].c_str() : "");
+                 m.sections[e.section].name.c_str(), f.N, f.My_max, f.Mz_max, f.T, utilisation.at(i),
+                 i < governing.size() ? governing[i].c_str() : "",
+                 i < combination.size() ? combination[i].c_str() : "");
   }
 }
 

@@ -484,14 +484,13 @@ void combination_results(const FrameSpec& spec, const LoadSet& loads, const Comb
   }
   for (size_t i = 0; i < m.members.size(); ++i) ++r.combinations[r.sizing.governing[i]].governs_members;
   for (int c : ultimate_combinations(loads)) {
-    double largest = 0;
+    CombinationResult& out = r.combinations[c];
     for (size_t i = 0; i < m.members.size(); ++i) {
-      const MemberForces& f = spec.second_order && r.combinations[c].stability.carried
-                                  ? r.combinations[c].stability.forces[i]
-                                  : r.sizing.combinations[c].members[i];
-      largest = std::max(largest, utilisation(m.sections[m.members[i].section], f, m.material.E, length[i], r.options));
+      const MemberForces& f =
+          spec.second_order && out.stability.carried ? out.stability.forces[i] : r.sizing.combinations[c].members[i];
+      out.utilisation.push_back(utilisation(m.sections[m.members[i].section], f, m.material.E, length[i], r.options));
+      out.max_utilisation = std::max(out.max_utilisation, out.utilisation.back());
     }
-    r.combinations[c].max_utilisation = largest;
   }
 }
 

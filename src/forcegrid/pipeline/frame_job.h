@@ -41,11 +41,12 @@ struct FrameFigures {
 struct CombinationResult {
   std::string name;
   bool ultimate = true;
-  double max_utilisation = 0;     //!< ultimate: the largest u of any member under it
-  int governs_members = 0;        //!< ultimate: members whose largest u is this combination's
-  double max_displacement_m = 0;  //!< of the first-order analysis
-  double buckling_factor = 0;     //!< ultimate: lambda_cr
-  StabilityDesign stability;      //!< ultimate: its stiffening and (second order) imperfection and path
+  double max_utilisation = 0;       //!< ultimate: the largest u of any member under it
+  int governs_members = 0;          //!< ultimate: members whose largest u is this combination's
+  double max_displacement_m = 0;    //!< of the first-order analysis
+  double buckling_factor = 0;       //!< ultimate: lambda_cr
+  std::vector<double> utilisation;  //!< ultimate: #members u under this combination alone
+  StabilityDesign stability;        //!< ultimate: its stiffening and (second order) imperfection and path
 };
 
 struct FrameRun {

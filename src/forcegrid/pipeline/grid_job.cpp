@@ -153,7 +153,10 @@ GridRun grid_project(const Project& p, const Face& face, Analysis analysis, Prog
 }
 
 void write_frame_files(const Grid& grid, const FrameRun& frame, const StagedOutput& out, const std::string& prefix) {
-  write_frame_members_csv(grid, frame.model, frame.sizing, frame.governing, out.path(prefix + "members.csv"));
+  std::vector<std::string> combination;
+  for (int c : frame.sizing.governing) combination.push_back(frame.loads.combinations[c].name);
+  write_frame_members_csv(grid, frame.model, frame.design_forces, frame.sizing.utilisation, frame.governing,
+                          combination, out.path(prefix + "members.csv"));
   write_frame_vtu(frame.model, frame.sizing, out.path(prefix + "frame.vtu"));
 }
 

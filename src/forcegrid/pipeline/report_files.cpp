@@ -31,6 +31,14 @@ FigureData figure_data(const GridRun& r, double h, double h_min, double h_max) {
       d.rod_section.push_back(f.model.members[i].section);
     }
     for (const auto& s : f.model.sections) d.section_names.push_back(s.name);
+    std::vector<int> index_of(f.combinations.size(), -1);
+    for (size_t c = 0; c < f.combinations.size(); ++c) {
+      if (!f.combinations[c].ultimate) continue;
+      index_of[c] = static_cast<int>(d.combination_names.size());
+      d.combination_names.push_back(f.combinations[c].name);
+      d.rod_utilisation_by_combination.push_back(f.combinations[c].utilisation);
+    }
+    for (int c : f.sizing.governing) d.rod_combination.push_back(index_of.at(c));
     const Eigen::VectorXd& phi = f.stiffening.refined_mode;
     const int n = f.stiffening.elements_per_member, nodes = static_cast<int>(d.grid.xyz.size());
     const int members = static_cast<int>(f.model.members.size());

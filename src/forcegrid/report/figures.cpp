@@ -190,6 +190,20 @@ void add_frame_pictures(const FigureData& d, const RodIndex& index, Jobs& jobs) 
           d, index, path, "rods by section", [&](size_t r) { return colour.at(d.rod_section[r]); },
           [&](Picture& p) { p.key(key); });
     });
+  if (d.combination_names.size() > 1 && d.rod_combination.size() == g.rods.size() && !g.rods.empty())
+    jobs.add(
+        "frame_combinations.png", "rods by the combination that governs them", [&d, &index](const std::string& path) {
+          std::vector<int> count(d.combination_names.size(), 0);
+          for (int c : d.rod_combination) ++count.at(c);
+          std::vector<std::pair<std::string, Rgb>> key;
+          for (size_t c = 0; c < count.size(); ++c)
+            if (count[c] > 0)
+              key.push_back(
+                  {d.combination_names[c] + " (" + std::to_string(count[c]) + ")", categorical(static_cast<int>(c))});
+          frame_picture(
+              d, index, path, "rods by the combination that governs them",
+              [&](size_t r) { return categorical(d.rod_combination[r]); }, [&](Picture& p) { p.key(key); });
+        });
 }
 
 //! The lowest buckling mode drawn on the grid moved along it (largest offset a twentieth of the

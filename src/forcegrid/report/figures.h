@@ -24,6 +24,11 @@ struct FigureData {
   std::vector<double> rod_axial_kn, rod_utilisation;
   std::vector<int> rod_section;
   std::vector<std::string> section_names;
+  // The combinations (or empty): the ultimate ones' names, each one's u per rod, and per rod the
+  // index (into these) of the one that governs it.
+  std::vector<std::string> combination_names;
+  std::vector<std::vector<double>> rod_utilisation_by_combination;
+  std::vector<int> rod_combination;
   // Stability (or empty): the lowest buckling mode (largest translation 1) and its factor;
   // the load path (largest displacement [m], load factor), its limit point index and the target.
   std::vector<std::vector<Vec3>> rod_mode;  //!< per rod: the mode's translations at its ends and inside, in order

@@ -106,6 +106,29 @@ std::string table(const std::string& title, const nlohmann::json& section,
   return s + "</table></div>\n";
 }
 
+//! The frame's combinations: one row each, its factors and figures.
+std::string combinations_table(const nlohmann::json& frame) {
+  if (!frame.is_object() || !frame.contains("combinations") || frame["combinations"].size() < 2) return "";
+  const std::vector<std::pair<std::string, std::string>> columns{{"max_utilisation", "max u"},
+                                                                 {"governs_members", "governs members"},
+                                                                 {"buckling_factor", "&lambda;<sub>cr</sub>"},
+                                                                 {"limit_load_factor", "limit load factor"},
+                                                                 {"max_displacement_m", "max displacement [m]"},
+                                                                 {"deflection_ok", "within the deflection limit"}};
+  std::string s = "<div><h2>Combinations</h2>\n<table><tr><th>combination</th><th>kind</th><th>factors</th>";
+  for (const auto& [key, label] : columns) s += "<th>" + label + "</th>";
+  s += "</tr>\n";
+  for (const auto& c : frame["combinations"]) {
+    std::string factors;
+    for (const auto& [load, f] : c["factors"].items())
+      factors += (factors.empty() ? "" : " + ") + cell(f) + " " + escape(load);
+    s += "<tr><td>" + cell(c["name"]) + "</td><td>" + cell(c["kind"]) + "</td><td>" + factors + "</td>";
+    for (const auto& [key, label] : columns) s += "<td>" + (c.contains(key) ? cell(c[key]) : std::string()) + "</td>";
+    s += "</tr>\n";
+  }
+  return s + "</table></div>\n";
+}
+
 std::string compare_table(const nlohmann::json& c) {
   if (!c.is_object()) return "";
   const std::vector<std::pair<std::string, std::string>> rows{
@@ -232,20 +255,30 @@ const char* kViewer = R"JS(
   var modes = {kind: 'by kind'};
   if (S.axial.length) modes.force = 'by axial force';
   if (S.utilisation.length) modes.utilisation = 'by utilisation';
+  if (S.combinations.length > 1 && S.governs.length) {
+    modes.governs = 'by governing combination';
+    S.combinations.forEach(function (name, k) { modes['u' + k] = 'utilisation under ' + name; });
+  }
+  var palette = [[0.12,0.47,0.71],[1.0,0.5,0.05],[0.17,0.63,0.17],[0.84,0.15,0.16],[0.58,0.4,0.74],[0.55,0.34,0.29],[0.89,0.47,0.76],[0.5,0.5,0.5],[0.74,0.74,0.13],[0.09,0.75,0.81]];
   var legend = document.getElementById('legend');
   function colourRods(mode) {
     var c = rodGeometry.attributes.color.array, n = S.rods.length / 2, html = '';
     var kinds = [[0.35,0.42,0.62],[0.1,0.1,0.1],[0.85,0.1,0.1]];
     var amax = 1; S.axial.forEach(function (v) { amax = Math.max(amax, Math.abs(v)); });
     var umax = 1; S.utilisation.forEach(function (v) { umax = Math.max(umax, v); });
+    var by = /^u[0-9]+$/.test(mode) ? S.u_by[Number(mode.slice(1))] : null;
+    if (by) { umax = 1; by.forEach(function (v) { umax = Math.max(umax, v); }); }
     for (var i = 0; i < n; ++i) {
-      var col = mode === 'force' ? diverging(S.axial[i] / amax) : mode === 'utilisation' ? viridis(S.utilisation[i] / umax) : kinds[S.tags[i]];
+      var col = mode === 'force' ? diverging(S.axial[i] / amax) : mode === 'utilisation' ? viridis(S.utilisation[i] / umax)
+          : by ? viridis(by[i] / umax) : mode === 'governs' ? palette[S.governs[i] % palette.length] : kinds[S.tags[i]];
       for (var k = 0; k < 6; ++k) c[6 * i + k] = col[k % 3];
     }
     rodGeometry.attributes.color.needsUpdate = true;
     function bar(f) { var s = []; for (var t = 0; t <= 1.0001; t += 0.25) { var q = f(t); s.push('rgb(' + q.map(function (x) { return Math.round(255 * x); }).join(',') + ')'); } return '<div class="bar" style="background: linear-gradient(to right,' + s.join(',') + ')"></div>'; }
     if (mode === 'force') html = 'axial force N [kN]' + bar(function (t) { return diverging(2 * t - 1); }) + (-amax).toFixed(1) + ' (compression) &hellip; ' + amax.toFixed(1) + ' (tension)';
-    else if (mode === 'utilisation') html = 'utilisation u' + bar(viridis) + '0 &hellip; ' + umax.toFixed(2);
+    else if (mode === 'utilisation') html = 'utilisation u, the largest of the combinations' + bar(viridis) + '0 &hellip; ' + umax.toFixed(2);
+    else if (by) html = modes[mode] + bar(viridis) + '0 &hellip; ' + umax.toFixed(2);
+    else if (mode === 'governs') html = S.combinations.map(function (name, k) { var q = palette[k % palette.length].map(function (x) { return Math.round(255 * x); }); return '<span style="color:rgb(' + q.join(',') + ')">&#9632;</span> ' + name.replace(/&/g, '&amp;').replace(/</g, '&lt;'); }).join(' &nbsp; ');
     else html = '<span style="color:#d91a1a">&#9632;</span> trajectory &nbsp; <span style="color:#1a1a1a">&#9632;</span> boundary &nbsp; <span style="color:#5a6b9e">&#9632;</span> interior';
     if (layers.fe && layers.fe.visible) html += '<br>FE field: max(|N1|, |N2|) [kN/m]' + bar(viridis) + '0 &hellip; ' + (Math.max.apply(null, S.fe.force)).toFixed(1);
     legend.innerHTML = html;
@@ -366,6 +399,10 @@ void write_html_report(const FigureData& d, const std::vector<Figure>& figures, 
               {"max_utilisation", "max utilisation"},
               {"failing_members", "failing members"},
               {"buckling_factor", "buckling factor &lambda;<sub>cr</sub>"},
+              {"stability.combination", "combination of the lowest stability margin"},
+              {"primary_combination", "combination of the figures (the grid's guide)"},
+              {"deflection.rule", "deflection limit"},
+              {"deflection.steel_added_kg", "steel added for the deflection [kg]"},
               {"stability.analysis", "analysis"},
               {"stability.elements_per_rod", "elements per rod (stability)"},
               {"stability.steel_for_strength_kg", "steel for strength [kg]"},
@@ -379,6 +416,7 @@ void write_html_report(const FigureData& d, const std::vector<Figure>& figures, 
               {"iterations", "sizing iterations"},
               {"orientation", "section orientation"},
               {"load_transfer", "load transfer"}});
+  o << combinations_table(report.value("frame", nlohmann::json()));
   o << compare_table(report.value("compare", nlohmann::json())) << "</div>\n<h2>Pictures</h2>\n";
   for (const Figure& f : figures)
     o << "<figure><img alt=\"" << escape(f.title) << "\" src=\"data:image/png;base64,"
@@ -412,6 +450,16 @@ void write_html_report(const FigureData& d, const std::vector<Figure>& figures, 
   o << ",\"utilisation\":";
   array(
       o, d.rod_utilisation, [](double v) { return std::array<double, 1>{v}; }, "%.3f");
+  o << ",\"combinations\":" << nlohmann::json(d.combination_names).dump() << ",\"governs\":";
+  array(
+      o, d.rod_combination, [](int c) { return std::array<double, 1>{double(c)}; }, "%.0f");
+  o << ",\"u_by\":[";
+  for (size_t c = 0; c < d.rod_utilisation_by_combination.size(); ++c) {
+    o << (c ? "," : "");
+    array(
+        o, d.rod_utilisation_by_combination[c], [](double v) { return std::array<double, 1>{v}; }, "%.3f");
+  }
+  o << "]";
   o << ",\"fe\":{\"nodes\":";
   array(o, d.fe_xyz, xyz, "%.3f");
   o << ",\"triangles\":";

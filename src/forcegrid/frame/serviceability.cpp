@@ -39,6 +39,10 @@ DeflectionResult stiffen_for_deflection(FrameModel& m, SizingResult& sizing, con
   const std::vector<double> length = member_lengths(m);
   std::vector<int> start(count);
   for (int i = 0; i < count; ++i) start[i] = m.members[i].section;
+  // The share of the predicted reduction the last round achieved: the first-order estimate holds u
+  // fixed and so overestimates the gain of a stiffer member; the next round asks that much more.
+  double efficiency = 1.0, predicted = 0.0, previous = 0.0;
+  int previous_worst = -1;
   for (out.rounds = 1;; ++out.rounds) {
     // The serviceability combination farthest over the limit, and its worst node.
     out.largest.assign(loads.combinations.size(), 0.0);
@@ -52,6 +56,8 @@ DeflectionResult stiffen_for_deflection(FrameModel& m, SizingResult& sizing, con
     }
     out.met = worst < 0;
     if (out.met || limit <= 0) break;
+    if (worst == previous_worst && predicted > 0)
+      efficiency = std::clamp((previous - out.largest[worst]) / predicted, 0.1, 1.0);
     if (out.rounds >= max_rounds) {
       char text[160];
       std::snprintf(text, sizeof text, "%d rounds of stiffening left a displacement of %.3g m", max_rounds,
@@ -65,7 +71,7 @@ DeflectionResult stiffen_for_deflection(FrameModel& m, SizingResult& sizing, con
     unit.load.segment<3>(6 * node) = u.segment<3>(6 * node).normalized();
     for (FrameMember& e : unit.members) e.load = Vec3::Zero();
     const Eigen::VectorXd v = solve_frame(unit).u;
-    const double need = out.largest[worst] - 0.98 * limit;
+    const double need = (out.largest[worst] - 0.98 * limit) / efficiency;
     struct Choice {
       int member, section;
       double gain, per_kg;
@@ -97,6 +103,7 @@ DeflectionResult stiffen_for_deflection(FrameModel& m, SizingResult& sizing, con
       m.members[c.member].section = c.section;
       gained += c.gain;
     }
+    predicted = gained, previous = out.largest[worst], previous_worst = worst;
     std::vector<int> floor(count);
     for (int i = 0; i < count; ++i) floor[i] = m.members[i].section;
     sizing = size_members(m, so, loads, member_catalogue, catalogues, floor);

@@ -5,7 +5,9 @@
 //   d' ~ d - sum_i v_i . (K_i' - K_i) u_i,   K v = e,
 // with u_i, v_i member i's end displacements under the combination and the unit load; the members
 // whose upgrades remove the excess are taken best first, the strength is checked again (sections only
-// grow) and the combinations analysed again, until every displacement is within the limit.
+// grow) and the combinations analysed again, until every displacement is within the limit. The
+// estimate holds u fixed and so promises more than a stiffer member gives; each round asks for the
+// excess divided by the share of its promise the last round achieved.
 #include <string>
 #include <vector>
 

@@ -33,23 +33,20 @@ class BucklingOperator {
 
 }  // namespace
 
-BucklingResult buckling_factor(const FrameModel& m, const FrameSolution& s, int modes) {
+namespace {
+
+//! The lowest buckling factors under one solution's axial forces, K already factorised.
+BucklingResult lowest_factors(const FrameModel& m, const FreeFreedoms& free, const SparseCholesky& llt,
+                              const FrameSolution& s, int modes) {
   BucklingResult out;
   out.factor = std::numeric_limits<double>::infinity();
   bool compression = false;
   for (const auto& f : s.members) compression |= f.N < 0;
-  if (!compression) return out;
-
-  const int n = m.node_count();
-  const FreeFreedoms free(m);
   const int dofs = free.count();
-  SpMat full = frame_stiffness(m);
-  add_skew_springs(m, full);
-  SpMat K = free.reduce(full);
-  SpMat minus_kg = -free.reduce(frame_geometric_stiffness(m, s));
-  SparseCholesky llt(K);
+  if (!compression || dofs < 3) return out;
+  const int n = m.node_count();
+  const SpMat minus_kg = -free.reduce(frame_geometric_stiffness(m, s));
   BucklingOperator op(llt, minus_kg);
-  if (dofs < 3) return out;
   const int nev = std::max(1, std::min(modes, dofs - 2)), ncv = std::min(dofs, std::max(30, 3 * nev + 10));
   Spectra::SymEigsSolver<BucklingOperator> eig(op, nev, ncv);
   eig.init();
@@ -72,6 +69,30 @@ BucklingResult buckling_factor(const FrameModel& m, const FrameSolution& s, int 
   out.factor = out.factors[0];
   out.mode = out.modes[0];
   return out;
+}
+
+}  // namespace
+
+std::vector<BucklingResult> buckling_factors(const FrameModel& m, const std::vector<const FrameSolution*>& solutions,
+                                             int modes) {
+  std::vector<BucklingResult> out(solutions.size());
+  bool compression = false;
+  for (const FrameSolution* s : solutions)
+    for (const auto& f : s->members) compression |= f.N < 0;
+  if (!compression) {  // nothing can buckle: no factorisation needed
+    for (auto& b : out) b.factor = std::numeric_limits<double>::infinity();
+    return out;
+  }
+  const FreeFreedoms free(m);
+  SpMat full = frame_stiffness(m);
+  add_skew_springs(m, full);
+  const SparseCholesky llt(free.reduce(full));
+  for (size_t k = 0; k < solutions.size(); ++k) out[k] = lowest_factors(m, free, llt, *solutions[k], modes);
+  return out;
+}
+
+BucklingResult buckling_factor(const FrameModel& m, const FrameSolution& s, int modes) {
+  return buckling_factors(m, {&s}, modes).front();
 }
 
 }  // namespace forcegrid

@@ -18,5 +18,8 @@ struct BucklingResult {
 
 //! The lowest `modes` buckling load factors of the frame under the axial forces of solution.
 BucklingResult buckling_factor(const FrameModel& model, const FrameSolution& solution, int modes = 1);
+//! The same for each of several solutions (load states) of one frame, from one factorisation of K.
+std::vector<BucklingResult> buckling_factors(const FrameModel& model,
+                                             const std::vector<const FrameSolution*>& solutions, int modes = 1);
 
 }  // namespace forcegrid

@@ -35,4 +35,21 @@ RefinedFrame refine_members(const FrameModel& m, int n) {
   return r;
 }
 
+LoadSet refine_loads(const LoadSet& loads, const RefinedFrame& r) {
+  LoadSet out = loads;
+  const Eigen::Index dofs = 6 * r.model.node_count();
+  const int n = r.elements_per_member;
+  for (LoadCase& c : out.cases) {
+    Eigen::VectorXd nodal = Eigen::VectorXd::Zero(dofs);
+    nodal.head(c.nodal.size()) = c.nodal;
+    c.nodal = std::move(nodal);
+    if (c.member_load.empty()) continue;
+    std::vector<Vec3> elements(c.member_load.size() * n);
+    for (size_t i = 0; i < c.member_load.size(); ++i)
+      for (int k = 0; k < n; ++k) elements[i * n + k] = c.member_load[i];
+    c.member_load = std::move(elements);
+  }
+  return out;
+}
+
 }  // namespace forcegrid

@@ -4,7 +4,7 @@
 // for a pin-ended member, +0.75 % with two elements, +0.05 % with four; docs/frame.md).
 #include <vector>
 
-#include "forcegrid/frame/frame_model.h"
+#include "forcegrid/frame/load_cases.h"
 
 namespace forcegrid {
 
@@ -17,5 +17,9 @@ struct RefinedFrame {
 
 //! m with each member cut into n >= 1 equal elements (same section, orientation and uniform load).
 RefinedFrame refine_members(const FrameModel& m, int n);
+
+//! The load cases of loads (on m's nodes and members) on the refined frame r: nodal loads at the
+//! frame's own nodes, each member's line load on each of its elements; the same combinations.
+LoadSet refine_loads(const LoadSet& loads, const RefinedFrame& r);
 
 }  // namespace forcegrid

@@ -168,9 +168,22 @@ CombinedStability design_for_combinations(FrameModel& m, SizingResult& sizing, c
     for (const FrameMember& e : m.members) s.push_back(e.section);
     return s;
   };
-  // The sections each combination's design was last made for: it is current while they hold.
-  std::vector<std::vector<int>> made_for(loads.combinations.size());
   const std::vector<int> ultimate = ultimate_combinations(loads);
+  // The linear stiffening for all of them at once: every round raises the short modes of each.
+  const StiffeningResult joint =
+      stiffen_for_buckling(m, sizing, loads, ultimate, so, member_catalogue, catalogues, o.stiffening);
+  for (int c : ultimate) {
+    StabilityDesign& d = out.by_combination[c];
+    d.stiffening = joint;
+    d.stiffening.buckling = joint.by_combination[c];
+    d.stiffening.refined_mode = joint.refined_modes[c];
+  }
+  out.passes = 1;
+  out.settled = true;
+  if (!o.second_order) return out;
+  // Second order: each combination's imperfect frame in turn. The sections each one's design was
+  // last made for: it is current while they hold.
+  std::vector<std::vector<int>> made_for(loads.combinations.size());
   for (out.passes = 1; out.passes <= max_passes; ++out.passes) {
     for (int c : ultimate)
       if (made_for[c] != sections()) {

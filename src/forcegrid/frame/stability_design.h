@@ -58,11 +58,12 @@ StabilityDesign design_for_stability(FrameModel& m, SizingResult& sizing, const 
                                      const SizingOptions& so, const std::vector<int>& member_catalogue,
                                      const std::vector<std::vector<int>>& catalogues, const StabilityDesignOptions& o);
 
-//! The stability design for every ultimate combination of loads: design_for_stability for each in
-//! turn, sections only growing, and again for those whose design was made for sections that have
-//! changed since, until every one is of the final sections (at most max_passes). Returns one design
-//! per combination of loads (those of serviceability ones empty); passes: how many were made,
-//! settled: whether every design is of the final sections.
+//! The stability design for every ultimate combination of loads: the linear stiffening for all of
+//! them at once (stiffening.h); second order, then design_for_stability for each in turn, sections
+//! only growing, and again for those whose design was made for sections that have changed since,
+//! until every one is of the final sections (at most max_passes). Returns one design per combination
+//! of loads (those of serviceability ones empty); passes: how many were made, settled: whether every
+//! design is of the final sections.
 struct CombinedStability {
   std::vector<StabilityDesign> by_combination;
   int passes = 0;

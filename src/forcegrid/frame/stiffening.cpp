@@ -1,6 +1,7 @@
 #include "forcegrid/frame/stiffening.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -9,10 +10,18 @@
 namespace forcegrid {
 namespace {
 
-//! The strain energy phi^T K_e phi of each element of member i for section s, summed.
-double member_mode_energy(const RefinedFrame& r, int i, const Section& s, const Eigen::VectorXd& phi) {
+//! The strain energy phi^T K_e phi of member i's elements, summed, split by the section property it
+//! is proportional to (the element stiffness is linear in A, Iy, Iz and J): a section's energy is
+//! A parts[0] + Iy parts[1] + Iz parts[2] + J parts[3].
+using EnergyParts = std::array<double, 4>;
+EnergyParts member_mode_energy(const RefinedFrame& r, int i, const Eigen::VectorXd& phi) {
   const FrameModel& f = r.model;
-  double u = 0;
+  static const std::array<Section, 4> unit = [] {
+    std::array<Section, 4> u;
+    u[0].A = u[1].Iy = u[2].Iz = u[3].J = 1;
+    return u;
+  }();
+  EnergyParts parts{};
   for (int k = 0; k < r.elements_per_member; ++k) {
     const FrameMember& e = f.members[r.element(i, k)];
     const double L = (f.xyz[e.b] - f.xyz[e.a]).norm();
@@ -20,9 +29,13 @@ double member_mode_energy(const RefinedFrame& r, int i, const Section& s, const 
     Vec12 ug;
     ug << phi.segment<6>(6 * e.a), phi.segment<6>(6 * e.b);
     const Vec12 ul = T * ug;
-    u += ul.dot(beam_stiffness_local(s, f.material, L) * ul);
+    for (int p = 0; p < 4; ++p) parts[p] += ul.dot(beam_stiffness_local(unit[p], f.material, L) * ul);
   }
-  return u;
+  return parts;
+}
+
+double energy_of(const EnergyParts& parts, const Section& s) {
+  return s.A * parts[0] + s.Iy * parts[1] + s.Iz * parts[2] + s.J * parts[3];
 }
 
 //! The modes cut to the frame's own nodes (the refined frame's come first, refine.h).
@@ -42,6 +55,13 @@ BucklingResult refined_buckling(const FrameModel& m, int n, int modes) {
 
 StiffeningResult stiffen_for_buckling(FrameModel& m, SizingResult& sizing, const LoadSet& loads, int combination,
                                       const SizingOptions& so, const std::vector<int>& member_catalogue,
+                                      const std::vector<std::vector<int>>& catalogues, const StiffeningOptions& o) {
+  return stiffen_for_buckling(m, sizing, loads, std::vector<int>{combination}, so, member_catalogue, catalogues, o);
+}
+
+StiffeningResult stiffen_for_buckling(FrameModel& m, SizingResult& sizing, const LoadSet& loads,
+                                      const std::vector<int>& combinations, const SizingOptions& so,
+                                      const std::vector<int>& member_catalogue,
                                       const std::vector<std::vector<int>>& given, const StiffeningOptions& o) {
   StiffeningResult out;
   const std::vector<std::vector<int>> catalogues = sorted_catalogues(m, given);
@@ -49,17 +69,33 @@ StiffeningResult stiffen_for_buckling(FrameModel& m, SizingResult& sizing, const
   const std::vector<double> length = member_lengths(m);
   std::vector<int> start(count);
   for (int i = 0; i < count; ++i) start[i] = m.members[i].section;
+  out.by_combination.assign(loads.combinations.size(), {});
+  out.refined_modes.assign(loads.combinations.size(), {});
   for (out.rounds = 1;; ++out.rounds) {
-    apply_combination(m, loads, combination, so.member_weight);
-    const RefinedFrame r = refine_members(m, o.elements_per_member);
-    const FrameSolution solution = solve_frame(r.model);
-    out.buckling = buckling_factor(r.model, solution, o.modes);
+    // Each combination's lowest modes (one factorisation for the linear analyses, one for the
+    // eigenproblems); the one of the lowest lambda_cr is the frame's.
+    const RefinedFrame refined = refine_members(m, o.elements_per_member);
+    const RefinedFrame* r = &refined;
+    const std::vector<FrameSolution> states =
+        solve_combinations(refined.model, refine_loads(loads, refined), so.member_weight);
+    std::vector<const FrameSolution*> chosen;
+    for (int c : combinations) chosen.push_back(&states[c]);
+    const std::vector<BucklingResult> found = buckling_factors(refined.model, chosen, o.modes);
+    bool converged = true;
+    out.critical = -1;
+    for (size_t k = 0; k < combinations.size(); ++k) {
+      const int c = combinations[k];
+      out.by_combination[c] = found[k];
+      converged = converged && found[k].converged && !found[k].modes.empty();
+      if (out.critical < 0 || found[k].factor < out.by_combination[out.critical].factor) out.critical = c;
+    }
+    out.buckling = out.by_combination[out.critical];
     const double lambda = out.buckling.factor;
     if (!(lambda < o.buckling_factor_min)) {
       out.met = true;
       break;
     }
-    if (!out.buckling.converged || out.buckling.modes.empty()) {
+    if (!converged) {
       out.why = "the buckling analysis did not converge";
       break;
     }
@@ -69,23 +105,28 @@ StiffeningResult stiffen_for_buckling(FrameModel& m, SizingResult& sizing, const
       out.why = text;
       break;
     }
-    // Every mode below the target must rise: mode k by the share need_k = target / lambda_k - 1 of
-    // its strain energy U_k. A member's upgrade adds dU_ik / U_k to mode k; the members with the
-    // most of those (over the modes still short) per kilogram are taken first.
-    std::vector<int> short_modes;
-    for (size_t k = 0; k < out.buckling.modes.size(); ++k)
-      if (out.buckling.factors[k] < o.buckling_factor_min) short_modes.push_back(static_cast<int>(k));
+    // Every mode below the target, of every combination, must rise: mode k by the share
+    // need_k = target / lambda_k - 1 of its strain energy U_k. A member's upgrade adds dU_ik / U_k
+    // to mode k; the members with the most of those (over the modes still short) per kilogram are
+    // taken first. The energies depend on the sections alone, not on the loads.
+    std::vector<const Eigen::VectorXd*> short_modes;
+    std::vector<double> need;
+    for (int c : combinations)
+      for (size_t k = 0; k < out.by_combination[c].modes.size(); ++k)
+        if (out.by_combination[c].factors[k] < o.buckling_factor_min) {
+          short_modes.push_back(&out.by_combination[c].modes[k]);
+          need.push_back(o.buckling_factor_min / out.by_combination[c].factors[k] - 1.0);
+        }
     const int modes = static_cast<int>(short_modes.size());
-    std::vector<double> total(modes, 0.0), need(modes);
+    std::vector<double> total(modes, 0.0);
+    std::vector<std::vector<EnergyParts>> parts(modes, std::vector<EnergyParts>(count));
     std::vector<std::vector<double>> now_energy(modes, std::vector<double>(count));
-    for (int k = 0; k < modes; ++k) {
-      need[k] = o.buckling_factor_min / out.buckling.factors[short_modes[k]] - 1.0;
+    for (int k = 0; k < modes; ++k)
       for (int i = 0; i < count; ++i) {
-        now_energy[k][i] =
-            member_mode_energy(r, i, m.sections[m.members[i].section], out.buckling.modes[short_modes[k]]);
+        parts[k][i] = member_mode_energy(*r, i, *short_modes[k]);
+        now_energy[k][i] = energy_of(parts[k][i], m.sections[m.members[i].section]);
         total[k] += now_energy[k][i];
       }
-    }
     struct Choice {
       int member, section;
       std::vector<double> gain;  //!< dU_ik / U_k per short mode
@@ -101,7 +142,7 @@ StiffeningResult stiffen_for_buckling(FrameModel& m, SizingResult& sizing, const
         std::vector<double> gain(modes);
         double score = 0;
         for (int k = 0; k < modes; ++k) {
-          gain[k] = (member_mode_energy(r, i, s, out.buckling.modes[short_modes[k]]) - now_energy[k][i]) / total[k];
+          gain[k] = (energy_of(parts[k][i], s) - now_energy[k][i]) / total[k];
           score += gain[k] / need[k];
         }
         const double per_kg = score / ((s.mass_per_m() - now.mass_per_m()) * length[i]);
@@ -132,8 +173,12 @@ StiffeningResult stiffen_for_buckling(FrameModel& m, SizingResult& sizing, const
   apply_combination(m, loads, loads.primary, so.member_weight);
   for (int i = 0; i < count; ++i) out.members_stiffened += m.members[i].section != start[i];
   out.elements_per_member = o.elements_per_member;
-  if (!out.buckling.modes.empty()) out.refined_mode = out.buckling.modes[0];
-  keep_own_nodes(out.buckling, 6 * m.node_count());
+  for (int c : combinations) {
+    if (!out.by_combination[c].modes.empty()) out.refined_modes[c] = out.by_combination[c].modes[0];
+    keep_own_nodes(out.by_combination[c], 6 * m.node_count());
+  }
+  out.refined_mode = out.refined_modes[out.critical];
+  out.buckling = out.by_combination[out.critical];
   return out;
 }
 

@@ -4,7 +4,8 @@
 // the elastic critical load factor lambda_cr (found with each member cut into elements, refine.h)
 // reaches its target. Each round estimates the gain by the Rayleigh quotient of the mode,
 //   lambda' ~ lambda (U + sum dU_i) / U,   U = phi^T K phi,   dU_i = phi_i^T (K_i' - K_i) phi_i,
-// for every mode below the target, takes the members with the largest sum over those modes of
+// for every mode below the target (of every combination stiffened for), takes the members with the
+// largest sum over those modes of
 // dU_i / (U need) per kilogram until every estimate reaches the target, checks
 // the strength again (sections only grow) and finds the new lowest mode. The estimate holds the mode
 // and the axial forces fixed; it is an upper bound, so the rounds go on until the target is met.
@@ -24,7 +25,10 @@ struct StiffeningOptions {
 };
 
 struct StiffeningResult {
-  BucklingResult buckling;  //!< of the final frame, modes over the frame's own nodes
+  BucklingResult buckling;  //!< of the final frame under its critical combination, modes over its own nodes
+  std::vector<BucklingResult> by_combination;  //!< per combination of the loads (those not stiffened for: empty)
+  std::vector<Eigen::VectorXd> refined_modes;  //!< per combination: its lowest mode over the refined frame
+  int critical = -1;                           //!< the combination of the lowest lambda_cr
   //! The lowest mode over the refined frame's nodes (refine.h: the frame's nodes, then each member's
   //! interior nodes), largest translation 1: members that buckle between their joints show there.
   Eigen::VectorXd refined_mode;
@@ -38,9 +42,15 @@ struct StiffeningResult {
 //! The buckling factors of m with each member cut into n elements, under m's loads as they are.
 BucklingResult refined_buckling(const FrameModel& m, int n, int modes);
 
-//! Stiffens m (sized for strength in sizing under loads) until lambda_cr under combination
-//! `combination` of loads is at least o.buckling_factor_min; the strength is checked again for every
+//! Stiffens m (sized for strength in sizing under loads) until lambda_cr under each of the
+//! combinations of loads is at least o.buckling_factor_min: each round finds every combination's
+//! lowest modes and raises all that are short at once; the strength is checked again for every
 //! ultimate combination, and sizing is updated with the final analysis.
+StiffeningResult stiffen_for_buckling(FrameModel& m, SizingResult& sizing, const LoadSet& loads,
+                                      const std::vector<int>& combinations, const SizingOptions& so,
+                                      const std::vector<int>& member_catalogue,
+                                      const std::vector<std::vector<int>>& catalogues, const StiffeningOptions& o);
+//! The same for one combination.
 StiffeningResult stiffen_for_buckling(FrameModel& m, SizingResult& sizing, const LoadSet& loads, int combination,
                                       const SizingOptions& so, const std::vector<int>& member_catalogue,
                                       const std::vector<std::vector<int>>& catalogues, const StiffeningOptions& o);

@@ -468,7 +468,8 @@ void warn_if_unsafe(const FrameRun& run, Progress& progress) {
 
 namespace {
 
-//! Per combination: its figures, and which members and checks it governs.
+//! Per combination: its figures, and which members and checks it governs; the final sections'
+//! displacements against the deflection limit.
 void combination_results(const FrameSpec& spec, const LoadSet& loads, const CombinedStability& st, FrameRun& r) {
   const FrameModel& m = r.model;
   const std::vector<double> length = member_lengths(m);
@@ -478,10 +479,16 @@ void combination_results(const FrameSpec& spec, const LoadSet& loads, const Comb
     out.name = loads.combinations[c].name;
     out.ultimate = loads.combinations[c].ultimate;
     out.max_displacement_m = largest_displacement(r.sizing.combinations[c]);
-    if (!out.ultimate) continue;
+    if (!out.ultimate) {
+      if (r.deflection_limit_m > 0) r.deflection.largest[c] = out.max_displacement_m;  // the final sections'
+      continue;
+    }
     out.stability = st.by_combination[c];
     out.buckling_factor = out.stability.stiffening.buckling.factor;
   }
+  if (r.deflection_limit_m > 0)
+    r.deflection.met = std::all_of(r.deflection.largest.begin(), r.deflection.largest.end(),
+                                   [&](double d) { return d <= r.deflection_limit_m * (1 + 1e-9); });
   for (size_t i = 0; i < m.members.size(); ++i) ++r.combinations[r.sizing.governing[i]].governs_members;
   for (int c : ultimate_combinations(loads)) {
     CombinationResult& out = r.combinations[c];
@@ -491,6 +498,68 @@ void combination_results(const FrameSpec& spec, const LoadSet& loads, const Comb
       out.utilisation.push_back(utilisation(m.sections[m.members[i].section], f, m.material.E, length[i], r.options));
       out.max_utilisation = std::max(out.max_utilisation, out.utilisation.back());
     }
+  }
+}
+
+//! The design of r.model under r.loads: strength for every ultimate combination, then the deflection
+//! of the serviceability ones, then stability for every ultimate combination; sections only grow
+//! after the first step. Fills r's options, sizing, steel by step and deflection.
+CombinedStability design_frame(const FrameSpec& spec, const Catalogues& catalogues, FrameRun& r) {
+  FrameModel& m = r.model;
+  SizingOptions& so = r.options;
+  so.design_strength = spec.design_strength;
+  so.yield_strength = spec.yield_strength;
+  so.member_weight = spec.self_weight ? kSteelWeight : 0.0;
+  r.sizing = size_members(m, so, r.loads, catalogues.of_member, catalogues.lists);
+  r.steel_for_strength_kg = steel_kg(m);
+  r.deflection_limit_m = spec.deflection_limit < 0 ? plan_span(m.xyz) / -spec.deflection_limit : spec.deflection_limit;
+  if (r.deflection_limit_m > 0)
+    r.deflection =
+        stiffen_for_deflection(m, r.sizing, r.loads, so, catalogues.of_member, catalogues.lists, r.deflection_limit_m);
+  r.steel_for_serviceability_kg = steel_kg(m) - r.steel_for_strength_kg;
+  std::vector<int> before_stability;
+  for (const FrameMember& e : m.members) before_stability.push_back(e.section);
+  StabilityDesignOptions sd;
+  sd.stiffening.buckling_factor_min = spec.buckling_factor_min;
+  sd.stiffening.elements_per_member = spec.elements_per_rod;
+  sd.second_order = spec.second_order;
+  sd.stability_factor_min = spec.stability_factor_min;
+  sd.imperfection = spec.imperfection;
+  sd.imperfection_modes = spec.imperfection_modes;
+  const CombinedStability st =
+      design_for_combinations(m, r.sizing, r.loads, so, catalogues.of_member, catalogues.lists, sd);
+  for (size_t i = 0; i < m.members.size(); ++i) r.members_stiffened += m.members[i].section != before_stability[i];
+  r.stability_passes = st.passes;
+  r.stability_settled = st.settled;
+  return st;
+}
+
+//! Each member's utilisation, governing combination, design forces, governing term and whether it
+//! fails: first order those of the
+//! envelope sizing; second order the worst over the ultimate combinations whose imperfect frame
+//! carries its design load (the others fail their own check), from the second-order forces.
+void take_design_forces(const FrameSpec& spec, const LoadSet& loads, const CombinedStability& st, FrameRun& r) {
+  const size_t count = r.model.members.size();
+  std::vector<int> carried;
+  for (int c : ultimate_combinations(loads))
+    if (spec.second_order && st.by_combination[c].carried) carried.push_back(c);
+  if (!carried.empty()) {
+    r.sizing.utilisation.assign(count, -1.0);
+    for (int c : carried)
+      for (size_t i = 0; i < count; ++i)
+        if (st.by_combination[c].utilisation[i] > r.sizing.utilisation[i])
+          r.sizing.utilisation[i] = st.by_combination[c].utilisation[i], r.sizing.governing[i] = c;
+    if (st.by_combination[loads.primary].carried) r.sizing.solution.members = st.by_combination[loads.primary].forces;
+  }
+  const FrameModel& m = r.model;
+  r.design_forces.resize(count);
+  for (size_t i = 0; i < count; ++i) {
+    const int c = r.sizing.governing[i];
+    r.design_forces[i] = !carried.empty() ? st.by_combination[c].forces[i] : r.sizing.combinations[c].members[i];
+    const FrameMember& e = m.members[i];
+    r.governing.push_back(governing_term(m.sections[e.section], r.design_forces[i], m.material.E,
+                                         (m.xyz[e.b] - m.xyz[e.a]).norm(), r.options));
+    r.sizing.failing[i] = r.sizing.utilisation[i] > 1 + 1e-9;
   }
 }
 
@@ -526,80 +595,18 @@ FrameRun frame_project(const Project& p, const Grid& grid, const std::vector<int
   r.loads = frame_loads(p, on_face, m, cases);
   const LoadSet& loads = r.loads;
 
-  // Strength for every ultimate combination, then the deflection of the serviceability ones, then
-  // stability for every ultimate combination; sections only grow after the first step.
-  SizingOptions& so = r.options;
-  so.design_strength = spec.design_strength;
-  so.yield_strength = spec.yield_strength;
-  so.member_weight = spec.self_weight ? kSteelWeight : 0.0;
-  r.sizing = size_members(m, so, loads, catalogues.of_member, catalogues.lists);
-  r.steel_for_strength_kg = steel_kg(m);
-  r.deflection_limit_m = spec.deflection_limit < 0 ? plan_span(m.xyz) / -spec.deflection_limit : spec.deflection_limit;
-  if (r.deflection_limit_m > 0)
-    r.deflection =
-        stiffen_for_deflection(m, r.sizing, loads, so, catalogues.of_member, catalogues.lists, r.deflection_limit_m);
-  r.steel_for_serviceability_kg = steel_kg(m) - r.steel_for_strength_kg;
-  std::vector<int> before_stability;
-  for (const FrameMember& e : m.members) before_stability.push_back(e.section);
-  StabilityDesignOptions sd;
-  sd.stiffening.buckling_factor_min = spec.buckling_factor_min;
-  sd.stiffening.elements_per_member = spec.elements_per_rod;
-  sd.second_order = spec.second_order;
-  sd.stability_factor_min = spec.stability_factor_min;
-  sd.imperfection = spec.imperfection;
-  sd.imperfection_modes = spec.imperfection_modes;
-  const CombinedStability st =
-      design_for_combinations(m, r.sizing, loads, so, catalogues.of_member, catalogues.lists, sd);
-  for (size_t i = 0; i < m.members.size(); ++i) r.members_stiffened += m.members[i].section != before_stability[i];
-  r.stability_passes = st.passes;
-  r.stability_settled = st.settled;
-  // The design forces: with second order those of the imperfect frame at the design load, the worst
-  // over the ultimate combinations.
-  if (spec.second_order) {
-    for (int c : ultimate_combinations(loads)) {
-      const StabilityDesign& d = st.by_combination[c];
-      if (!d.carried) continue;
-      for (size_t i = 0; i < m.members.size(); ++i) {
-        const bool first = c == ultimate_combinations(loads).front();
-        if (first || d.utilisation[i] > r.sizing.utilisation[i]) {
-          r.sizing.utilisation[i] = d.utilisation[i];
-          r.sizing.governing[i] = c;
-        }
-      }
-    }
-  }
-  r.design_forces.resize(m.members.size());
-  for (size_t i = 0; i < m.members.size(); ++i) {
-    const int c = r.sizing.governing[i];
-    r.design_forces[i] = spec.second_order && st.by_combination[c].carried ? st.by_combination[c].forces[i]
-                                                                           : r.sizing.combinations[c].members[i];
-  }
-  if (spec.second_order && st.by_combination[loads.primary].carried)
-    r.sizing.solution.members = st.by_combination[loads.primary].forces;
+  const CombinedStability st = design_frame(spec, catalogues, r);
+  take_design_forces(spec, loads, st, r);
   combination_results(spec, loads, st, r);
-  if (r.deflection_limit_m > 0) {  // the final sections' displacements
-    r.deflection.met = true;
-    for (size_t c = 0; c < loads.combinations.size(); ++c)
-      if (!loads.combinations[c].ultimate) {
-        r.deflection.largest[c] = r.combinations[c].max_displacement_m;
-        r.deflection.met = r.deflection.met && r.deflection.largest[c] <= r.deflection_limit_m * (1 + 1e-9);
-      }
-  }
   r.critical = critical_combination(spec, loads, r);
   r.stability = r.combinations[r.critical].stability;
   r.stiffening = r.stability.stiffening;
   r.buckling = r.stiffening.buckling;
-  for (size_t i = 0; i < m.members.size(); ++i) {
-    const FrameMember& e = m.members[i];
-    r.governing.push_back(
-        governing_term(m.sections[e.section], r.design_forces[i], m.material.E, (m.xyz[e.b] - m.xyz[e.a]).norm(), so));
-  }
-  for (size_t i = 0; i < m.members.size(); ++i) r.sizing.failing[i] = r.sizing.utilisation[i] > 1 + 1e-9;
   r.sized = figures_of(m, r.sizing.solution, r.sizing.utilisation, r.buckling.factor);
   const double sized_s = seconds_since(t0);
 
   const Section reference = rhs_from_text(spec.reference_section);
-  r.reference = reference_run(m, loads, reference, so);
+  r.reference = reference_run(m, loads, reference, r.options);
 
   r.report = frame_report(spec, r, catalogues);
   r.report["load_cases"] = cases;

@@ -64,18 +64,20 @@ struct DomeRun {
   nlohmann::json report;
 };
 
+DomeRun run_project(const std::string& project, const std::string& name) {
+  DomeRun x;
+  x.dir = fs::path(::testing::TempDir()) / (name + "_" + std::to_string(::getpid()));
+  fs::remove_all(x.dir);
+  run(std::string(FORCEGRID_BIN) + " -q run " + project + " --out " + x.dir.string());
+  std::ifstream in(x.dir / "report.json");
+  std::stringstream s;
+  s << in.rdbuf();
+  x.report = nlohmann::json::parse(s.str(), nullptr, false);
+  return x;
+}
+
 const DomeRun& dome_run() {
-  static DomeRun r = [] {
-    DomeRun x;
-    x.dir = fs::path(::testing::TempDir()) / ("report_" + std::to_string(::getpid()));
-    fs::remove_all(x.dir);
-    run(std::string(FORCEGRID_BIN) + " -q run " + FORCEGRID_SOURCE_DIR + "/examples/dome.toml --out " + x.dir.string());
-    std::ifstream in(x.dir / "report.json");
-    std::stringstream s;
-    s << in.rdbuf();
-    x.report = nlohmann::json::parse(s.str(), nullptr, false);
-    return x;
-  }();
+  static DomeRun r = run_project(std::string(FORCEGRID_SOURCE_DIR) + "/examples/dome.toml", "report");
   return r;
 }
 
@@ -117,6 +119,31 @@ TEST(Report, TheViewerDrawsEveryRodAndTogglesALayer) {
   chromium(r, "--screenshot=" + shot.string(), "#rods=force&show=fe");
   EXPECT_GT(ink(shot), 0.05) << "screenshot " << shot << " is blank";
   std::printf("[ value    ] screenshot saved to %s\n", shot.c_str());
+}
+
+TEST(Report, TheViewerShowsEachCombinationsUtilisationAndTheGoverningOne) {
+  // The dome under full and half snow: three ultimate combinations, each a rod colouring of its own,
+  // and a table of them.
+  std::ifstream in(std::string(FORCEGRID_SOURCE_DIR) + "/examples/dome.toml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string one = "[combination]\nG = 1.35\nS = 1.5\n";
+  ASSERT_NE(text.find(one), std::string::npos);
+  text.replace(text.find(one), one.size(),
+               "[[load]]\nname = \"Sh\"\ntype = \"snow\"\nvalue = 0.8\npattern = \"half\"\n"
+               "[[combination]]\nname = \"G+S\"\nfactors = { G = 1.35, S = 1.5 }\n"
+               "[[combination]]\nname = \"G+Sh\"\nfactors = { G = 1.35, Sh = 1.5 }\n");
+  const fs::path project =
+      fs::path(::testing::TempDir()) / ("dome_combinations_" + std::to_string(::getpid()) + ".toml");
+  std::ofstream(project) << text;
+  const DomeRun r = run_project(project.string(), "report_combinations");
+  ASSERT_TRUE(r.report.is_object()) << "the run failed";
+  EXPECT_EQ(r.report["frame"]["combinations"].size(), 3u);
+  EXPECT_GT(ink(r.dir / "frame_combinations.png"), 0.05);
+  const std::string dom = chromium(r, "--dump-dom", "#rods=governs");
+  EXPECT_EQ(attribute(dom, "data-drawn"), "yes") << "the viewer did not draw";
+  EXPECT_EQ(attribute(dom, "data-rod-modes"), "kind,force,utilisation,governs,u0,u1,u2");
+  EXPECT_NE(dom.find("<h2>Combinations</h2>"), std::string::npos);
+  EXPECT_NE(dom.find("G+Sh (Sh/x-)"), std::string::npos);
 }
 
 }  // namespace

@@ -321,6 +321,7 @@ const char* kViewer = R"JS(
   controls.addEventListener('change', render);
   window.addEventListener('resize', render);
   body.dataset.rods = String(S.rods.length / 2);
+  body.dataset.rodModes = Object.keys(modes).join(',');
   colourRods(mode);
   render();
 })();

@@ -390,6 +390,9 @@ nlohmann::json combinations_json(const FrameSpec& spec, const FrameRun& r) {
       j["carries_design_load"] = d.carried;
       j["limit_load_factor"] = d.carried ? nlohmann::json(d.path.limit_factor) : nlohmann::json(nullptr);
       j["limit_load_factor_met"] = d.limit_met;
+      j["limit_point"] = d.path.limit_point;
+      j["path_stopped"] = d.path.stopped;
+      j["bifurcation"] = d.path.bifurcation;
     }
     out.push_back(j);
   }

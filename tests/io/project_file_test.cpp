@@ -219,6 +219,9 @@ TEST(ProjectFile, EveryNameACombinationUsesMustExist) {
                 .find("p.toml:22: combination.kind must be uls or sls"),
             std::string::npos);
   EXPECT_NE(error("[[combination]]\nname = \"U\"\n").find("needs factors = { LOAD = factor, ... }"), std::string::npos);
+  EXPECT_NE(error("[[combination]]\nname = \"U\"\nkind = \"sls\"\nfactors = { G = 1 }\n")
+                .find("every combination is kind = \"sls\": at least one must be \"uls\""),
+            std::string::npos);
   EXPECT_NE(error("[[combination]]\nname = \"U\"\nfactors = { G = 1 }\n[[combination]]\nname = \"U\"\nfactors = { "
                   "S = 1 }\n")
                 .find("two combinations are named 'U'"),

@@ -6,24 +6,45 @@
 
 namespace forcegrid {
 
-void write_frame_members_csv(const Grid& grid, const FrameModel& m, const std::vector<MemberForces>& forces,
-                             const std::vector<double>& utilisation, const std::vector<std::string>& governing,
-                             const std::vector<std::string>& combination, const std::filesystem::path& path) {
+void write_frame_members_csv(const Grid& grid, const FrameModel& m, const MemberResults& r,
+                             const std::filesystem::path& path) {
   TextFile out(path);
   std::fprintf(out.f,
                "id,node_a,node_b,length_m,tag,section,N_kn,My_knm,Mz_knm,T_knm,utilisation,governing,combination\n");
   for (size_t i = 0; i < m.members.size(); ++i) {
     const FrameMember& e = m.members[i];
-    const MemberForces& f = forces.at(i);
+    const MemberForces& f = r.forces.at(i);
     std::fprintf(out.f, "%zu,%d,%d,%.9g,%s,%s,%.6g,%.6g,%.6g,%.6g,%.4f,%s,%s\n", i, e.a, e.b,
                  (m.xyz[e.b] - m.xyz[e.a]).norm(), std::string(to_string(grid.rod_tags[i])).c_str(),
-                 m.sections[e.section].name.c_str(), f.N, f.My_max, f.Mz_max, f.T, utilisation.at(i),
-                 i < governing.size() ? governing[i].c_str() : "",
-                 i < combination.size() ? combination[i].c_str() : "");
+                 m.sections[e.section].name.c_str(), f.N, f.My_max, f.Mz_max, f.T, r.utilisation.at(i),
+                 i < r.governing_term.size() ? r.governing_term[i].c_str() : "",
+                 i < r.combination.size() ? r.combination[i].c_str() : "");
   }
 }
 
-void write_frame_vtu(const FrameModel& m, const SizingResult& s, const std::filesystem::path& path) {
+namespace {
+
+//! s with XML's special characters escaped, for an attribute.
+std::string xml_attribute(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '&')
+      out += "&amp;";
+    else if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '"')
+      out += "&quot;";
+    else
+      out += c;
+  }
+  return out;
+}
+
+}  // namespace
+
+void write_frame_vtu(const FrameModel& m, const MemberResults& r, const std::filesystem::path& path) {
   TextFile out(path);
   std::FILE* f = out.f;
   std::fprintf(
@@ -42,17 +63,25 @@ void write_frame_vtu(const FrameModel& m, const SizingResult& s, const std::file
   std::fprintf(f, "</DataArray>\n</Cells>\n<PointData Vectors=\"displacement\">\n");
   std::fprintf(f, "<DataArray type=\"Float64\" Name=\"displacement\" NumberOfComponents=\"3\" format=\"ascii\">\n");
   for (int i = 0; i < m.node_count(); ++i)
-    std::fprintf(f, "%.9g %.9g %.9g\n", s.solution.u(6 * i), s.solution.u(6 * i + 1), s.solution.u(6 * i + 2));
+    std::fprintf(f, "%.9g %.9g %.9g\n", r.displacement(6 * i), r.displacement(6 * i + 1), r.displacement(6 * i + 2));
   std::fprintf(f, "</DataArray>\n</PointData>\n<CellData Scalars=\"utilisation\">\n");
-  auto column = [&](const char* name, auto value) {
-    std::fprintf(f, "<DataArray type=\"Float64\" Name=\"%s\" format=\"ascii\">\n", name);
+  auto column = [&](const std::string& name, auto value) {
+    std::fprintf(f, "<DataArray type=\"Float64\" Name=\"%s\" format=\"ascii\">\n", xml_attribute(name).c_str());
     for (size_t i = 0; i < m.members.size(); ++i) std::fprintf(f, "%.6g\n", value(i));
     std::fprintf(f, "</DataArray>\n");
   };
-  column("utilisation", [&](size_t i) { return s.utilisation[i]; });
-  column("N_kn", [&](size_t i) { return s.solution.members[i].N; });
-  column("My_knm", [&](size_t i) { return s.solution.members[i].My_max; });
-  column("Mz_knm", [&](size_t i) { return s.solution.members[i].Mz_max; });
+  column("utilisation", [&](size_t i) { return r.utilisation[i]; });
+  column("N_kn", [&](size_t i) { return r.forces[i].N; });
+  column("My_knm", [&](size_t i) { return r.forces[i].My_max; });
+  column("Mz_knm", [&](size_t i) { return r.forces[i].Mz_max; });
+  if (r.by_combination.size() > 1) {
+    column("combination", [&](size_t i) {
+      for (size_t c = 0; c < r.by_combination.size(); ++c)
+        if (i < r.combination.size() && r.by_combination[c].first == r.combination[i]) return double(c);
+      return -1.0;
+    });
+    for (const auto& [name, u] : r.by_combination) column("u " + name, [&](size_t i) { return u[i]; });
+  }
   column("section_width_mm", [&](size_t i) { return 1e3 * m.sections[m.members[i].section].b; });
   column("section_height_mm", [&](size_t i) { return 1e3 * m.sections[m.members[i].section].h; });
   std::fprintf(f, "</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n");

@@ -522,8 +522,9 @@ void read_combination(const toml::table& root, const Reader& r, Project& p) {
   }
   if (std::none_of(written.begin(), written.end(),
                    [](const WrittenCombination& c) { return c.spec.kind == LimitState::ultimate; }))
-    r.fail(n, "every combination is kind = \"sls\": at least one must be \"uls\", or nothing would check the "
-              "strength and stability of the design");
+    r.fail(n,
+           "every combination is kind = \"sls\": at least one must be \"uls\", or nothing would check the "
+           "strength and stability of the design");
   for (size_t i = 0; i < written.size(); ++i)
     for (size_t j = 0; j < i; ++j)
       if (written[i].spec.name == written[j].spec.name)

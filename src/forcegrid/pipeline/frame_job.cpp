@@ -461,6 +461,18 @@ nlohmann::json frame_report(const FrameSpec& spec, const FrameRun& r, const Cata
 
 }  // namespace
 
+MemberResults member_results(const FrameRun& run) {
+  MemberResults r;
+  r.displacement = run.sizing.solution.u;
+  r.forces = run.design_forces;
+  r.utilisation = run.sizing.utilisation;
+  r.governing_term = run.governing;
+  for (int c : run.sizing.governing) r.combination.push_back(run.loads.combinations[c].name);
+  for (const CombinationResult& c : run.combinations)
+    if (c.ultimate) r.by_combination.push_back({c.name, c.utilisation});
+  return r;
+}
+
 void warn_if_unsafe(const FrameRun& run, Progress& progress) {
   const nlohmann::json& d = run.report["design"];
   if (!d["ok"].get<bool>())

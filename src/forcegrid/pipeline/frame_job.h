@@ -17,6 +17,7 @@
 #include "forcegrid/frame/sizing.h"
 #include "forcegrid/frame/stability_design.h"
 #include "forcegrid/geometry/face.h"
+#include "forcegrid/io/frame_writers.h"
 #include "forcegrid/io/project_file.h"
 
 namespace forcegrid {
@@ -71,6 +72,9 @@ struct FrameRun {
   FrameFigures sized, reference;       //!< with the sized sections, and with the uniform reference section
   nlohmann::json report;               //!< the "frame" section
 };
+
+//! The run's results per member as members.csv and frame.vtu take them.
+MemberResults member_results(const FrameRun& run);
 
 //! Warns when the sized frame fails one of its design checks (report "frame.design").
 void warn_if_unsafe(const FrameRun& run, Progress& progress);

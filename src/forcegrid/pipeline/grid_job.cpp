@@ -153,11 +153,9 @@ GridRun grid_project(const Project& p, const Face& face, Analysis analysis, Prog
 }
 
 void write_frame_files(const Grid& grid, const FrameRun& frame, const StagedOutput& out, const std::string& prefix) {
-  std::vector<std::string> combination;
-  for (int c : frame.sizing.governing) combination.push_back(frame.loads.combinations[c].name);
-  write_frame_members_csv(grid, frame.model, frame.design_forces, frame.sizing.utilisation, frame.governing,
-                          combination, out.path(prefix + "members.csv"));
-  write_frame_vtu(frame.model, frame.sizing, out.path(prefix + "frame.vtu"));
+  const MemberResults results = member_results(frame);
+  write_frame_members_csv(grid, frame.model, results, out.path(prefix + "members.csv"));
+  write_frame_vtu(frame.model, results, out.path(prefix + "frame.vtu"));
 }
 
 GridRun run_grid_job(const Project& p, const std::filesystem::path& out_dir, Progress& progress, bool with_frame) {

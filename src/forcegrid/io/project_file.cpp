@@ -423,6 +423,7 @@ std::string load_names(const Project& p) {
 struct WrittenCombination {
   CombinationSpec spec;
   std::vector<std::pair<std::string, const toml::node*>> keys;
+  std::string where;  //!< how its factors' keys are named in messages: "combination." or "combination 'U' factors."
 };
 
 //! The loads a factor's key names: one load, or every load of a group. Fails naming the loads.
@@ -436,22 +437,19 @@ std::vector<const LoadSpec*> named_loads(const Project& p, const Reader& r, cons
 }
 
 //! Expands c over the groups it names: one combination per choice of a member of each group.
-void expand_combination(const Project& p, const Reader& r, const WrittenCombination& c, const std::string& where,
+void expand_combination(const Project& p, const Reader& r, const WrittenCombination& c,
                         std::vector<CombinationSpec>& out) {
   std::vector<CombinationSpec> partial{c.spec};
   partial[0].factors.clear();
-  // Keys in the order of the loads they name, so that "NAME (W/+x, S/x-)" reads in file order.
-  std::vector<std::pair<size_t, std::pair<std::string, const toml::node*>>> keys;
-  for (const auto& key : c.keys) {
-    const std::vector<const LoadSpec*> loads = named_loads(p, r, key.first, key.second, where);
-    keys.push_back({static_cast<size_t>(loads.front() - p.loads.data()), key});
-  }
-  std::stable_sort(keys.begin(), keys.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  // Each key's factor and loads, in the order of the loads, so that "NAME (W/+x, S/x-)" reads in
+  // file order.
+  std::vector<std::pair<double, std::vector<const LoadSpec*>>> keys;
+  for (const auto& [key, node] : c.keys)
+    keys.push_back({c.spec.factors.at(key), named_loads(p, r, key, node, c.where)});
+  std::stable_sort(keys.begin(), keys.end(),
+                   [](const auto& a, const auto& b) { return a.second.front() < b.second.front(); });
   std::vector<std::string> suffix{""};
-  for (const auto& [first, named] : keys) {
-    const auto& [key, node] = named;
-    const double factor = c.spec.factors.at(key);
-    const std::vector<const LoadSpec*> loads = named_loads(p, r, key, node, where);
+  for (const auto& [factor, loads] : keys) {
     if (loads.size() == 1) {
       for (CombinationSpec& s : partial) s.factors[loads[0]->name] = factor;
       continue;
@@ -492,6 +490,7 @@ void read_combination(const toml::table& root, const Reader& r, Project& p) {
     WrittenCombination c;
     c.spec.name = "ULS";
     c.spec.describe = p.path + ": every load at factor 1 (no [combination])";
+    c.where = "combination.";
     for (const LoadSpec& l : p.loads) {
       const std::string key = l.group.empty() ? l.name : l.group;
       if (!c.spec.factors.count(key)) c.keys.push_back({key, nullptr});
@@ -502,7 +501,8 @@ void read_combination(const toml::table& root, const Reader& r, Project& p) {
     WrittenCombination c;
     c.spec.name = "ULS";
     c.spec.describe = p.path + ":" + std::to_string(t->source().begin.line) + " [combination]";
-    factors_of(*t, c, "combination.");
+    c.where = "combination.";
+    factors_of(*t, c, c.where);
     written.push_back(c);
   } else {
     for (const toml::table* t : tables_of(root, r, "combination")) {
@@ -516,7 +516,8 @@ void read_combination(const toml::table& root, const Reader& r, Project& p) {
       const toml::node* f = t->get("factors");
       if (!f || !f->is_table() || f->as_table()->empty())
         r.fail(f ? f : t, "[[combination]] '" + c.spec.name + "' needs factors = { LOAD = factor, ... }");
-      factors_of(*f->as_table(), c, "combination '" + c.spec.name + "' factors.");
+      c.where = "combination '" + c.spec.name + "' factors.";
+      factors_of(*f->as_table(), c, c.where);
       written.push_back(c);
     }
   }
@@ -525,22 +526,21 @@ void read_combination(const toml::table& root, const Reader& r, Project& p) {
     r.fail(n,
            "every combination is kind = \"sls\": at least one must be \"uls\", or nothing would check the "
            "strength and stability of the design");
-  for (size_t i = 0; i < written.size(); ++i)
-    for (size_t j = 0; j < i; ++j)
-      if (written[i].spec.name == written[j].spec.name)
-        r.fail(n, "two combinations are named '" + written[i].spec.name + "' (" + written[j].spec.describe + " and " +
-                      written[i].spec.describe + ")");
-  for (const WrittenCombination& c : written) {
-    const std::string where = c.spec.describe.find("[[combination]]") != std::string::npos
-                                  ? "combination '" + c.spec.name + "' factors."
-                                  : "combination.";
-    expand_combination(p, r, c, where, p.combinations);
-  }
-  for (size_t i = 0; i < p.combinations.size(); ++i)
-    for (size_t j = 0; j < i; ++j)
-      if (p.combinations[i].name == p.combinations[j].name)
-        r.fail(n, "two combinations are named '" + p.combinations[i].name + "' (" + p.combinations[j].describe +
-                      " and " + p.combinations[i].describe + ")");
+  // Names must tell combinations apart, as written and as expanded.
+  auto distinct = [&](const std::vector<const CombinationSpec*>& all) {
+    for (size_t i = 0; i < all.size(); ++i)
+      for (size_t j = 0; j < i; ++j)
+        if (all[i]->name == all[j]->name)
+          r.fail(n, "two combinations are named '" + all[i]->name + "' (" + all[j]->describe + " and " +
+                        all[i]->describe + ")");
+  };
+  std::vector<const CombinationSpec*> as_written;
+  for (const WrittenCombination& c : written) as_written.push_back(&c.spec);
+  distinct(as_written);
+  for (const WrittenCombination& c : written) expand_combination(p, r, c, p.combinations);
+  std::vector<const CombinationSpec*> expanded;
+  for (const CombinationSpec& c : p.combinations) expanded.push_back(&c);
+  distinct(expanded);
 }
 
 //! [trajectories]: family, spacing and manual seeds.

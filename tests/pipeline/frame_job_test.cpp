@@ -72,12 +72,13 @@ TEST(FrameJob, DomeFrameIsInEquilibriumAndSized) {
   }
 }
 
-TEST(FrameJob, EveryCombinationIsCheckedAndEachMemberSizedForItsWorst) {
-  // The dome with snow on the whole plan and on either half, and wind from two sides.
+//! The dome with snow on the whole plan and on either half, and wind from two sides: five ultimate
+//! combinations and one serviceability one; frame: more [frame] keys.
+FrameRun dome_with_combinations(const std::string& frame) {
   std::ifstream file(std::string(FORCEGRID_SOURCE_DIR) + "/examples/dome.toml");
   std::string text((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
   const std::string combination = "[combination]\nG = 1.35\nS = 1.5\n";
-  ASSERT_NE(text.find(combination), std::string::npos);
+  if (text.find(combination) == std::string::npos) throw std::runtime_error("examples/dome.toml changed");
   text.replace(text.find(combination), combination.size(), R"toml([[load]]
 name = "Sh"
 type = "snow"
@@ -103,14 +104,18 @@ kind = "sls"
 factors = { G = 1.0, S = 1.0 }
 [frame]
 deflection_limit = "span/300"
-)toml");
+)toml" + frame);
   Project p = parse_project(text, "dome_combinations.toml");
   const Face face = builtin_surface("dome");
   MeshOptions mo;
   mo.size = p.grid;
   Progress quiet;
   const SurfaceMesh mesh = mesh_surface(face, mo, quiet);
-  const FrameRun run = frame_project(p, mesh.grid, mesh.node_loop, mesh.node_edges);
+  return frame_project(p, mesh.grid, mesh.node_loop, mesh.node_edges);
+}
+
+TEST(FrameJob, EveryCombinationIsCheckedAndEachMemberSizedForItsWorst) {
+  const FrameRun run = dome_with_combinations("");
   // Each triangle of the plan takes the half snow on exactly one side: the halves add up to the
   // whole, and on the symmetric dome each is half of it (to the grid's asymmetry).
   std::map<std::string, double> down;
@@ -145,6 +150,29 @@ deflection_limit = "span/300"
   for (const auto& c : combinations)
     if (c["kind"] == "uls") lowest = std::min(lowest, c["buckling_factor"].get<double>());
   EXPECT_DOUBLE_EQ(run.report["buckling_factor"].get<double>(), lowest);
+}
+
+TEST(FrameJob, SecondOrderFollowsEachCombinationsImperfectFrame) {
+  // Each ultimate combination's imperfect frame (its own lowest mode) is analysed; every member is
+  // within its strength under each, from second-order forces, and the figures name the worst.
+  const FrameRun run = dome_with_combinations("analysis = \"second_order\"\n");
+  const auto& combinations = run.report["combinations"];
+  double lowest = 1e300;
+  for (size_t c = 0; c < combinations.size(); ++c) {
+    if (combinations[c]["kind"] == "sls") continue;
+    const StabilityDesign& d = run.combinations[c].stability;
+    ASSERT_TRUE(d.carried) << combinations[c]["name"];
+    ASSERT_EQ(d.utilisation.size(), run.model.members.size());
+    for (size_t i = 0; i < run.model.members.size(); ++i) {
+      EXPECT_LE(d.utilisation[i], run.sizing.utilisation[i] + 1e-12) << "member " << i;
+      EXPECT_LE(d.utilisation[i], 1.0 + 1e-9) << "member " << i << " under " << combinations[c]["name"];
+    }
+    EXPECT_GT(d.amplitude, 0.0);
+    EXPECT_DOUBLE_EQ(combinations[c]["limit_load_factor"].get<double>(), d.path.limit_factor);
+    lowest = std::min(lowest, d.path.limit_factor);
+  }
+  EXPECT_DOUBLE_EQ(run.report["stability"]["limit_load_factor"].get<double>(), lowest);
+  EXPECT_EQ(run.report["stability"]["combination"], run.combinations[run.critical].name);
 }
 
 TEST(FrameJob, LoadsCarriedByTheRodsBendThemMore) {

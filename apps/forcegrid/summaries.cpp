@@ -84,8 +84,16 @@ void print_frame(const nlohmann::json& f) {
                   st["imperfection"]["rule"].get<std::string>().c_str(),
                   st["imperfection"]["amplitude_m"].get<double>(),
                   st["limit_point"].get<bool>() ? "" : ">= ", st["limit_load_factor"].get<double>());
+    if (f.contains("combinations") && f["combinations"].size() > 1 && st.contains("combination"))
+      std::printf(", lowest under %s", st["combination"].get<std::string>().c_str());
     std::printf("\n");
   }
+  if (f.contains("deflection"))
+    std::printf("deflection: limit %s = %.3g m, %s%s\n", f["deflection"]["rule"].get<std::string>().c_str(),
+                f["deflection"]["limit_m"].get<double>(), f["deflection"]["met"].get<bool>() ? "met" : "NOT met",
+                f["deflection"]["steel_added_kg"].get<double>() > 0
+                    ? (", " + number_text(f["deflection"]["steel_added_kg"].get<double>()) + " kg added for it").c_str()
+                    : "");
   if (!f["design_ok"].get<bool>()) return;
   std::string checks;
   for (const auto& c : f["design"]["checks"])

@@ -5,15 +5,14 @@
 // elements need eight per member to converge: with two its factors are 14 % higher, with four 3 to
 // 5 %, with eight 0.4 and 0.8 % (ours: four cubic elements per member).
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <vector>
 
+#include "ccx_job.h"
 #include "forcegrid/frame/stiffening.h"
 #include "lattice_dome.h"
 
@@ -38,12 +37,10 @@ FrameModel snow_dome(bool half) {
   return m;
 }
 
-//! ccx's lowest buckling factor of m: each member in two quadratic B32 elements (nodes at its
-//! quarter points), the loads as CLOADs, the held freedoms as boundary conditions.
+//! ccx's lowest buckling factor of m: each member in kCcxElements quadratic B32 elements, the loads
+//! as CLOADs, the held freedoms as boundary conditions.
 double ccx_buckling_factor(const FrameModel& m, const std::string& name) {
-  fs::path dir = fs::path(::testing::TempDir()) / (name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = testing::fresh_ccx_dir(name);
   {
     std::ofstream inp(dir / "job.inp");
     inp.precision(12);
@@ -77,8 +74,7 @@ double ccx_buckling_factor(const FrameModel& m, const std::string& name) {
         if (m.load(6 * i + k) != 0) inp << i + 1 << ", " << k + 1 << ", " << m.load(6 * i + k) << "\n";
     inp << "*END STEP\n";
   }
-  const std::string cmd = "cd " + dir.string() + " && ccx job > ccx.log 2>&1";
-  EXPECT_EQ(std::system(cmd.c_str()), 0) << "ccx failed; see " << (dir / "ccx.log");
+  testing::run_ccx(dir);
   std::ifstream dat(dir / "job.dat");
   std::string line;
   bool table = false;

@@ -3,15 +3,14 @@
 // non-planar frame of three members under forces and a moment. Joint displacements agree within 2 % of the largest
 // (ccx's solid expansion adds shear deformation: 0.9 % on a cantilever L-frame).
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 
+#include "ccx_job.h"
 #include "forcegrid/frame/corotational.h"
 #include "forcegrid/frame/frame_model.h"
 #include "forcegrid/frame/load_path.h"
@@ -64,9 +63,7 @@ SpaceFrame space_frame(double load_scale, bool cantilever = false) {
 //! by the step time at which it printed them: time -> node -> u.
 std::map<double, std::map<int, Vec3>> ccx_displacements(const SpaceFrame& f, bool nlgeom, const std::string& name) {
   const FrameModel& m = f.model;
-  fs::path dir = fs::path(::testing::TempDir()) / (name + "_" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = testing::fresh_ccx_dir(name);
   {
     std::ofstream inp(dir / "job.inp");
     inp.precision(12);
@@ -89,8 +86,7 @@ std::map<double, std::map<int, Vec3>> ccx_displacements(const SpaceFrame& f, boo
       inp << "1, " << d + 1 << ", " << m.load(d) << "\n2, " << d + 1 << ", " << m.load(6 + d) << "\n";
     inp << "2, 6, " << m.load(6 + 5) << "\n*NODE PRINT, NSET=NALL\nU\n*END STEP\n";
   }
-  std::string cmd = "cd " + dir.string() + " && ccx job > ccx.log 2>&1";
-  EXPECT_EQ(std::system(cmd.c_str()), 0) << "ccx failed; see " << (dir / "ccx.log");
+  testing::run_ccx(dir);
   std::ifstream dat(dir / "job.dat");
   std::map<double, std::map<int, Vec3>> out;
   std::string line;

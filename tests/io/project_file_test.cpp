@@ -162,6 +162,16 @@ value = 0.6
 directions = [[1.0, 0.0, 0.0], [0.0, -1.0, 0.0], [1.0, 1.0, 0.0]]
 )";
 
+//! The message parse_project refuses text with (name: the file's name in it); empty when it takes it.
+std::string parse_error(const std::string& text, const std::string& name) {
+  try {
+    parse_project(text, name);
+  } catch (const InvalidInput& e) {
+    return e.what();
+  }
+  return "";
+}
+
 TEST(ProjectFile, DirectionsAndHalvesBecomeLoadsAndCombinationsExpandOverThem) {
   const Project p = parse_project(std::string(kLoads) + R"toml(
 [[combination]]
@@ -202,14 +212,7 @@ combination = "G+W+S (S/y+, W/-y)"
 }
 
 TEST(ProjectFile, EveryNameACombinationUsesMustExist) {
-  auto error = [](const std::string& more) {
-    try {
-      parse_project(std::string(kLoads) + more, "p.toml");
-    } catch (const InvalidInput& e) {
-      return std::string(e.what());
-    }
-    return std::string();
-  };
+  auto error = [](const std::string& more) { return parse_error(std::string(kLoads) + more, "p.toml"); };
   EXPECT_EQ(error("[[combination]]\nname = \"U\"\nfactors = { G = 1.35, Q = 1.5 }\n"),
             "p.toml:22: combination 'U' factors.Q names no load (the loads are: G, S (S/y-, S/y+), W (W/+x, W/-y, "
             "W/3))");
@@ -234,12 +237,7 @@ TEST(ProjectFile, EveryNameACombinationUsesMustExist) {
                       "(W/3)): name one"),
             std::string::npos);
   auto load_error = [](const std::string& load) {
-    try {
-      parse_project("[surface]\nsource = \"builtin:dome\"\n[[load]]\n" + load, "l.toml");
-    } catch (const InvalidInput& e) {
-      return std::string(e.what());
-    }
-    return std::string();
+    return parse_error("[surface]\nsource = \"builtin:dome\"\n[[load]]\n" + load, "l.toml");
   };
   EXPECT_NE(load_error("type = \"snow\"\ndirections = [[1.0, 0.0, 0.0]]\n").find("directions is for wind loads only"),
             std::string::npos);
@@ -260,12 +258,9 @@ TEST(ProjectFile, DeflectionLimitIsMetresOrASpanFraction) {
   const std::string head = "[surface]\nsource = \"builtin:dome\"\n[frame]\n";
   EXPECT_DOUBLE_EQ(parse_project(head + "deflection_limit = \"span/250\"\n", "a.toml").frame.deflection_limit, -250);
   EXPECT_DOUBLE_EQ(parse_project(head + "deflection_limit = 0.12\n", "b.toml").frame.deflection_limit, 0.12);
-  try {
-    parse_project(head + "deflection_limit = \"L/250\"\n", "c.toml");
-    ADD_FAILURE() << "accepted L/250";
-  } catch (const InvalidInput& e) {
-    EXPECT_NE(std::string(e.what()).find("frame.deflection_limit must be metres or \"span/N\""), std::string::npos);
-  }
+  EXPECT_NE(parse_error(head + "deflection_limit = \"L/250\"\n", "c.toml")
+                .find("frame.deflection_limit must be metres or \"span/N\""),
+            std::string::npos);
 }
 
 }  // namespace

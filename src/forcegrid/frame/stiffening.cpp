@@ -75,7 +75,6 @@ StiffeningResult stiffen_for_buckling(FrameModel& m, SizingResult& sizing, const
     // Each combination's lowest modes (one factorisation for the linear analyses, one for the
     // eigenproblems); the one of the lowest lambda_cr is the frame's.
     const RefinedFrame refined = refine_members(m, o.elements_per_member);
-    const RefinedFrame* r = &refined;
     const std::vector<FrameSolution> states =
         solve_combinations(refined.model, refine_loads(loads, refined), so.member_weight);
     std::vector<const FrameSolution*> chosen;
@@ -123,7 +122,7 @@ StiffeningResult stiffen_for_buckling(FrameModel& m, SizingResult& sizing, const
     std::vector<std::vector<double>> now_energy(modes, std::vector<double>(count));
     for (int k = 0; k < modes; ++k)
       for (int i = 0; i < count; ++i) {
-        parts[k][i] = member_mode_energy(*r, i, *short_modes[k]);
+        parts[k][i] = member_mode_energy(refined, i, *short_modes[k]);
         now_energy[k][i] = energy_of(parts[k][i], m.sections[m.members[i].section]);
         total[k] += now_energy[k][i];
       }

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "forcegrid/core/markup.h"
 #include "forcegrid/io/text_file.h"
 
 namespace forcegrid {
@@ -21,28 +22,6 @@ void write_frame_members_csv(const Grid& grid, const FrameModel& m, const Member
                  i < r.combination.size() ? r.combination[i].c_str() : "");
   }
 }
-
-namespace {
-
-//! s with XML's special characters escaped, for an attribute.
-std::string xml_attribute(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '&')
-      out += "&amp;";
-    else if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '"')
-      out += "&quot;";
-    else
-      out += c;
-  }
-  return out;
-}
-
-}  // namespace
 
 void write_frame_vtu(const FrameModel& m, const MemberResults& r, const std::filesystem::path& path) {
   TextFile out(path);
@@ -66,7 +45,7 @@ void write_frame_vtu(const FrameModel& m, const MemberResults& r, const std::fil
     std::fprintf(f, "%.9g %.9g %.9g\n", r.displacement(6 * i), r.displacement(6 * i + 1), r.displacement(6 * i + 2));
   std::fprintf(f, "</DataArray>\n</PointData>\n<CellData Scalars=\"utilisation\">\n");
   auto column = [&](const std::string& name, auto value) {
-    std::fprintf(f, "<DataArray type=\"Float64\" Name=\"%s\" format=\"ascii\">\n", xml_attribute(name).c_str());
+    std::fprintf(f, "<DataArray type=\"Float64\" Name=\"%s\" format=\"ascii\">\n", markup_escape(name).c_str());
     for (size_t i = 0; i < m.members.size(); ++i) std::fprintf(f, "%.6g\n", value(i));
     std::fprintf(f, "</DataArray>\n");
   };

@@ -1,4 +1,5 @@
 #include "forcegrid/report/html_report.h"
+#include "forcegrid/core/markup.h"
 
 #include <cmath>
 #include <cstdio>
@@ -38,21 +39,6 @@ std::string slurp(const std::string& path) {
   return s.str();
 }
 
-std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<')
-      out += "&lt;";
-    else if (c == '>')
-      out += "&gt;";
-    else if (c == '&')
-      out += "&amp;";
-    else
-      out += c;
-  }
-  return out;
-}
-
 //! A flat JSON array of numbers with a fixed number of decimals (keeps the page small).
 template <class Range, class Get>
 void array(std::ostream& o, const Range& r, Get&& get, const char* fmt) {
@@ -81,9 +67,9 @@ std::string cell(const nlohmann::json& v) {
     return buf;
   }
   if (v.is_boolean()) return v.get<bool>() ? "yes" : "no";
-  if (v.is_string()) return escape(v.get<std::string>());
+  if (v.is_string()) return markup_escape(v.get<std::string>());
   if (v.is_object() && v.contains("min") && v.contains("max")) return cell(v["min"]) + " &ndash; " + cell(v["max"]);
-  return escape(v.dump());
+  return markup_escape(v.dump());
 }
 
 //! A two-column table of the keys of section that are present.
@@ -121,7 +107,7 @@ std::string combinations_table(const nlohmann::json& frame) {
   for (const auto& c : frame["combinations"]) {
     std::string factors;
     for (const auto& [load, f] : c["factors"].items())
-      factors += (factors.empty() ? "" : " + ") + cell(f) + " " + escape(load);
+      factors += (factors.empty() ? "" : " + ") + cell(f) + " " + markup_escape(load);
     s += "<tr><td>" + cell(c["name"]) + "</td><td>" + cell(c["kind"]) + "</td><td>" + factors + "</td>";
     for (const auto& [key, label] : columns) s += "<td>" + (c.contains(key) ? cell(c[key]) : std::string()) + "</td>";
     s += "</tr>\n";
@@ -158,7 +144,7 @@ std::string compare_table(const nlohmann::json& c) {
     columns.emplace_back("forcegrid", &c["forcegrid"]);
   columns.emplace_back(c["other"].value("source", "other"), &c["other"]);
   std::string s = "<div><h2>Comparison</h2>\n<table>\n<tr><th></th>";
-  for (const auto& [name, row] : columns) s += "<th>" + escape(name) + "</th>";
+  for (const auto& [name, row] : columns) s += "<th>" + markup_escape(name) + "</th>";
   s += "</tr>\n";
   auto get = [](const nlohmann::json& row, const std::string& key) {
     size_t dot = key.find('.');
@@ -335,11 +321,11 @@ void write_html_report(const FigureData& d, const std::vector<Figure>& figures, 
   if (!o) throw InvalidInput("cannot write '" + path + "'");
   const nlohmann::json surface = report.value("surface", nlohmann::json::object());
   const std::string title = "forcegrid report: " + surface.value("source", std::string("grid"));
-  o << "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << escape(title)
-    << "</title>\n<style>" << kStyle << "</style>\n</head>\n<body>\n<h1>" << escape(title) << "</h1>\n";
+  o << "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" << markup_escape(title)
+    << "</title>\n<style>" << kStyle << "</style>\n</head>\n<body>\n<h1>" << markup_escape(title) << "</h1>\n";
   if (report.contains("warnings")) {
     o << "<div class=\"warnings\"><h2>Warnings</h2>\n<ul>\n";
-    for (const auto& w : report["warnings"]) o << "<li>" << escape(w.get<std::string>()) << "</li>\n";
+    for (const auto& w : report["warnings"]) o << "<li>" << markup_escape(w.get<std::string>()) << "</li>\n";
     o << "</ul></div>\n";
   }
   o << "<div id=\"viewer\"><canvas id=\"view\"></canvas><div id=\"layers\"></div><div id=\"legend\"></div></div>\n";
@@ -420,8 +406,8 @@ void write_html_report(const FigureData& d, const std::vector<Figure>& figures, 
   o << combinations_table(report.value("frame", nlohmann::json()));
   o << compare_table(report.value("compare", nlohmann::json())) << "</div>\n<h2>Pictures</h2>\n";
   for (const Figure& f : figures)
-    o << "<figure><img alt=\"" << escape(f.title) << "\" src=\"data:image/png;base64,"
-      << base64(slurp((std::filesystem::path(dir) / f.file).string())) << "\"><figcaption>" << escape(f.title)
+    o << "<figure><img alt=\"" << markup_escape(f.title) << "\" src=\"data:image/png;base64,"
+      << base64(slurp((std::filesystem::path(dir) / f.file).string())) << "\"><figcaption>" << markup_escape(f.title)
       << "</figcaption></figure>\n";
 
   // The scene, then three.js and the viewer.

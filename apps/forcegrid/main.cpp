@@ -1,4 +1,5 @@
 // forcegrid: force-flow grids for free-form surfaces. See README.md and docs/.
+#include <malloc.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -50,6 +51,12 @@ void SizeFlags::resolve() {
 
 int main(int argc, char** argv) {
   using namespace forcegrid;
+  // The frame's stability analyses assemble and factorise matrices of tens of megabytes many times.
+  // glibc would map each from the system afresh and hand it back when freed, so every assembly
+  // paid for zeroed pages again (a fifth of the Sun Valley's frame stage in the kernel); kept in
+  // the heap, freed buffers are reused. (32 MB is the largest threshold glibc accepts.)
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   CLI::App app{"forcegrid: grids of steel rods that follow the flow of forces on free-form surfaces"};
   app.require_subcommand(1);
   app.fallthrough();

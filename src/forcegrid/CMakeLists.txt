@@ -1,5 +1,5 @@
 forcegrid_module(core
-  SOURCES core/grid.cpp core/progress.cpp core/predicate.cpp core/area_loads.cpp core/rigid_motions.cpp core/blas_threads.cpp
+  SOURCES core/grid.cpp core/progress.cpp core/predicate.cpp core/area_loads.cpp core/rigid_motions.cpp core/blas_threads.cpp core/parallel.cpp
   DEPS Eigen3::Eigen)
 
 forcegrid_module(geometry

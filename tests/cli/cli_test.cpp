@@ -356,19 +356,47 @@ TEST(Cli, RunAndGridAreByteIdenticalRunToRun) {
   EXPECT_NE(slurp(p1 / "grid.obj"), slurp(g / "grid.obj")) << "the layout is the principal one";
 }
 
-TEST(Cli, OutputsDoNotDependOnTheBlasThreadCount) {
-  // A multithreaded BLAS sums in thread-dependent order; forcegrid asks it for one thread.
-  fs::path a = fresh("threads_1"), b = fresh("threads_2");
-  const std::string project = std::string(FORCEGRID_SOURCE_DIR) + "/examples/dome.toml";
-  std::string cmd =
-      std::string("env OPENBLAS_NUM_THREADS=2 ") + FORCEGRID_BIN + " run " + project + " --out " + b.string();
-  ASSERT_EQ(std::system((cmd + " > /dev/null 2>&1").c_str()), 0);
-  std::string one =
-      std::string("env OPENBLAS_NUM_THREADS=1 ") + FORCEGRID_BIN + " run " + project + " --out " + a.string() + "_1";
-  fs::remove_all(a.string() + "_1");
-  ASSERT_EQ(std::system((one + " > /dev/null 2>&1").c_str()), 0);
-  for (const char* f : {"grid.obj", "members.csv", "stress.csv", "trajectories.csv", "frame.vtu"})
-    EXPECT_EQ(slurp(fs::path(a.string() + "_1") / f), slurp(b / f)) << f;
+TEST(Cli, OutputsDoNotDependOnTheThreadCount) {
+  // A multithreaded BLAS sums in thread-dependent order; forcegrid asks it for one thread. Its own
+  // threads (core/parallel.h: the pictures, the buckling analyses of several combinations run in
+  // lockstep) each compute results of their own. The dome with three ultimate combinations, so
+  // that the lockstep has several eigenproblems to batch.
+  fs::path dir = fresh("threads");
+  fs::create_directories(dir);
+  std::ofstream(dir / "p.toml") << R"toml(
+[surface]
+source = "builtin:dome"
+[grid]
+size = 2.5
+[[support]]
+loops = [0]
+type = "pinned"
+[[load]]
+name = "G"
+type = "self_weight"
+value = 1.0
+[[load]]
+name = "S"
+type = "snow"
+value = 0.8
+pattern = "half"
+[[combination]]
+name = "G"
+factors = { G = 1.35 }
+[[combination]]
+name = "G+S"
+factors = { G = 1.35, S = 1.5 }
+)toml";
+  for (const char* threads : {"1", "2"}) {
+    const std::string cmd = std::string("env OPENBLAS_NUM_THREADS=") + threads + " FORCEGRID_THREADS=" + threads + " " +
+                            FORCEGRID_BIN + " run " + (dir / "p.toml").string() + " --out " + (dir / threads).string() +
+                            " > /dev/null 2>&1";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  }
+  const auto j = nlohmann::json::parse(slurp(dir / "2" / "report.json"));
+  EXPECT_EQ(j["frame"]["combinations"].size(), 3u) << "G, and G+S on either half";
+  for (const char* f : {"grid.obj", "members.csv", "stress.csv", "trajectories.csv", "frame.vtu", "buckling_mode.png"})
+    EXPECT_EQ(slurp(dir / "1" / f), slurp(dir / "2" / f)) << f;
 }
 
 TEST(Cli, DemoRunsTheWholeChainOnTheSunValley) {

@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "lattice_dome.h"
+
 namespace forcegrid {
 namespace {
 
@@ -74,6 +76,32 @@ TEST(Buckling, NoCompressionNoBuckling) {
   m.load(6 + 2) = 5.0;  // pulled
   BucklingResult b = buckling_factor(m, solve_frame(m));
   EXPECT_TRUE(std::isinf(b.factor));
+}
+
+TEST(Buckling, LoadStatesSolvedTogetherGiveWhatEachGivesAlone) {
+  // buckling_factors runs the eigenproblems of several load states in lockstep, their triangular
+  // solves batched; each must find what it finds alone (to the eigensolver's tolerance), and a
+  // state without compression, which asks for no products, must not hold the others up.
+  FrameModel m = testing::lattice_dome(10.0);
+  const FrameSolution down = solve_frame(m);
+  FrameModel tilted = m;
+  for (int i = 0; i < m.node_count(); ++i) tilted.load(6 * i) = 0.3 * m.load(6 * i + 2) * (m.xyz[i].x() > 0);
+  const FrameSolution side = solve_frame(tilted);
+  FrameModel lifted = m;
+  lifted.load = -m.load;  // the dome pulled up: every member that carried compression now pulls
+  FrameSolution up = solve_frame(lifted);
+  for (auto& f : up.members) f.N = std::abs(f.N);
+  const std::vector<BucklingResult> together = buckling_factors(m, {&down, &up, &side}, 4);
+  ASSERT_EQ(together.size(), 3u);
+  EXPECT_TRUE(std::isinf(together[1].factor));
+  for (const auto& [state, k] : {std::pair{&down, 0}, std::pair{&side, 2}}) {
+    const BucklingResult alone = buckling_factor(m, *state, 4);
+    const BucklingResult& b = together[k];
+    ASSERT_TRUE(alone.converged && b.converged);
+    ASSERT_EQ(b.factors.size(), alone.factors.size());
+    for (size_t j = 0; j < b.factors.size(); ++j) EXPECT_NEAR(b.factors[j] / alone.factors[j], 1.0, 1e-9) << j;
+  }
+  EXPECT_NE(together[0].factor, together[2].factor);
 }
 
 }  // namespace

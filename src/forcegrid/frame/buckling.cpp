@@ -2,10 +2,17 @@
 
 #include <Spectra/SymEigsSolver.h>
 
+#include <algorithm>
 #include <cmath>
+#include <condition_variable>
+#include <exception>
 #include <limits>
+#include <mutex>
+#include <thread>
+#include <vector>
 
 #include "forcegrid/core/errors.h"
+#include "forcegrid/core/parallel.h"
 #include "forcegrid/frame/sparse_cholesky.h"
 
 namespace forcegrid {
@@ -13,21 +20,84 @@ namespace {
 
 using SpMat = Eigen::SparseMatrix<double>;
 
-//! y = L^-1 P (-K_G) P^T L^-T x, with P K P^T = L L^T.
-class BucklingOperator {
+//! The eigenproblems of several load states of one frame run in lockstep. Each problem's Lanczos
+//! iteration asks for y = L^-1 P (-K_G) P^T L^-T x and waits; when every problem still running has
+//! asked, the last to arrive computes all those products at once, so each triangular solve is one
+//! pass over the shared factor for all of them (the solves are bound by reading L: seven at once
+//! cost little more than one). Which problems share a pass depends only on how many products each
+//! has asked for, never on the threads' timing, so the results are the same on any machine.
+class Lockstep {
  public:
-  using Scalar = double;
-  BucklingOperator(const SparseCholesky& llt, const SpMat& minus_kg) : llt_(llt), kg_(minus_kg) {}
-  Eigen::Index rows() const { return kg_.rows(); }
-  Eigen::Index cols() const { return kg_.cols(); }
-  void perform_op(const double* x_in, double* y_out) const {
-    Eigen::Map<const Eigen::VectorXd> x(x_in, rows());
-    Eigen::Map<Eigen::VectorXd> y(y_out, rows());
-    y = llt_.lower_solve(kg_ * llt_.upper_solve(x));
+  Lockstep(const SparseCholesky& llt, size_t problems)
+      : llt_(llt), x_(problems, nullptr), y_(problems, nullptr), kg_(problems, nullptr), running_(problems) {}
+
+  //! y = L^-1 P (-K_G) P^T L^-T x for problem k, with minus_kg = -K_G; returns when it is done.
+  void product(size_t k, const SpMat& minus_kg, const double* x, double* y) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    x_[k] = x;
+    y_[k] = y;
+    kg_[k] = &minus_kg;
+    ++waiting_;
+    const size_t pass = pass_;
+    if (waiting_ == running_)
+      run_pass();
+    else
+      ready_.wait(lock, [&] { return pass_ != pass; });
+    if (failure_) std::rethrow_exception(failure_);
+  }
+
+  //! Problem k asks for no more products.
+  void done() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    --running_;
+    if (waiting_ > 0 && waiting_ == running_) run_pass();
   }
 
  private:
+  //! Every waiting problem's product in one pass; called with the lock held.
+  void run_pass() {
+    try {
+      std::vector<size_t> asked;
+      for (size_t k = 0; k < x_.size(); ++k)
+        if (x_[k]) asked.push_back(k);
+      const Eigen::Index n = llt_.rows();
+      Eigen::MatrixXd in(n, static_cast<Eigen::Index>(asked.size()));
+      for (size_t j = 0; j < asked.size(); ++j) in.col(j) = Eigen::Map<const Eigen::VectorXd>(x_[asked[j]], n);
+      Eigen::MatrixXd z = llt_.upper_solve(in);
+      parallel_for(asked.size(), [&](size_t j) { in.col(j) = *kg_[asked[j]] * z.col(j); });
+      z = llt_.lower_solve(in);
+      for (size_t j = 0; j < asked.size(); ++j) Eigen::Map<Eigen::VectorXd>(y_[asked[j]], n) = z.col(j);
+    } catch (...) {
+      failure_ = std::current_exception();
+    }
+    std::fill(x_.begin(), x_.end(), nullptr);
+    waiting_ = 0;
+    ++pass_;
+    ready_.notify_all();
+  }
+
   const SparseCholesky& llt_;
+  std::vector<const double*> x_;
+  std::vector<double*> y_;
+  std::vector<const SpMat*> kg_;
+  size_t running_, waiting_ = 0, pass_ = 0;
+  std::exception_ptr failure_;
+  std::mutex mutex_;
+  std::condition_variable ready_;
+};
+
+//! Problem k's operator for Spectra: its products go through the lockstep.
+class BucklingOperator {
+ public:
+  using Scalar = double;
+  BucklingOperator(Lockstep& lockstep, size_t k, const SpMat& minus_kg) : lockstep_(lockstep), k_(k), kg_(minus_kg) {}
+  Eigen::Index rows() const { return kg_.rows(); }
+  Eigen::Index cols() const { return kg_.cols(); }
+  void perform_op(const double* x_in, double* y_out) const { lockstep_.product(k_, kg_, x_in, y_out); }
+
+ private:
+  Lockstep& lockstep_;
+  size_t k_;
   const SpMat& kg_;
 };
 
@@ -37,7 +107,11 @@ namespace {
 
 //! The lowest buckling factors under one solution's axial forces, K already factorised.
 BucklingResult lowest_factors(const FrameModel& m, const FreeFreedoms& free, const SparseCholesky& llt,
-                              const FrameSolution& s, int modes) {
+                              Lockstep& lockstep, size_t problem, const FrameSolution& s, int modes) {
+  struct Done {  // however this returns, the other problems stop waiting for this one
+    Lockstep& l;
+    ~Done() { l.done(); }
+  } done{lockstep};
   BucklingResult out;
   out.factor = std::numeric_limits<double>::infinity();
   bool compression = false;
@@ -46,19 +120,19 @@ BucklingResult lowest_factors(const FrameModel& m, const FreeFreedoms& free, con
   if (!compression || dofs < 3) return out;
   const int n = m.node_count();
   const SpMat minus_kg = -free.reduce(frame_geometric_stiffness(m, s));
-  BucklingOperator op(llt, minus_kg);
+  BucklingOperator op(lockstep, problem, minus_kg);
   const int nev = std::max(1, std::min(modes, dofs - 2)), ncv = std::min(dofs, std::max(30, 3 * nev + 10));
   Spectra::SymEigsSolver<BucklingOperator> eig(op, nev, ncv);
   eig.init();
-  eig.compute(Spectra::SortRule::LargestAlge, 2000, 1e-8);
+  // Residuals below 1e-6 of each eigenvalue: the eigenvalue's error is of the order of the square.
+  eig.compute(Spectra::SortRule::LargestAlge, 2000, 1e-6);
   if (eig.info() != Spectra::CompInfo::Successful) return out;
   out.converged = true;
-  for (int k = 0; k < nev; ++k) {  // eigenvalues mu = 1 / lambda come largest first
+  const Eigen::MatrixXd phi = llt.upper_solve(eig.eigenvectors());  // phi = C^-T z = P^T L^-T z
+  for (int k = 0; k < nev; ++k) {                                   // eigenvalues mu = 1 / lambda come largest first
     const double mu = eig.eigenvalues()(k);
     if (!(mu > 0)) break;  // compression too weak to buckle anything
-    // phi = C^-T z = P^T L^-T z
-    Eigen::VectorXd phi = llt.upper_solve(eig.eigenvectors().col(k));
-    Eigen::VectorXd mode = free.expand(phi);
+    Eigen::VectorXd mode = free.expand(phi.col(k));
     double largest = 0;
     for (int i = 0; i < n; ++i) largest = std::max(largest, mode.segment<3>(6 * i).cwiseAbs().maxCoeff());
     if (largest > 0) mode /= largest;
@@ -87,7 +161,21 @@ std::vector<BucklingResult> buckling_factors(const FrameModel& m, const std::vec
   SpMat full = frame_stiffness(m);
   add_skew_springs(m, full);
   const SparseCholesky llt(free.reduce(full));
-  for (size_t k = 0; k < solutions.size(); ++k) out[k] = lowest_factors(m, free, llt, *solutions[k], modes);
+  // One thread per load state, so that their Lanczos iterations can meet in the lockstep.
+  Lockstep lockstep(llt, solutions.size());
+  std::vector<std::exception_ptr> failure(solutions.size());
+  std::vector<std::thread> threads;
+  for (size_t k = 0; k < solutions.size(); ++k)
+    threads.emplace_back([&, k] {
+      try {
+        out[k] = lowest_factors(m, free, llt, lockstep, k, *solutions[k], modes);
+      } catch (...) {
+        failure[k] = std::current_exception();
+      }
+    });
+  for (auto& t : threads) t.join();
+  for (auto& f : failure)
+    if (f) std::rethrow_exception(f);
   return out;
 }
 

@@ -184,14 +184,17 @@ Eigen::VectorXd FreeFreedoms::reduce(const Eigen::VectorXd& v) const {
 }
 
 Eigen::SparseMatrix<double> FreeFreedoms::reduce(const Eigen::SparseMatrix<double>& A) const {
-  std::vector<Eigen::Triplet<double>> trip;
-  trip.reserve(A.nonZeros());
-  for (int k = 0; k < A.outerSize(); ++k)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(A, k); it; ++it)
-      if (index_[it.row()] >= 0 && index_[it.col()] >= 0)
-        trip.emplace_back(index_[it.row()], index_[it.col()], it.value());
+  // The free freedoms are numbered in the order of the full ones, so A's columns and the rows within
+  // each stay in order: the reduced matrix is written column by column, without sorting.
   Eigen::SparseMatrix<double> R(count_, count_);
-  R.setFromTriplets(trip.begin(), trip.end());
+  R.reserve(A.nonZeros());
+  for (int k = 0; k < A.outerSize(); ++k) {
+    if (index_[k] < 0) continue;
+    R.startVec(index_[k]);
+    for (Eigen::SparseMatrix<double>::InnerIterator it(A, k); it; ++it)
+      if (index_[it.row()] >= 0) R.insertBack(index_[it.row()], index_[k]) = it.value();
+  }
+  R.finalize();
   return R;
 }
 

@@ -18,20 +18,28 @@ struct SparseCholesky::Impl {
     cholmod_finish(&common);
   }
 
-  Eigen::VectorXd run(int system, const Eigen::VectorXd& b) {
+  //! One solve of every column of b. It uses a Common of its own (CHOLMOD's Common holds workspace
+  //! and status), so that several threads may solve with one factor at once.
+  Eigen::MatrixXd run(int system, const Eigen::MatrixXd& b) const {
+    cholmod_common own;
+    cholmod_start(&own);
     cholmod_dense in;
-    in.nrow = b.size();
-    in.ncol = 1;
+    in.nrow = b.rows();
+    in.ncol = b.cols();
     in.nzmax = b.size();
-    in.d = b.size();
+    in.d = b.rows();
     in.x = const_cast<double*>(b.data());
     in.z = nullptr;
     in.xtype = CHOLMOD_REAL;
     in.dtype = CHOLMOD_DOUBLE;
-    cholmod_dense* out = cholmod_solve(system, L, &in, &common);
-    if (!out) throw SolverError("sparse Cholesky solve failed");
-    Eigen::VectorXd x = Eigen::Map<Eigen::VectorXd>(static_cast<double*>(out->x), b.size());
-    cholmod_free_dense(&out, &common);
+    cholmod_dense* out = cholmod_solve(system, L, &in, &own);
+    if (!out) {
+      cholmod_finish(&own);
+      throw SolverError("sparse Cholesky solve failed");
+    }
+    Eigen::MatrixXd x = Eigen::Map<Eigen::MatrixXd>(static_cast<double*>(out->x), b.rows(), b.cols());
+    cholmod_free_dense(&out, &own);
+    cholmod_finish(&own);
     return x;
   }
 };
@@ -73,11 +81,11 @@ SparseCholesky::~SparseCholesky() = default;
 
 Eigen::VectorXd SparseCholesky::solve(const Eigen::VectorXd& b) const { return impl_->run(CHOLMOD_A, b); }
 
-Eigen::VectorXd SparseCholesky::lower_solve(const Eigen::VectorXd& b) const {
+Eigen::MatrixXd SparseCholesky::lower_solve(const Eigen::MatrixXd& b) const {
   return impl_->run(CHOLMOD_L, impl_->run(CHOLMOD_P, b));
 }
 
-Eigen::VectorXd SparseCholesky::upper_solve(const Eigen::VectorXd& b) const {
+Eigen::MatrixXd SparseCholesky::upper_solve(const Eigen::MatrixXd& b) const {
   return impl_->run(CHOLMOD_Pt, impl_->run(CHOLMOD_Lt, b));
 }
 

@@ -17,9 +17,11 @@ class SparseCholesky {
   SparseCholesky(const SparseCholesky&) = delete;
   SparseCholesky& operator=(const SparseCholesky&) = delete;
 
-  Eigen::VectorXd solve(const Eigen::VectorXd& b) const;        //!< A^-1 b
-  Eigen::VectorXd lower_solve(const Eigen::VectorXd& b) const;  //!< L^-1 P b
-  Eigen::VectorXd upper_solve(const Eigen::VectorXd& b) const;  //!< P^T L^-T b
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const;  //!< A^-1 b
+  //! L^-1 P b, every column of b at once (one pass over L serves them all: the solves are bound by
+  //! reading the factor, so k columns cost far less than k solves).
+  Eigen::MatrixXd lower_solve(const Eigen::MatrixXd& b) const;
+  Eigen::MatrixXd upper_solve(const Eigen::MatrixXd& b) const;  //!< P^T L^-T b, every column of b
   Eigen::Index rows() const { return rows_; }
 
  private:

@@ -1,15 +1,13 @@
 #include "forcegrid/report/figures.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <exception>
 #include <filesystem>
 #include <functional>
 #include <map>
 #include <optional>
-#include <thread>
 
+#include "forcegrid/core/parallel.h"
 #include "forcegrid/report/picture.h"
 
 namespace forcegrid {
@@ -41,23 +39,9 @@ class Jobs {
     figures_.push_back({file, title});
     jobs_.push_back([draw, path = (std::filesystem::path(dir_) / file).string()] { draw(path); });
   }
-  //! Draws: as many threads as cores (at most 4); the first failure is rethrown here.
+  //! Draws in parallel (core/parallel.h); the first failure is rethrown here.
   std::vector<Figure> run() {
-    const unsigned workers = std::clamp(std::thread::hardware_concurrency(), 1u, 4u);
-    std::atomic<size_t> next{0};
-    std::vector<std::exception_ptr> failure(jobs_.size());
-    std::vector<std::thread> pool;
-    for (unsigned w = 0; w < workers; ++w)
-      pool.emplace_back([&] {
-        for (size_t j; (j = next++) < jobs_.size();) try {
-            jobs_[j]();
-          } catch (...) {
-            failure[j] = std::current_exception();
-          }
-      });
-    for (auto& t : pool) t.join();
-    for (auto& f : failure)
-      if (f) std::rethrow_exception(f);
+    parallel_for(jobs_.size(), [&](size_t j) { jobs_[j](); });
     return figures_;
   }
 

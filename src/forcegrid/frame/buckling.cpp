@@ -105,23 +105,24 @@ class BucklingOperator {
 
 namespace {
 
-//! The lowest buckling factors under one solution's axial forces, K already factorised.
+//! Lanczos' subspace for `modes` eigenpairs of a problem of `dofs` freedoms.
+int subspace_size(int modes, int dofs) { return std::min(dofs, std::max(30, 3 * modes + 10)); }
+
+//! The lowest buckling factors of one load state, K already factorised and minus_kg = -K_G of its
+//! axial forces (empty when no member is in compression).
 BucklingResult lowest_factors(const FrameModel& m, const FreeFreedoms& free, const SparseCholesky& llt,
-                              Lockstep& lockstep, size_t problem, const FrameSolution& s, int modes) {
+                              Lockstep& lockstep, size_t problem, const SpMat& minus_kg, int modes) {
   struct Done {  // however this returns, the other problems stop waiting for this one
     Lockstep& l;
     ~Done() { l.done(); }
   } done{lockstep};
   BucklingResult out;
   out.factor = std::numeric_limits<double>::infinity();
-  bool compression = false;
-  for (const auto& f : s.members) compression |= f.N < 0;
   const int dofs = free.count();
-  if (!compression || dofs < 3) return out;
+  if (minus_kg.nonZeros() == 0 || dofs < 3) return out;
   const int n = m.node_count();
-  const SpMat minus_kg = -free.reduce(frame_geometric_stiffness(m, s));
   BucklingOperator op(lockstep, problem, minus_kg);
-  const int nev = std::max(1, std::min(modes, dofs - 2)), ncv = std::min(dofs, std::max(30, 3 * nev + 10));
+  const int nev = std::max(1, std::min(modes, dofs - 2)), ncv = subspace_size(nev, dofs);
   Spectra::SymEigsSolver<BucklingOperator> eig(op, nev, ncv);
   eig.init();
   // Residuals below 1e-6 of each eigenvalue: the eigenvalue's error is of the order of the square.
@@ -161,21 +162,39 @@ std::vector<BucklingResult> buckling_factors(const FrameModel& m, const std::vec
   SpMat full = frame_stiffness(m);
   add_skew_springs(m, full);
   const SparseCholesky llt(free.reduce(full));
-  // One thread per load state, so that their Lanczos iterations can meet in the lockstep.
-  Lockstep lockstep(llt, solutions.size());
-  std::vector<std::exception_ptr> failure(solutions.size());
-  std::vector<std::thread> threads;
-  for (size_t k = 0; k < solutions.size(); ++k)
-    threads.emplace_back([&, k] {
-      try {
-        out[k] = lowest_factors(m, free, llt, lockstep, k, *solutions[k], modes);
-      } catch (...) {
-        failure[k] = std::current_exception();
-      }
-    });
-  for (auto& t : threads) t.join();
-  for (auto& f : failure)
-    if (f) std::rethrow_exception(f);
+  // The load states run in groups that share the lockstep, as many at once as keep their geometric
+  // stiffness and Lanczos vectors within kGroupBytes (all seven combinations of the Sun Valley at
+  // h = 2; one at a time on a roof of 100 000 rods). The groups depend on the sizes alone.
+  constexpr double kGroupBytes = 512.0 * (1 << 20);
+  size_t first = 0;
+  while (first < solutions.size()) {
+    std::vector<SpMat> minus_kg;  // -K_G of each state in the group, assembled one at a time
+    double bytes = 0;
+    size_t last = first;
+    for (; last < solutions.size() && (last == first || bytes < kGroupBytes); ++last) {
+      bool compression = false;
+      for (const auto& f : solutions[last]->members) compression |= f.N < 0;
+      minus_kg.push_back(compression ? SpMat(-free.reduce(frame_geometric_stiffness(m, *solutions[last])))
+                                     : SpMat(free.count(), free.count()));
+      bytes += 12.0 * minus_kg.back().nonZeros() + 8.0 * free.count() * (subspace_size(modes, free.count()) + modes);
+    }
+    // One thread per load state of the group, so that their Lanczos iterations can meet.
+    Lockstep lockstep(llt, last - first);
+    std::vector<std::exception_ptr> failure(last - first);
+    std::vector<std::thread> threads;
+    for (size_t k = 0; k < last - first; ++k)
+      threads.emplace_back([&, k] {
+        try {
+          out[first + k] = lowest_factors(m, free, llt, lockstep, k, minus_kg[k], modes);
+        } catch (...) {
+          failure[k] = std::current_exception();
+        }
+      });
+    for (auto& t : threads) t.join();
+    for (auto& f : failure)
+      if (f) std::rethrow_exception(f);
+    first = last;
+  }
   return out;
 }
 

@@ -11,7 +11,7 @@ function(forcegrid_test name)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES TIMEOUT 300)
 endfunction()
 
-forcegrid_test(core_tests SOURCES core/grid_test.cpp core/progress_test.cpp LIBS forcegrid::core)
+forcegrid_test(core_tests SOURCES core/grid_test.cpp core/progress_test.cpp core/block_assembly_test.cpp LIBS forcegrid::core)
 forcegrid_test(geometry_tests SOURCES geometry/face_test.cpp LIBS forcegrid::geometry)
 forcegrid_test(meshing_tests
   SOURCES meshing/quality_test.cpp meshing/boundary_division_test.cpp meshing/surface_mesher_test.cpp

@@ -1,12 +1,15 @@
 #include "forcegrid/fem/shell_model.h"
 
+#include <algorithm>
 #include <chrono>
 #include <sstream>
 
 #include <Eigen/CholmodSupport>
 
 #include "forcegrid/core/blas_threads.h"
+#include "forcegrid/core/block_assembly.h"
 #include "forcegrid/core/errors.h"
+#include "forcegrid/core/parallel.h"
 #include "forcegrid/core/rigid_motions.h"
 #include "forcegrid/core/stopwatch.h"
 
@@ -44,33 +47,28 @@ ShellSolution solve_shell(const ShellModel& m) {
   int dofs = 0;
   for (int i = 0; i < 6 * n; ++i)
     if (!m.fixed[i]) index[i] = dofs++;
-  std::vector<Eigen::Triplet<double>> trip;
-  trip.reserve(m.triangles.size() * 18 * 18);
+  // The element matrices on the machine's cores (each writes its own), assembled in element order.
+  std::vector<Mat18> element(m.triangles.size());
+  const size_t chunk = 256;
+  parallel_for((m.triangles.size() + chunk - 1) / chunk, [&](size_t c) {
+    for (size_t e = c * chunk; e < std::min(m.triangles.size(), (c + 1) * chunk); ++e)
+      element[e] = shell_stiffness(corners(m, m.triangles[e]), m.section);
+  });
+  BlockAssembly assembly(index, dofs, m.triangles);
   double max_diag = 0;
-  for (const auto& tri : m.triangles) {
-    Mat18 K = shell_stiffness(corners(m, tri), m.section);
-    for (int a = 0; a < 18; ++a) {
-      int ga = index[6 * tri[a / 6] + a % 6];
-      if (ga < 0) continue;
-      max_diag = std::max(max_diag, K(a, a));
-      for (int b = 0; b < 18; ++b) {
-        int gb = index[6 * tri[b / 6] + b % 6];
-        if (gb >= 0) trip.emplace_back(ga, gb, K(a, b));
-      }
-    }
+  for (size_t e = 0; e < m.triangles.size(); ++e) {
+    assembly.add(m.triangles[e], element[e]);
+    for (int a = 0; a < 18; ++a)
+      if (index[6 * m.triangles[e][a / 6] + a % 6] >= 0) max_diag = std::max(max_diag, element[e](a, a));
   }
   // Skew supports by a stiff spring along their direction.
   const double penalty = 1e8 * max_diag;
   for (const auto& s : m.skew) {
     Vec3 d = s.direction.normalized();
     for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) {
-        int ga = index[6 * s.node + a], gb = index[6 * s.node + b];
-        if (ga >= 0 && gb >= 0) trip.emplace_back(ga, gb, penalty * d(a) * d(b));
-      }
+      for (int b = 0; b < 3; ++b) assembly.add_at_node(s.node, a, b, penalty * d(a) * d(b));
   }
-  Eigen::SparseMatrix<double> K(dofs, dofs);
-  K.setFromTriplets(trip.begin(), trip.end());
+  const Eigen::SparseMatrix<double> K = assembly.take();
   Eigen::VectorXd f(dofs);
   for (int i = 0; i < 6 * n; ++i)
     if (index[i] >= 0) f(index[i]) = m.load(i);

@@ -43,6 +43,7 @@ bench: deps
 	bench/guided_grid --forcegrid $(BIN)
 	bench/compare_frame --forcegrid $(BIN)
 	bench/quad_grids --forcegrid $(BIN)
+	bench/performance --forcegrid $(BIN)
 	$(BUILD)/bench/bench_shell_solve
 
 # Applies the committed style (.clang-format) to every C++ file; `make test` checks it.

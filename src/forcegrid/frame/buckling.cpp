@@ -163,10 +163,11 @@ std::vector<BucklingResult> buckling_factors(const FrameModel& m, const std::vec
   add_skew_springs(m, full);
   const SparseCholesky llt(free.reduce(full));
   // The load states run in groups that share the lockstep, as many at once as keep their geometric
-  // stiffness and Lanczos vectors within kGroupBytes (six of the Sun Valley's seven combinations
-  // at h = 2, two at h = 1; one at a time on a roof of 100 000 rods): at h = 1 a budget of 512 MB
-  // was 11 % faster but took 1.6 GB at its peak against 1.0 GB. The groups depend on sizes alone.
-  constexpr double kGroupBytes = 128.0 * (1 << 20);
+  // stiffness and Lanczos vectors within kGroupBytes (all seven of the Sun Valley's combinations at
+  // h = 2, three or four at h = 1, one at a time on a roof of 100 000 rods). At h = 1 one group of
+  // seven peaked at 1.6 GB, groups of two at 1.0 GB and took 40 % longer (docs/performance.md).
+  // The groups depend on the sizes alone.
+  constexpr double kGroupBytes = 256.0 * (1 << 20);
   size_t first = 0;
   while (first < solutions.size()) {
     std::vector<SpMat> minus_kg;  // -K_G of each state in the group, assembled one at a time

@@ -41,4 +41,8 @@ void parallel_for(size_t count, const std::function<void(size_t)>& job) {
     if (f) std::rethrow_exception(f);
 }
 
+void parallel_ranges(size_t count, size_t chunk, const std::function<void(size_t, size_t)>& job) {
+  parallel_for((count + chunk - 1) / chunk, [&](size_t c) { job(c * chunk, std::min(count, (c + 1) * chunk)); });
+}
+
 }  // namespace forcegrid

@@ -14,4 +14,8 @@ unsigned worker_threads();
 //! and rethrows the failure of the lowest-numbered job that failed.
 void parallel_for(size_t count, const std::function<void(size_t)>& job);
 
+//! job(begin, end) over [0, count) in ranges of `chunk` (the last one shorter), spread as above:
+//! for loops whose items are too small to be jobs of their own.
+void parallel_ranges(size_t count, size_t chunk, const std::function<void(size_t, size_t)>& job);
+
 }  // namespace forcegrid

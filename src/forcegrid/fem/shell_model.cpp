@@ -49,10 +49,8 @@ ShellSolution solve_shell(const ShellModel& m) {
     if (!m.fixed[i]) index[i] = dofs++;
   // The element matrices on the machine's cores (each writes its own), assembled in element order.
   std::vector<Mat18> element(m.triangles.size());
-  const size_t chunk = 256;
-  parallel_for((m.triangles.size() + chunk - 1) / chunk, [&](size_t c) {
-    for (size_t e = c * chunk; e < std::min(m.triangles.size(), (c + 1) * chunk); ++e)
-      element[e] = shell_stiffness(corners(m, m.triangles[e]), m.section);
+  parallel_ranges(m.triangles.size(), 256, [&](size_t begin, size_t end) {
+    for (size_t e = begin; e < end; ++e) element[e] = shell_stiffness(corners(m, m.triangles[e]), m.section);
   });
   BlockAssembly assembly(index, dofs, m.triangles);
   double max_diag = 0;

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "forcegrid/core/parallel.h"
+
 namespace forcegrid {
 namespace {
 
@@ -157,13 +159,19 @@ Stiffness stiffness_of(const FrameModel& m, const FrameMember& e, double L) {
 
 Eigen::VectorXd CorotationalFrame::internal_forces(const FrameState& s) const {
   const FrameModel& m = model_;
+  // Each element's gradient on the machine's cores, summed in element order.
+  std::vector<Grad> g(m.members.size());
+  parallel_ranges(m.members.size(), 512, [&](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i) {
+      const FrameMember& e = m.members[i];
+      g[i] = energy_gradient(s.x[e.a], s.x[e.b], s.R[e.a] * axes_[i], s.R[e.b] * axes_[i],
+                             stiffness_of(m, e, length_[i]), Grad::Zero());
+    }
+  });
   Eigen::VectorXd f = Eigen::VectorXd::Zero(6 * m.node_count());
   for (size_t i = 0; i < m.members.size(); ++i) {
-    const FrameMember& e = m.members[i];
-    const Grad g = energy_gradient(s.x[e.a], s.x[e.b], s.R[e.a] * axes_[i], s.R[e.b] * axes_[i],
-                                   stiffness_of(m, e, length_[i]), Grad::Zero());
-    f.segment<6>(6 * e.a) += g.head<6>();
-    f.segment<6>(6 * e.b) += g.tail<6>();
+    f.segment<6>(6 * m.members[i].a) += g[i].head<6>();
+    f.segment<6>(6 * m.members[i].b) += g[i].tail<6>();
   }
   if (springs_.nonZeros()) {
     Eigen::VectorXd u = Eigen::VectorXd::Zero(6 * m.node_count());
@@ -204,11 +212,15 @@ Mat12 CorotationalFrame::element_tangent(size_t i, const FrameState& s, bool con
 
 Eigen::SparseMatrix<double> CorotationalFrame::tangent(const FrameState& s, bool consistent) const {
   const FrameModel& m = model_;
+  std::vector<Mat12> tangents(m.members.size());
+  parallel_ranges(m.members.size(), 512, [&](size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i) tangents[i] = element_tangent(i, s, consistent);
+  });
   std::vector<Eigen::Triplet<double>> trip;
   trip.reserve(m.members.size() * 144);
   for (size_t i = 0; i < m.members.size(); ++i) {
     const FrameMember& e = m.members[i];
-    const Mat12 H = element_tangent(i, s, consistent);
+    const Mat12& H = tangents[i];
     const int base[2] = {6 * e.a, 6 * e.b};
     for (int a = 0; a < 12; ++a)
       for (int b = 0; b < 12; ++b) trip.emplace_back(base[a / 6] + a % 6, base[b / 6] + b % 6, H(a, b));

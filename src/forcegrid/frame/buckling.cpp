@@ -24,7 +24,7 @@ using SpMat = Eigen::SparseMatrix<double>;
 //! iteration asks for y = L^-1 P (-K_G) P^T L^-T x and waits; when every problem still running has
 //! asked, the last to arrive computes all those products at once, so each triangular solve is one
 //! pass over the shared factor for all of them (the solves are bound by reading L: seven at once
-//! cost little more than one). Which problems share a pass depends only on how many products each
+//! cost about as much as three one at a time). Which problems share a pass depends only on how many products each
 //! has asked for, never on the threads' timing, so the results are the same on any machine.
 class Lockstep {
  public:
@@ -129,8 +129,10 @@ BucklingResult lowest_factors(const FrameModel& m, const FreeFreedoms& free, con
   eig.compute(Spectra::SortRule::LargestAlge, 2000, 1e-6);
   if (eig.info() != Spectra::CompInfo::Successful) return out;
   out.converged = true;
-  const Eigen::MatrixXd phi = llt.upper_solve(eig.eigenvectors());  // phi = C^-T z = P^T L^-T z
-  for (int k = 0; k < nev; ++k) {                                   // eigenvalues mu = 1 / lambda come largest first
+  // The modes phi = C^-T z = P^T L^-T z, all in one solve; the eigenvalues mu = 1 / lambda come
+  // largest first.
+  const Eigen::MatrixXd phi = llt.upper_solve(eig.eigenvectors());
+  for (int k = 0; k < nev; ++k) {
     const double mu = eig.eigenvalues()(k);
     if (!(mu > 0)) break;  // compression too weak to buckle anything
     Eigen::VectorXd mode = free.expand(phi.col(k));

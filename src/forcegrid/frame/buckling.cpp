@@ -12,7 +12,6 @@
 #include <vector>
 
 #include "forcegrid/core/errors.h"
-#include "forcegrid/core/parallel.h"
 #include "forcegrid/frame/sparse_cholesky.h"
 
 namespace forcegrid {
@@ -21,29 +20,24 @@ namespace {
 using SpMat = Eigen::SparseMatrix<double>;
 
 //! The eigenproblems of several load states of one frame run in lockstep. Each problem's Lanczos
-//! iteration asks for y = L^-1 P (-K_G) P^T L^-T x and waits; when every problem still running has
-//! asked, the last to arrive computes all those products at once, so each triangular solve is one
-//! pass over the shared factor for all of them (the solves are bound by reading L: seven at once
-//! cost about as much as three one at a time). Which problems share a pass depends only on how many products each
-//! has asked for, never on the threads' timing, so the results are the same on any machine.
+//! iteration asks for y = L^-1 P (-K_G) P^T L^-T x in two halves, z = P^T L^-T x and y = L^-1 P w
+//! with w = -K_G z, and waits at each; when every problem still running has asked, the last to
+//! arrive solves for all of them at once, one pass over the shared factor (the solves are bound by
+//! reading L: seven columns cost about as much as three solves one at a time). Each problem forms
+//! its own w on its own thread, between the two. Which problems share a pass depends only on how
+//! many products each has asked for, never on the threads' timing, so the results are the same on
+//! any machine.
 class Lockstep {
  public:
   Lockstep(const SparseCholesky& llt, size_t problems)
-      : llt_(llt), x_(problems, nullptr), y_(problems, nullptr), kg_(problems, nullptr), running_(problems) {}
+      : llt_(llt), in_(problems, nullptr), out_(problems, nullptr), running_(problems) {}
 
   //! y = L^-1 P (-K_G) P^T L^-T x for problem k, with minus_kg = -K_G; returns when it is done.
   void product(size_t k, const SpMat& minus_kg, const double* x, double* y) {
-    std::unique_lock<std::mutex> lock(mutex_);
-    x_[k] = x;
-    y_[k] = y;
-    kg_[k] = &minus_kg;
-    ++waiting_;
-    const size_t pass = pass_;
-    if (waiting_ == running_)
-      run_pass();
-    else
-      ready_.wait(lock, [&] { return pass_ != pass; });
-    if (failure_) std::rethrow_exception(failure_);
+    Eigen::VectorXd z(llt_.rows());
+    meet(k, x, z.data(), &SparseCholesky::upper_solve);
+    const Eigen::VectorXd w = minus_kg * z;
+    meet(k, w.data(), y, &SparseCholesky::lower_solve);
   }
 
   //! Problem k asks for no more products.
@@ -54,32 +48,48 @@ class Lockstep {
   }
 
  private:
-  //! Every waiting problem's product in one pass; called with the lock held.
+  using Solve = Eigen::MatrixXd (SparseCholesky::*)(const Eigen::MatrixXd&) const;
+
+  //! out = solve(in) for problem k, in one pass with every other problem still running. While
+  //! some wait, no problem can be done or at the other half: all ask for the same solve.
+  void meet(size_t k, const double* in, double* out, Solve solve) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    in_[k] = in;
+    out_[k] = out;
+    solve_ = solve;
+    ++waiting_;
+    const size_t pass = pass_;
+    if (waiting_ == running_)
+      run_pass();
+    else
+      ready_.wait(lock, [&] { return pass_ != pass; });
+    if (failure_) std::rethrow_exception(failure_);
+  }
+
+  //! Every waiting problem's solve in one pass; called with the lock held.
   void run_pass() {
     try {
       std::vector<size_t> asked;
-      for (size_t k = 0; k < x_.size(); ++k)
-        if (x_[k]) asked.push_back(k);
+      for (size_t k = 0; k < in_.size(); ++k)
+        if (in_[k]) asked.push_back(k);
       const Eigen::Index n = llt_.rows();
-      Eigen::MatrixXd in(n, static_cast<Eigen::Index>(asked.size()));
-      for (size_t j = 0; j < asked.size(); ++j) in.col(j) = Eigen::Map<const Eigen::VectorXd>(x_[asked[j]], n);
-      Eigen::MatrixXd z = llt_.upper_solve(in);
-      parallel_for(asked.size(), [&](size_t j) { in.col(j) = *kg_[asked[j]] * z.col(j); });
-      z = llt_.lower_solve(in);
-      for (size_t j = 0; j < asked.size(); ++j) Eigen::Map<Eigen::VectorXd>(y_[asked[j]], n) = z.col(j);
+      Eigen::MatrixXd columns(n, static_cast<Eigen::Index>(asked.size()));
+      for (size_t j = 0; j < asked.size(); ++j) columns.col(j) = Eigen::Map<const Eigen::VectorXd>(in_[asked[j]], n);
+      const Eigen::MatrixXd solved = (llt_.*solve_)(columns);
+      for (size_t j = 0; j < asked.size(); ++j) Eigen::Map<Eigen::VectorXd>(out_[asked[j]], n) = solved.col(j);
     } catch (...) {
       failure_ = std::current_exception();
     }
-    std::fill(x_.begin(), x_.end(), nullptr);
+    std::fill(in_.begin(), in_.end(), nullptr);
     waiting_ = 0;
     ++pass_;
     ready_.notify_all();
   }
 
   const SparseCholesky& llt_;
-  std::vector<const double*> x_;
-  std::vector<double*> y_;
-  std::vector<const SpMat*> kg_;
+  std::vector<const double*> in_;
+  std::vector<double*> out_;
+  Solve solve_ = nullptr;
   size_t running_, waiting_ = 0, pass_ = 0;
   std::exception_ptr failure_;
   std::mutex mutex_;
@@ -104,6 +114,10 @@ class BucklingOperator {
 }  // namespace
 
 namespace {
+
+bool has_compression(const FrameSolution& s) {
+  return std::any_of(s.members.begin(), s.members.end(), [](const auto& f) { return f.N < 0; });
+}
 
 //! Lanczos' subspace for `modes` eigenpairs of a problem of `dofs` freedoms.
 int subspace_size(int modes, int dofs) { return std::min(dofs, std::max(30, 3 * modes + 10)); }
@@ -153,10 +167,8 @@ BucklingResult lowest_factors(const FrameModel& m, const FreeFreedoms& free, con
 std::vector<BucklingResult> buckling_factors(const FrameModel& m, const std::vector<const FrameSolution*>& solutions,
                                              int modes) {
   std::vector<BucklingResult> out(solutions.size());
-  bool compression = false;
-  for (const FrameSolution* s : solutions)
-    for (const auto& f : s->members) compression |= f.N < 0;
-  if (!compression) {  // nothing can buckle: no factorisation needed
+  if (std::none_of(solutions.begin(), solutions.end(), [](const FrameSolution* s) { return has_compression(*s); })) {
+    // nothing can buckle: no factorisation needed
     for (auto& b : out) b.factor = std::numeric_limits<double>::infinity();
     return out;
   }
@@ -176,10 +188,9 @@ std::vector<BucklingResult> buckling_factors(const FrameModel& m, const std::vec
     double bytes = 0;
     size_t last = first;
     for (; last < solutions.size() && (last == first || bytes < kGroupBytes); ++last) {
-      bool compression = false;
-      for (const auto& f : solutions[last]->members) compression |= f.N < 0;
-      minus_kg.push_back(compression ? SpMat(-free.reduce(frame_geometric_stiffness(m, *solutions[last])))
-                                     : SpMat(free.count(), free.count()));
+      minus_kg.push_back(has_compression(*solutions[last])
+                             ? SpMat(-free.reduce(frame_geometric_stiffness(m, *solutions[last])))
+                             : SpMat(free.count(), free.count()));
       bytes += 12.0 * minus_kg.back().nonZeros() + 8.0 * free.count() * (subspace_size(modes, free.count()) + modes);
     }
     // One thread per load state of the group, so that their Lanczos iterations can meet.

@@ -38,7 +38,11 @@ inline std::vector<std::string> check_quad_grid(const Face& face, const Grid& g,
     Vec2 guess = g.uv[p[0]];  // from a corner off a pole, where (u,v) is not unique
     for (int v : p)
       if (face.normal(g.uv[v]).squaredNorm() > 0) guess = g.uv[v];
-    if (!(newell.dot(face.normal(face.project(centre, guess))) > 0))
+    // Where the centre projects onto a pole the parametrisation has no normal: the corners' then.
+    Vec3 normal = face.normal(face.project(centre, guess));
+    if (normal.squaredNorm() == 0)
+      for (int v : p) normal += face.normal(g.uv[v]);
+    if (!(newell.dot(normal) > 0))
       problems.push_back("polygon " + std::to_string(i) + " faces against the surface normal");
   }
   Grid t = g;

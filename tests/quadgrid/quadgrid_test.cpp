@@ -142,7 +142,7 @@ TEST(QuadGrid, FlatteningBeatsTheLatticeInUV) {
 }
 
 TEST(QuadGrid, ADomeWithAPoleAndASeamIsValid) {
-  // The pole stays one vertex of the discrete surface; the seam is cut and closed up again.
+  // The pole stays one vertex of the discrete surface; the seam is cut and closed again.
   Built b = build("dome", 2.0 / 3.0);
   QuadGridOptions o;
   o.spacing = 2.0;
@@ -151,6 +151,18 @@ TEST(QuadGrid, ADomeWithAPoleAndASeamIsValid) {
   for (const auto& problem : testing::check_quad_grid(b.face, q.grid, 2.0)) ADD_FAILURE() << problem;
   EXPECT_EQ(q.distortion.flipped, 0);
   EXPECT_GT(q.quality.quads, 5 * q.quality.other_cells);
+  // A disc once its seam is closed: laid out whole, the pole a node of a fan of triangles that closes
+  // the cell around it, and no seam slivers (cut open, the shortest rod was 9 mm).
+  EXPECT_TRUE(q.seams_closed);
+  int top = 0;
+  for (size_t i = 0; i < q.grid.xyz.size(); ++i)
+    if (q.grid.xyz[i].z() > q.grid.xyz[top].z()) top = static_cast<int>(i);
+  EXPECT_EQ(b.face.normal(q.grid.uv[top]).squaredNorm(), 0.0) << "the highest node lies on the pole";
+  int fan = 0;
+  for (const auto& t : q.grid.triangles) fan += t[0] == top || t[1] == top || t[2] == top;
+  EXPECT_GE(fan, 3);
+  for (const auto& r : q.grid.rods)
+    EXPECT_GT((q.grid.xyz[r[0]] - q.grid.xyz[r[1]]).norm(), 0.5 * 2.0) << "rod " << r[0] << "-" << r[1];
 }
 
 TEST(QuadGrid, TriangulationSplitsEachQuadAlongItsShorterDiagonal) {

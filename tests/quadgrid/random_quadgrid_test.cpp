@@ -1,12 +1,9 @@
-// Property test of the quad grid on the generated faces:
-// every 7th face, rods twice the mesher test's length, must finish and keep the invariants.
-// Known defect (docs/quadgrid.md): on surfaces of revolution (with a pole, or a tube) 4 of the 10
-// generated here fail (gaps at the seam or the pole), so those are counted and printed, not asserted;
-// B-spline patches with and without holes, anisotropic patches and lofts are asserted. The failing
-// ones must be seen by the coverage check that quadgrid runs warn with.
+// Property test of the quad grid on the generated faces: every 7th face, rods twice the mesher
+// test's length, and four surfaces of revolution with a pole again at the mesher test's own length
+// (those that failed there while the seams were cut open: docs/quadgrid.md), must finish and keep
+// the invariants of tests/quadgrid/quad_invariants.h.
 #include <gtest/gtest.h>
 
-#include "forcegrid/meshing/coverage.h"
 #include "forcegrid/quadgrid/quadgrid.h"
 #include "quadgrid/quad_invariants.h"
 #include "support/random_faces.h"
@@ -14,15 +11,15 @@
 namespace forcegrid {
 namespace {
 
-TEST(RandomQuadGrids, FinishAndKeepTheInvariants) {
-  int failures = 0, tried = 0, revolutions = 0, revolutions_failed = 0;
-  for (std::uint64_t seed = 1; seed <= 200; seed += 7) {
+//! Grids of the generated faces of seeds with rods of spacing_factor times the face's mesher size;
+//! returns how many were tried.
+int check_generated_faces(double spacing_factor, const std::vector<std::uint64_t>& seeds) {
+  int tried = 0, failures = 0;
+  for (std::uint64_t seed : seeds) {
     testing::RandomFace rf = testing::random_face(seed);
-    const double s = 2 * rf.size;  // as the pipeline property test: grids of a few hundred to thousands of rods
+    const double s = spacing_factor * rf.size;
     Progress quiet;
-    const bool revolution = rf.description.find("revolution") != std::string::npos;
     ++tried;
-    revolutions += revolution;
     try {
       DiscreteSurface d = discrete_surface(rf.face, s / 3, quiet);
       QuadGridOptions o;
@@ -30,19 +27,6 @@ TEST(RandomQuadGrids, FinishAndKeepTheInvariants) {
       QuadGrid q = make_quad_grid(rf.face, d, o);
       auto problems = testing::check_quad_grid(rf.face, q.grid, s);
       if (q.distortion.flipped) problems.push_back(std::to_string(q.distortion.flipped) + " flipped");
-      if (revolution) {
-        revolutions_failed += !problems.empty();
-        if (!problems.empty()) std::printf("[ known    ] %s: %s\n", rf.description.c_str(), problems.front().c_str());
-        // Never silent: the check every quadgrid run makes (and warns of) sees each such grid.
-        const Coverage c = measure_coverage(rf.face, q.grid, 0.01 * 0.75 * s);
-        std::printf("[ value    ] coverage: area ratio %.5f (tolerance %.4f, chordal deficit %.5f), %d gap nodes\n",
-                    c.area_ratio, c.area_tolerance, c.chordal_deficit, c.gap_nodes);
-        // (An area short of the invariant's 0.5 % by the flat panels' chordal deficit alone is no gap.)
-        const bool area_only = problems.size() == 1 && problems.front().find("grid area") != std::string::npos;
-        if (!problems.empty() && !area_only && c.gap_nodes == 0 && c.area_ok())
-          ADD_FAILURE() << rf.description << ": " << problems.front() << ", but the coverage check sees nothing";
-        continue;
-      }
       for (const auto& p : problems) ADD_FAILURE() << rf.description << ": " << p;
       failures += !problems.empty();
     } catch (const std::exception& e) {
@@ -50,11 +34,20 @@ TEST(RandomQuadGrids, FinishAndKeepTheInvariants) {
       ++failures;
     }
   }
-  std::printf(
-      "[ value    ] %d faces: %d of the %d that are not surfaces of revolution failed; %d of %d surfaces of "
-      "revolution have a known defect\n",
-      tried, failures, tried - revolutions, revolutions_failed, revolutions);
-  EXPECT_EQ(failures, 0);
+  std::printf("[ value    ] %d faces at %.0f x the mesher's size: %d failed\n", tried, spacing_factor, failures);
+  return tried;
+}
+
+TEST(RandomQuadGrids, EveryKindFinishesAndKeepsTheInvariants) {
+  std::vector<std::uint64_t> every_7th;
+  for (std::uint64_t seed = 1; seed <= 200; seed += 7) every_7th.push_back(seed);
+  EXPECT_EQ(check_generated_faces(2, every_7th), 29);
+}
+
+TEST(RandomQuadGrids, PolesAtTheMeshersSize) {
+  for (std::uint64_t seed : {15, 57, 99, 183})
+    EXPECT_NE(testing::random_face(seed).description.find("pole"), std::string::npos);
+  EXPECT_EQ(check_generated_faces(1, {15, 57, 99, 183}), 4);
 }
 
 }  // namespace

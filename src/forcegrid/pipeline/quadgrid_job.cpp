@@ -141,7 +141,9 @@ QuadGridRun quadgrid_project(const Project& p, const Face& face, Progress& progr
                      : !p.quadgrid.guide_lines_uv.empty() ? "uv"
                                                           : "middle_iso_lines";
   q["cell_m"] = cell;
-  q["discrete_surface"] = {{"vertices", surface.vertex_count()}, {"triangles", surface.triangles.size()}};
+  q["discrete_surface"] = {{"vertices", surface.vertex_count()},
+                           {"triangles", surface.triangles.size()},
+                           {"seams_closed", r.flattened.seams_closed}};
   q["triangulated"] = p.quadgrid.triangulate;
   q["grid"] = figures(r.flattened);
   if (r.planar)

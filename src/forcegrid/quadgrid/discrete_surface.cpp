@@ -90,13 +90,50 @@ DiscreteSurface discrete_surface(const Face& face, double cell, Progress& progre
         const NodeEdges& e = g.on_boundary[t[k]].edges;
         s.on_boundary.push_back(real[t[k]]);
         s.corner.push_back(e[0] >= 0 && e[1] >= 0 && e[0] != e[1]);
+        s.pole.push_back(pole[t[k]] || face.normal(g.uv[t[k]]).squaredNorm() == 0);
       }
       tri[k] = it->second;
     }
     s.triangles.push_back(tri);
   }
 
+  // On a seam: the nodes with a copy on each side.
+  std::vector<int> copies(g.xyz.size(), 0);
+  for (int n : s.node) ++copies[n];
+  for (int n : s.node) s.on_seam.push_back(copies[n] > 1);
   s.loops = boundary_loops(s.triangles, s.xyz.size());
+  return s;
+}
+
+std::optional<DiscreteSurface> seams_closed(const DiscreteSurface& cut) {
+  bool any_seam = false;
+  for (auto v : cut.on_seam) any_seam |= v != 0;
+  if (!any_seam) return std::nullopt;
+  DiscreteSurface s;
+  std::map<int, int> vertex_of_node;
+  std::vector<int> index(cut.vertex_count());
+  for (int v = 0; v < cut.vertex_count(); ++v) {
+    auto [it, fresh] = vertex_of_node.emplace(cut.node[v], s.vertex_count());
+    index[v] = it->second;
+    if (!fresh) continue;
+    s.xyz.push_back(cut.xyz[v]);
+    s.uv.push_back(cut.uv[v]);
+    s.node.push_back(cut.node[v]);
+    s.on_boundary.push_back(cut.on_boundary[v]);
+    s.corner.push_back(cut.corner[v] && !cut.on_seam[v]);  // a seam's end is no corner once closed
+    s.on_seam.push_back(cut.on_seam[v]);
+    s.pole.push_back(cut.pole[v]);
+  }
+  for (const auto& t : cut.triangles) s.triangles.push_back({index[t[0]], index[t[1]], index[t[2]]});
+  s.loops = boundary_loops(s.triangles, s.xyz.size());
+  // Euler: V - E + F = 2 - 2 handles - loops; a surface in the plane has no handle and a boundary.
+  std::map<std::pair<int, int>, int> edges;
+  for (const auto& t : s.triangles)
+    for (int k = 0; k < 3; ++k) ++edges[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}];
+  bool manifold = true;
+  for (const auto& [e, count] : edges) manifold &= count <= 2;
+  const long euler = long(s.xyz.size()) - long(edges.size()) + long(s.triangles.size());
+  if (!manifold || s.loops.empty() || euler != 2 - long(s.loops.size())) return std::nullopt;
   return s;
 }
 

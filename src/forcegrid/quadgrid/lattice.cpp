@@ -46,13 +46,13 @@ class Builder {
     for (int f = 0; f < 2; ++f) {
       field_[f].resize(s_.vertex_count());
       const double spacing = f == 0 ? o_.s1 : o_.s2;
-      for (int v = 0; v < s_.vertex_count(); ++v) {
-        double value = signed_distance(guides[f], xy_[v]) / spacing;
-        // A line through a vertex (a boundary the lattice lines up with) passes just beside it.
-        if (std::abs(value - std::round(value)) < 1e-7) value = std::round(value) + 1e-7;
-        field_[f][v] = value;
-      }
+      for (int v = 0; v < s_.vertex_count(); ++v) field_[f][v] = signed_distance(guides[f], xy_[v]) / spacing;
     }
+    centre_a_cell_on_the_pole();
+    // A line through a vertex (a boundary the lattice lines up with) passes just beside it.
+    for (auto& field : field_)
+      for (double& value : field)
+        if (std::abs(value - std::round(value)) < 1e-7) value = std::round(value) + 1e-7;
     keep_lines_off_the_boundary();
     count_folds();
     for (int f = 0; f < 2; ++f) trace_family(f);
@@ -89,6 +89,53 @@ class Builder {
   int add_node(const SurfacePoint& p) {
     nodes_.push_back(p);
     return static_cast<int>(nodes_.size()) - 1;
+  }
+
+  //! The poles inside the surface laid out (a dome whose seam is closed): vertices with no normal.
+  std::vector<int> interior_poles() const {
+    std::vector<char> on_loop(s_.vertex_count(), 0);
+    for (const auto& loop : s_.loops)
+      for (int v : loop) on_loop[v] = 1;
+    std::vector<int> poles;
+    for (int v = 0; v < s_.vertex_count(); ++v)
+      if (s_.pole[v] && !on_loop[v]) poles.push_back(v);
+    return poles;
+  }
+
+  //! The lattice shifted (by less than half a cell in each direction) so that the first pole inside
+  //! the surface lies at the centre of a cell, as far from its rods as can be: close_poles then
+  //! fills that cell with a fan of triangles.
+  void centre_a_cell_on_the_pole() {
+    const std::vector<int> poles = interior_poles();
+    if (poles.empty()) return;
+    for (auto& field : field_) {
+      const double shift = std::floor(field[poles[0]]) + 0.5 - field[poles[0]];
+      for (double& value : field) value += shift;
+    }
+  }
+
+  //! The cell that holds a pole becomes a fan of triangles from a node at the pole: a cell around a
+  //! pole cannot be a quad the right way round in (u,v), where the pole is a whole line.
+  void close_poles(std::vector<std::vector<int>>& cells, std::vector<Rod>& rods) {
+    for (int v : interior_poles())
+      for (size_t c = 0; c < cells.size(); ++c) {
+        const std::vector<int> cell = cells[c];
+        bool inside = false;  // crossings of a ray from the pole along +x
+        for (size_t k = 0; k < cell.size(); ++k) {
+          const Vec2 a = plane(nodes_[cell[k]]) - xy_[v], b = plane(nodes_[cell[(k + 1) % cell.size()]]) - xy_[v];
+          if ((a.y() > 0) != (b.y() > 0) && a.x() + (b.x() - a.x()) * (-a.y()) / (b.y() - a.y()) > 0) inside = !inside;
+        }
+        if (!inside) continue;
+        SurfacePoint pole;
+        pole.v = {v, v, v};
+        const int n = add_node(pole);
+        cells.erase(cells.begin() + static_cast<long>(c));
+        for (size_t k = 0; k < cell.size(); ++k) {
+          cells.push_back({n, cell[k], cell[(k + 1) % cell.size()]});
+          rods.push_back({n, cell[k]});
+        }
+        break;
+      }
   }
 
   //! A line that would run along the boundary within 2 % of a spacing weaves in and out of it (the
@@ -418,9 +465,10 @@ class Builder {
     UnionFind uf(static_cast<int>(nodes_.size()));
     for (auto [keep, away] : merged_) uf.join(keep, away);
     snap_line_ends(uf);
-    const std::vector<Rod> rods = live_rods(uf);
+    std::vector<Rod> rods = live_rods(uf);
     Lattice lattice;
     lattice.cells = cells_of(rods, uf);
+    close_poles(lattice.cells, rods);
     // Compact: the nodes that rods use, in order.
     std::vector<int> index(nodes_.size(), -1);
     for (const Rod& r : rods)

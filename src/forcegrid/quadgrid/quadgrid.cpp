@@ -8,6 +8,7 @@
 #include "forcegrid/core/errors.h"
 #include "forcegrid/core/stopwatch.h"
 #include "forcegrid/meshing/boundary_locator.h"
+#include "forcegrid/meshing/coverage.h"
 
 namespace forcegrid {
 namespace {
@@ -16,6 +17,7 @@ namespace {
 //! points off the surface (a hole, a trimmed corner) are left out and the line joins across. Where
 //! it leaves or enters the surface, the crossing is found by bisection, so the line reaches the
 //! boundary.
+//! s: the surface laid out in the plane (the located one, or it with its seams closed: the same triangles).
 std::vector<Vec2> guide_in_plane(const std::vector<Vec2>& uv, const SurfaceLocator& locate, const DiscreteSurface& s,
                                  const std::vector<Vec2>& xy) {
   auto plane = [&](const Vec2& p, Vec2& out) {
@@ -155,9 +157,12 @@ void triangulate_quads(Grid& g) {
   rebuild_rods(g);
 }
 
-QuadGrid make_quad_grid(const Face& face, const DiscreteSurface& s, const QuadGridOptions& o) {
+//! The quad grid laid out on s: the cut surface, or it with its seams closed (then closed is true).
+QuadGrid lay_out(const Face& face, const DiscreteSurface& cut, const DiscreteSurface& s, bool closed,
+                 const QuadGridOptions& o) {
   QuadGrid r;
   auto t0 = Clock::now();
+  r.seams_closed = closed;
   std::vector<Vec2> xy;
   if (o.flatten) {
     FlatSurface flat = flatten(s, o.flattening, o.iterations);
@@ -170,7 +175,7 @@ QuadGrid make_quad_grid(const Face& face, const DiscreteSurface& s, const QuadGr
   r.flatten_s = seconds_since(t0);
   t0 = Clock::now();
 
-  SurfaceLocator locate(s, face.periods());
+  SurfaceLocator locate(cut, face.periods());
   const auto uv_guides = o.guides_uv[0].empty() || o.guides_uv[1].empty() ? middle_iso_lines(face) : o.guides_uv;
   std::array<std::vector<Vec2>, 2> guides;
   for (int k = 0; k < 2; ++k) {
@@ -192,7 +197,12 @@ QuadGrid make_quad_grid(const Face& face, const DiscreteSurface& s, const QuadGr
   std::vector<Vec2> uv;
   for (const SurfacePoint& p : lattice.nodes) {
     const Vec3 x = p.w[0] * s.xyz[p.v[0]] + p.w[1] * s.xyz[p.v[1]] + p.w[2] * s.xyz[p.v[2]];
-    const Vec2 guess = p.w[0] * s.uv[p.v[0]] + p.w[1] * s.uv[p.v[1]] + p.w[2] * s.uv[p.v[2]];
+    // Where the projection starts: the (u,v) of the nearest of the vertices (the weights' mean
+    // would mix the two sides of a closed seam).
+    int heaviest = 0;
+    for (int k = 1; k < 3; ++k)
+      if (p.w[k] > p.w[heaviest]) heaviest = k;
+    const Vec2 guess = s.uv[p.v[heaviest]];
     const bool real_boundary = p.kind != SurfacePoint::inside && p.kind != SurfacePoint::seam &&
                                s.on_boundary[p.v[0]] && s.on_boundary[p.v[1]];
     if (p.kind == SurfacePoint::corner) {
@@ -226,6 +236,29 @@ QuadGrid make_quad_grid(const Face& face, const DiscreteSurface& s, const QuadGr
   if (o.triangulate) triangulate_quads(g);
   r.lattice_s = seconds_since(t0);
   return r;
+}
+
+QuadGrid make_quad_grid(const Face& face, const DiscreteSurface& cut, const QuadGridOptions& o) {
+  // Flattened, a surface whose seams close into a disc (a dome: a pole and a seam) is laid out
+  // whole: no seam to match, the pole inside a cell. A ring (a funnel, a tube) is laid out cut open
+  // first, since flattened whole its lattice crosses the neck in sheared cells (the Sun Valley's
+  // shape index 6.1 deg against 3.6; docs/quadgrid.md), and whole only where the cut grid leaves a
+  // gap or an overlap at the seam. Not with offset lines: a guide line closed around the surface
+  // has no side to offset to. Never where the closed surface turns a triangle over in the plane.
+  const std::optional<DiscreteSurface> closed = o.flatten && !o.offset_lines ? seams_closed(cut) : std::nullopt;
+  if (closed && closed->loops.size() == 1) {
+    QuadGrid whole = lay_out(face, cut, *closed, true, o);
+    if (whole.distortion.flipped == 0) return whole;
+  }
+  QuadGrid opened = lay_out(face, cut, cut, false, o);
+  if (!closed || closed->loops.size() == 1) return opened;
+  auto covers = [&](const QuadGrid& q) {
+    const Coverage c = measure_coverage(face, q.grid, 0.01 * 0.75 * std::min(q.spacing.x(), q.spacing.y()));
+    return c.gap_nodes == 0 && c.area_ok();
+  };
+  if (covers(opened)) return opened;
+  QuadGrid whole = lay_out(face, cut, *closed, true, o);
+  return whole.distortion.flipped == 0 && covers(whole) ? whole : opened;
 }
 
 }  // namespace forcegrid

@@ -138,6 +138,12 @@ TEST(QuadGrid, FlatteningBeatsTheLatticeInUV) {
     EXPECT_GT(flat.quality.quads, 10 * flat.quality.other_cells) << c.face << ": mostly quads";
     EXPECT_LT(flat.quality.shape_index_mean_deg, uv.quality.shape_index_mean_deg) << c.face;
     EXPECT_LT(flat.quality.rod_length_deviation, uv.quality.rod_length_deviation) << c.face;
+    // Gmsh 4.8.4's recombined quads at the same spacing (bench/quad_grids): rod-length deviation
+    // 0.158-0.164 on the Sun Valley over runs. Ours is below once the lines of the seam's two sides
+    // that end close together share one node (0.1635 while each side got both).
+    if (std::string(c.face) == "sun-valley") {
+      EXPECT_LT(flat.quality.rod_length_deviation, 0.158);
+    }
   }
 }
 

@@ -377,17 +377,61 @@ class Builder {
           SurfacePoint p = loop_surface_point(int(l), double(k), SurfacePoint::corner);
           entries_.push_back({int(l), add_node(p), double(k), false});
         }
-    const size_t lattice_entries = entries_.size();
-    for (size_t e = 0; e < lattice_entries; ++e) {
+    // Each seam entry in the seam's own coordinate: on the side whose edge comes first.
+    struct SeamPoint {
+      size_t entry;
+      int loop;
+      double pos;  //!< on the first side
+      bool first;  //!< the entry lies on the first side
+    };
+    std::vector<SeamPoint> points;
+    for (size_t e = 0; e < entries_.size(); ++e) {
       if (!entries_[e].seam) continue;
-      const auto& lp = s_.loops[entries_[e].loop];
-      const int k = static_cast<int>(std::floor(entries_[e].pos));
-      const double t = entries_[e].pos - k;
-      const int a = lp[k], b = lp[(k + 1) % lp.size()];
-      const auto [l2, k2] = by_nodes_.at({s_.node[b], s_.node[a]});
-      const double pos2 = k2 + (1 - t);
-      entries_.push_back({l2, add_node(loop_surface_point(l2, pos2, SurfacePoint::seam)), pos2, true});
+      const auto [l2, pos2] = twin(entries_[e].loop, entries_[e].pos);
+      const bool first = std::pair(entries_[e].loop, entries_[e].pos) < std::pair(l2, pos2);
+      points.push_back({e, first ? entries_[e].loop : l2, first ? entries_[e].pos : pos2, first});
     }
+    std::sort(points.begin(), points.end(), [](const SeamPoint& a, const SeamPoint& b) {
+      return std::pair(a.loop, a.pos) < std::pair(b.loop, b.pos);
+    });
+    // A line of one side and one of the other that end next to each other, closer than merge * s
+    // along the seam, end at one point (their mean), on both sides alike: one node per side, which
+    // the map back makes one. (Only such pairs: moving an end past another line's end would cross it.)
+    std::vector<char> replaced(entries_.size(), 0);
+    for (size_t c = 0; c < points.size();) {
+      size_t end = c + 1;
+      if (end < points.size() && points[end].loop == points[c].loop && points[end].first != points[c].first &&
+          (loop_point(points[c].loop, points[end].pos) - loop_point(points[c].loop, points[c].pos)).norm() <
+              o_.merge * s_min_)
+        ++end;
+      double pos = 0;
+      for (size_t q = c; q < end; ++q) pos += points[q].pos / double(end - c);
+      const auto [l2, pos2] = twin(points[c].loop, pos);
+      const int on_first = add_node(loop_surface_point(points[c].loop, pos, SurfacePoint::seam));
+      const int on_second = add_node(loop_surface_point(l2, pos2, SurfacePoint::seam));
+      for (size_t q = c; q < end; ++q) {
+        merged_.push_back({points[q].first ? on_first : on_second, entries_[points[q].entry].node});
+        replaced[points[q].entry] = 1;
+      }
+      entries_.push_back({points[c].loop, on_first, pos, true});
+      entries_.push_back({l2, on_second, pos2, true});
+      replaced.push_back(0), replaced.push_back(0);
+      c = end;
+    }
+    std::vector<BoundaryEntry> kept;
+    for (size_t e = 0; e < entries_.size(); ++e)
+      if (!replaced[e]) kept.push_back(entries_[e]);
+    entries_ = std::move(kept);
+  }
+
+  //! The same point of the seam seen from its other side: (loop, position).
+  std::pair<int, double> twin(int loop, double pos) const {
+    const auto& lp = s_.loops[loop];
+    const int k = std::min(static_cast<int>(std::floor(pos)), static_cast<int>(lp.size()) - 1);
+    const double t = pos - k;
+    const int a = lp[k], b = lp[(k + 1) % lp.size()];
+    const auto [l2, k2] = by_nodes_.at({s_.node[b], s_.node[a]});
+    return {l2, k2 + (1 - t)};
   }
 
   //! The entries of loop l (sorted by position) with neighbours that are one node merged.

@@ -506,12 +506,18 @@ class Builder {
   std::vector<std::pair<int, int>> merged_;  // (kept, merged away)
 
   Lattice finish() {
-    UnionFind uf(static_cast<int>(nodes_.size()));
-    for (auto [keep, away] : merged_) uf.join(keep, away);
-    snap_line_ends(uf);
-    std::vector<Rod> rods = live_rods(uf);
+    // Lattice nodes are snapped onto the seam too where that keeps the graph planar on each side
+    // (a rod moved onto a seam could leave the side it belongs to where the seam bends in).
+    UnionFind uf;
+    std::vector<Rod> rods;
     Lattice lattice;
-    lattice.cells = cells_of(rods, uf);
+    for (bool onto_seams : {o_.snap_onto_seams, false}) {
+      uf = UnionFind(static_cast<int>(nodes_.size()));
+      for (auto [keep, away] : merged_) uf.join(keep, away);
+      snap_line_ends(uf, onto_seams);
+      rods = live_rods(uf);
+      if (cells_of(rods, uf, lattice.cells)) break;
+    }
     close_poles(lattice.cells, rods);
     // Compact: the nodes that rods use, in order.
     std::vector<int> index(nodes_.size(), -1);
@@ -526,16 +532,16 @@ class Builder {
     return lattice;
   }
 
-  //! A lattice node closer than merge * s to the boundary point its line ends at moves there.
-  void snap_line_ends(UnionFind& uf) const {
+  //! A lattice node closer than merge * s to the boundary point its line ends at moves there (onto a
+  //! seam only with onto_seams).
+  void snap_line_ends(UnionFind& uf, bool onto_seams) const {
     auto on_edge_of_surface = [&](int n) { return nodes_[n].kind != SurfacePoint::inside; };
     std::map<int, std::pair<double, int>> nearest;  // inside node -> (length, boundary node)
     for (const Rod& r : rods_) {
       const int a = uf.find(r.a), b = uf.find(r.b);
       if (a == b || on_edge_of_surface(a) == on_edge_of_surface(b)) continue;
       const int in = on_edge_of_surface(a) ? b : a, out = in == a ? b : a;
-      // Not onto a seam: its rods would cross the seam line (and it is no real edge).
-      if (nodes_[out].kind == SurfacePoint::seam) continue;
+      if (nodes_[out].kind == SurfacePoint::seam && !onto_seams) continue;
       const double length = (position(nodes_[in]) - position(nodes_[out])).norm();
       if (length < o_.merge * s_min_ && (!nearest.count(in) || length < nearest[in].first)) nearest[in] = {length, out};
     }
@@ -568,8 +574,9 @@ class Builder {
   }
 
   //! Cells: faces of the planar graph, each on the left of its half-edges; the outside (and holes)
-  //! are the faces with a boundary half-edge walked against the loop.
-  std::vector<std::vector<int>> cells_of(const std::vector<Rod>& rods, UnionFind& uf) const {
+  //! are the faces with a boundary half-edge walked against the loop. Returns whether the graph is
+  //! planar as laid out: Euler's V - E + F = 2 with the outside faces, and every cell positive.
+  bool cells_of(const std::vector<Rod>& rods, UnionFind& uf, std::vector<std::vector<int>>& cells) const {
     std::vector<std::vector<std::pair<double, int>>> out(nodes_.size());  // (angle, half-edge)
     std::vector<std::array<int, 2>> half;
     // Directions in the plane from the nodes where they now are (merges moved some).
@@ -590,8 +597,10 @@ class Builder {
       const int p = uf.find(a), q = uf.find(b);
       if (p != q) against[{q, p}] = 1;
     }
-    std::vector<std::vector<int>> cells;
+    cells.clear();
     std::vector<char> walked(half.size(), 0);
+    long faces = 0;
+    bool positive = true;
     for (size_t h0 = 0; h0 < half.size(); ++h0) {
       if (walked[h0]) continue;
       std::vector<int> cell;
@@ -607,9 +616,22 @@ class Builder {
         const int k = position_at[back];
         h = static_cast<size_t>(list[(k + list.size() - 1) % list.size()].second);
       }
-      if (!outside && cell.size() >= 3) cells.push_back(std::move(cell));
+      ++faces;
+      if (outside || cell.size() < 3) continue;
+      double area = 0;
+      for (size_t k = 0; k < cell.size(); ++k)
+        area += cross2(plane(nodes_[cell[k]]), plane(nodes_[cell[(k + 1) % cell.size()]]));
+      positive &= area > 0;
+      cells.push_back(std::move(cell));
     }
-    return cells;
+    // Euler for a plane graph of C connected parts: V - E + F = 1 + C.
+    UnionFind parts(static_cast<int>(nodes_.size()));
+    std::vector<char> used(nodes_.size(), 0);
+    for (const Rod& q : rods) parts.join(q.a, q.b), used[q.a] = used[q.b] = 1;
+    long vertices = 0, components = 0;
+    for (size_t v = 0; v < nodes_.size(); ++v)
+      if (used[v]) ++vertices, components += parts.find(static_cast<int>(v)) == static_cast<int>(v);
+    return positive && vertices - static_cast<long>(rods.size()) + faces == 1 + components;
   }
 };
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <numeric>
+#include <set>
 
 #include "forcegrid/core/errors.h"
 #include "forcegrid/core/stopwatch.h"
@@ -159,7 +160,7 @@ void triangulate_quads(Grid& g) {
 
 //! The quad grid laid out on s: the cut surface, or it with its seams closed (then closed is true).
 QuadGrid lay_out(const Face& face, const DiscreteSurface& cut, const DiscreteSurface& s, bool closed,
-                 const QuadGridOptions& o) {
+                 const QuadGridOptions& o, bool snap_onto_seams = true) {
   QuadGrid r;
   auto t0 = Clock::now();
   r.seams_closed = closed;
@@ -185,6 +186,7 @@ QuadGrid lay_out(const Face& face, const DiscreteSurface& cut, const DiscreteSur
   LatticeOptions lo;
   lo.s1 = o.spacing;
   lo.s2 = o.spacing_across > 0 ? o.spacing_across : o.spacing;
+  lo.snap_onto_seams = snap_onto_seams;
   if (!o.offset_lines) guides = straight_guides(guides, o.fit_spacing, lo.s1, lo.s2);
   r.spacing = {lo.s1, lo.s2};
   Lattice lattice = lay_out_lattice(s, xy, guides, lo);
@@ -242,9 +244,10 @@ QuadGrid make_quad_grid(const Face& face, const DiscreteSurface& cut, const Quad
   // Flattened, a surface whose seams close into a disc (a dome: a pole and a seam) is laid out
   // whole: no seam to match, the pole inside a cell. A ring (a funnel, a tube) is laid out cut open
   // first, since flattened whole its lattice crosses the neck in sheared cells (the Sun Valley's
-  // shape index 6.1 deg against 3.6; docs/quadgrid.md), and whole only where the cut grid leaves a
-  // gap or an overlap at the seam. Not with offset lines: a guide line closed around the surface
-  // has no side to offset to. Never where the closed surface turns a triangle over in the plane.
+  // shape index 6.1 deg against 3.8; docs/quadgrid.md): with lattice nodes near the seam snapped
+  // onto it, else without, and whole only where both leave a gap or an overlap at the seam. Not
+  // with offset lines: a guide line closed around the surface has no side to offset to. Never
+  // where the closed surface turns a triangle over in the plane.
   const std::optional<DiscreteSurface> closed = o.flatten && !o.offset_lines ? seams_closed(cut) : std::nullopt;
   if (closed && closed->loops.size() == 1) {
     QuadGrid whole = lay_out(face, cut, *closed, true, o);
@@ -252,13 +255,21 @@ QuadGrid make_quad_grid(const Face& face, const DiscreteSurface& cut, const Quad
   }
   QuadGrid opened = lay_out(face, cut, cut, false, o);
   if (!closed || closed->loops.size() == 1) return opened;
-  auto covers = [&](const QuadGrid& q) {
+  // A ring's cut grid: no gap (coverage) and no overlap where the seam's two sides meet (an edge of
+  // the panels cut into triangles walked the same way twice once the sides are joined).
+  auto valid = [&](const QuadGrid& q) {
+    std::set<std::pair<int, int>> directed;
+    for (const auto& t : panel_triangles(q.grid))
+      for (int k = 0; k < 3; ++k)
+        if (!directed.insert({t[k], t[(k + 1) % 3]}).second) return false;
     const Coverage c = measure_coverage(face, q.grid, 0.01 * 0.75 * std::min(q.spacing.x(), q.spacing.y()));
     return c.gap_nodes == 0 && c.area_ok();
   };
-  if (covers(opened)) return opened;
+  if (valid(opened)) return opened;
+  QuadGrid unsnapped = lay_out(face, cut, cut, false, o, false);
+  if (valid(unsnapped)) return unsnapped;
   QuadGrid whole = lay_out(face, cut, *closed, true, o);
-  return whole.distortion.flipped == 0 && covers(whole) ? whole : opened;
+  return whole.distortion.flipped == 0 && valid(whole) ? whole : unsnapped;
 }
 
 }  // namespace forcegrid

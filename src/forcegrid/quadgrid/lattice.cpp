@@ -575,7 +575,8 @@ class Builder {
 
   //! Cells: faces of the planar graph, each on the left of its half-edges; the outside (and holes)
   //! are the faces with a boundary half-edge walked against the loop. Returns whether the graph is
-  //! planar as laid out: Euler's V - E + F = 2 with the outside faces, and every cell positive.
+  //! planar as laid out: Euler's V - E + F = 1 + C (C connected parts, the outside faces counted)
+  //! and every cell positive.
   bool cells_of(const std::vector<Rod>& rods, UnionFind& uf, std::vector<std::vector<int>>& cells) const {
     std::vector<std::vector<std::pair<double, int>>> out(nodes_.size());  // (angle, half-edge)
     std::vector<std::array<int, 2>> half;

@@ -1,10 +1,12 @@
 #pragma once
-// The lattice of the flattening paper laid out on a discrete surface that lies in a plane: grid lines advance
-// from two guide lines at spacings s1 and s2 (offset curves: level sets of the signed distance to
-// each guide line), meet in the nodes, and are trimmed at the boundary, where boundary rods run
-// between the points the lines reach. Along a seam, both sides get the nodes of both, so that the
-// grid closes when the sides are joined. The result is a planar graph on the cut surface with its
-// cells (quadrilaterals inside, other polygons at the boundary).
+// The lattice of the flattening paper laid out on a discrete surface that lies in a plane: grid
+// lines advance from two guide lines at spacings s1 and s2 (offset curves: level sets of the signed
+// distance to each guide line), meet in the nodes, and are trimmed at the boundary, where boundary
+// rods run between the points the lines reach. Along a seam, both sides get the nodes of both (two
+// lines, one of each side, that end close together end at one point), so that the grid closes when
+// the sides are joined. A pole inside the surface lies at the centre of a cell, which a fan of
+// triangles closes. The result is a planar graph on the cut surface with its cells
+// (quadrilaterals inside, other polygons at the boundary).
 #include <array>
 #include <vector>
 

@@ -16,10 +16,6 @@ forcegrid_module(meshing
           meshing/coverage.cpp meshing/principal_net.cpp meshing/boundary_selection.cpp
   DEPS forcegrid::core forcegrid::geometry)
 
-forcegrid_module(quadgrid
-  SOURCES quadgrid/discrete_surface.cpp quadgrid/flatten.cpp quadgrid/lattice.cpp quadgrid/quad_quality.cpp quadgrid/quadgrid.cpp quadgrid/planarize.cpp
-  DEPS forcegrid::core forcegrid::geometry forcegrid::meshing)
-
 forcegrid_module(fem
   SOURCES fem/shell_element.cpp fem/shell_model.cpp fem/stress_recovery.cpp
   DEPS forcegrid::core
@@ -40,6 +36,10 @@ forcegrid_module(trajectories
 # SAF workbooks (frame_saf.xlsx) with Debian's libxlsxwriter.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(XLSXWRITER REQUIRED IMPORTED_TARGET xlsxwriter)
+forcegrid_module(quadgrid
+  SOURCES quadgrid/discrete_surface.cpp quadgrid/flatten.cpp quadgrid/lattice.cpp quadgrid/curvature_lines.cpp quadgrid/quad_quality.cpp quadgrid/quadgrid.cpp quadgrid/planarize.cpp
+  DEPS forcegrid::core forcegrid::geometry forcegrid::meshing forcegrid::trajectories)
+
 forcegrid_module(io
   SOURCES io/cad_files.cpp io/grid_writers.cpp io/grid_readers.cpp io/field_readers.cpp io/catalogue_file.cpp io/frame_writers.cpp io/calculix_writer.cpp io/frame_exchange.cpp io/saf_writer.cpp io/sap2000_writer.cpp io/rhino_writer.cpp io/node_tool.cpp io/output_dir.cpp
           io/report_json.cpp io/project_file.cpp io/stress_writers.cpp io/trajectory_writers.cpp

@@ -66,6 +66,22 @@ TEST(QuadGridJob, TrajectoriesCanBeTheGuideLines) {
   EXPECT_NE(iso.flattened.grid.xyz.size(), r.flattened.grid.xyz.size());
 }
 
+// `guide_lines = "curvature"` with `planar = true`: the hypar's quads come out planar as laid out,
+// and report.json says which guide lines were used.
+TEST(QuadGridJob, CurvatureLinesGiveTheHyparPlanarQuads) {
+  const Project p = parse_project(
+      "[surface]\nsource = \"builtin:hypar\"\n[quadgrid]\nspacing = 2.0\nplanar = true\nguide_lines = \"curvature\"\n",
+      "hypar.toml");
+  EXPECT_TRUE(p.quadgrid.guide_curvature);
+  Progress quiet;
+  QuadGridRun r = quadgrid_project(p, builtin_surface("hypar"), quiet);
+  EXPECT_EQ(r.report["guide_lines"], "curvature");
+  ASSERT_TRUE(r.planar.has_value());
+  EXPECT_TRUE(r.planar->met);
+  EXPECT_FALSE(r.planar->kept);
+  EXPECT_EQ(r.coverage.gap_nodes, 0);
+}
+
 TEST(QuadGridJob, ProjectKeysAreChecked) {
   const std::string head = "[surface]\nsource = \"builtin:plate\"\n[quadgrid]\n";
   for (const auto& [body, message] : std::vector<std::pair<std::string, std::string>>{

@@ -2,9 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 
+#include "forcegrid/core/errors.h"
 #include "forcegrid/geometry/builtin_surfaces.h"
+#include "forcegrid/quadgrid/curvature_lines.h"
 #include "forcegrid/quadgrid/discrete_surface.h"
 #include "forcegrid/quadgrid/quad_quality.h"
 #include "forcegrid/quadgrid/quadgrid.h"
@@ -23,11 +26,13 @@ TEST(Planarize, TheDiagonalGapOfATwistedSquareIsTheClosedForm) {
   }
 }
 
-QuadGrid quad_grid(const Face& face, double spacing) {
+//! The face's quad grid; with curvature, its guide lines are its principal curvature lines.
+QuadGrid quad_grid(const Face& face, double spacing, bool curvature = false) {
   Progress quiet;
   const DiscreteSurface s = discrete_surface(face, spacing / 3, quiet);
   QuadGridOptions o;
   o.spacing = spacing;
+  if (curvature) o.guides_uv = curvature_guides(face, s);
   return make_quad_grid(face, s, o);
 }
 
@@ -80,6 +85,44 @@ TEST(Planarize, AGridThatWouldLeaveTheSurfaceIsKeptOnItAndSaysHowFar) {
   EXPECT_TRUE(r.met);
   EXPECT_EQ(r.rounds, 0);
   EXPECT_EQ(q.grid.xyz, before.xyz);
+}
+
+// The built-in hypar is z = x y / 45 over [-15, 15]^2 (corners at +-5 m): at its middle the
+// principal curvatures are +-1/45 1/m, along the diagonals of its plan.
+TEST(CurvatureLines, TheHyparCurvesByOneOver45AlongItsDiagonalsAtItsMiddle) {
+  const Face face = builtin_surface("hypar");
+  const Eigen::Matrix3d c = curvature_tensor(face, 0.5 * (face.uv_min() + face.uv_max()));
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(c);
+  EXPECT_NEAR(eig.eigenvalues()(0), -1.0 / 45, 1e-7);
+  EXPECT_NEAR(eig.eigenvalues()(1), 0.0, 1e-7);
+  EXPECT_NEAR(eig.eigenvalues()(2), 1.0 / 45, 1e-7);
+  for (int k : {0, 2}) {
+    const Vec3 d = eig.eigenvectors().col(k);
+    EXPECT_NEAR(std::abs(d.x()), std::sqrt(0.5), 1e-6);
+    EXPECT_NEAR(std::abs(d.y()), std::sqrt(0.5), 1e-6);
+  }
+}
+
+// Laid along its principal curvature lines (a conjugate net) the hypar's lattice has planar quads
+// as it is: nothing moves (along its rulings it would need nodes 2 m off the surface, above).
+TEST(CurvatureLines, GuideTheHyparsQuadsToPlanarWhereTheyAre) {
+  const Face face = builtin_surface("hypar");
+  QuadGrid q = quad_grid(face, 2.0, true);
+  PlanarizeOptions o;
+  o.max_off_surface_m = 0.1;
+  const PlanarizeResult r = planarize_quads(face, q.grid, o);
+  std::printf("[ value    ] hypar along its curvature lines: diagonal gap worst %.4f, %d quads, %.3f m off\n",
+              r.worst_before, q.quality.quads, r.max_off_surface_m);
+  EXPECT_TRUE(r.met);
+  EXPECT_FALSE(r.kept);
+  EXPECT_LE(r.worst_before, o.tolerance);
+  EXPECT_GT(q.quality.quads, 200);
+}
+
+// A sphere curves alike in every direction: there are no curvature lines to follow.
+TEST(CurvatureLines, ASphereHasNoneAndSaysSo) {
+  const Face dome = builtin_surface("dome");
+  EXPECT_THROW(quad_grid(dome, 2.0, true), InvalidInput);
 }
 
 }  // namespace

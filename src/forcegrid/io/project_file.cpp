@@ -693,9 +693,11 @@ void read_quadgrid(const toml::table& root, const Reader& r, Project& p) {
       const toml::node* n = q->get(key);
       if (!n) return;
       if (std::string(key) == "guide_lines" && n->is_string()) {
-        if (n->value<std::string>() != "trajectories")
-          r.fail(n, "quadgrid.guide_lines must be \"trajectories\" or two polylines of [x, y, z] points");
-        qs.guide_trajectories = true;
+        const std::string kind = *n->value<std::string>();
+        if (kind != "trajectories" && kind != "curvature")
+          r.fail(n,
+                 "quadgrid.guide_lines must be \"trajectories\", \"curvature\" or two polylines of [x, y, z] points");
+        (kind == "trajectories" ? qs.guide_trajectories : qs.guide_curvature) = true;
         return;
       }
       const std::string what =

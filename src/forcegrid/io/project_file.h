@@ -123,6 +123,9 @@ struct QuadGridSpec {
   std::vector<std::vector<Vec2>> guide_lines_uv;
   std::vector<std::vector<Vec3>> guide_lines;
   bool guide_trajectories = false;
+  //! `guide_lines = "curvature"`: the principal curvature lines through the face's middle (a
+  //! conjugate net: quads planar to first order, for flat glass).
+  bool guide_curvature = false;
 };
 
 struct Project {

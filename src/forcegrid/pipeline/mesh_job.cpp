@@ -24,8 +24,9 @@ void write_grid_files(const Grid& grid, const StagedOutput& out) {
   write_msh(grid, out.path("grid.msh"));
 }
 
-Coverage check_grid(const Face& face, const Grid& grid, const QualityOptions& q, Progress& progress) {
-  const Coverage c = measure_coverage(face, grid, 0.01 * q.h_min);
+Coverage check_grid(const Face& face, const Grid& grid, const QualityOptions& q, Progress& progress,
+                    double off_surface) {
+  const Coverage c = measure_coverage(face, grid, 0.01 * q.h_min + off_surface);
   auto num = [](double x, const char* format) {
     char s[32];
     std::snprintf(s, sizeof s, format, x);

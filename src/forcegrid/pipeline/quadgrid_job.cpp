@@ -14,6 +14,7 @@
 #include "forcegrid/pipeline/project_surface.h"
 #include "forcegrid/pipeline/report_files.h"
 #include "forcegrid/pipeline/trace_job.h"
+#include "forcegrid/quadgrid/curvature_lines.h"
 
 namespace forcegrid {
 namespace {
@@ -83,6 +84,7 @@ QuadGridRun quadgrid_project(const Project& p, const Face& face, Progress& progr
   progress.end();
   const double surface_s = seconds_since(t0);
   QuadGridOptions o = quadgrid_options(p, face, surface);
+  if (p.quadgrid.guide_curvature) o.guides_uv = curvature_guides(face, surface);
   if (p.quadgrid.guide_trajectories) {  // the longest trajectory of each family of the shell analysis
     Project both = p;
     both.trajectory_family = TrajectoryFamilies::both;
@@ -137,6 +139,7 @@ QuadGridRun quadgrid_project(const Project& p, const Face& face, Progress& progr
   q["flattening"] = name_of(p.quadgrid.flattening);
   q["lattice"] = name_of(p.quadgrid.lattice);
   q["guide_lines"] = p.quadgrid.guide_trajectories        ? "trajectories"
+                     : p.quadgrid.guide_curvature         ? "curvature"
                      : !p.quadgrid.guide_lines.empty()    ? "3d"
                      : !p.quadgrid.guide_lines_uv.empty() ? "uv"
                                                           : "middle_iso_lines";
@@ -158,7 +161,8 @@ QuadGridRun quadgrid_project(const Project& p, const Face& face, Progress& progr
                    {"allowed_off_surface_m", r.planar_allowed_off_surface_m},
                    {"kept_on_surface", r.planar->kept},
                    {"rounds", r.planar->rounds}};
-  r.coverage = check_grid(face, r.flattened.grid, quad_rod_band(s), progress);
+  r.coverage = check_grid(face, r.flattened.grid, quad_rod_band(s), progress,
+                          r.planar && !r.planar->kept ? r.planar->max_off_surface_m : 0.0);
   q["grid"].update(coverage_section(r.coverage));
   q["unflattened"] = figures(r.unflattened);
   r.shape_index_reduction =

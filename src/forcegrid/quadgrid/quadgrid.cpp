@@ -247,16 +247,18 @@ QuadGrid make_quad_grid(const Face& face, const DiscreteSurface& cut, const Quad
   // shape index 6.1 deg against 3.8; docs/quadgrid.md): with lattice nodes near the seam snapped
   // onto it, else without, and whole only where both leave a gap or an overlap at the seam. Not
   // with offset lines: a guide line closed around the surface has no side to offset to. Never
-  // where the closed surface turns a triangle over in the plane.
-  const std::optional<DiscreteSurface> closed = o.flatten && !o.offset_lines ? seams_closed(cut) : std::nullopt;
+  // where the closed surface turns a triangle over in the plane. Any grid laid out cut open (the
+  // (u,v) comparison, offset lines) keeps the seam snapping only where it is valid.
+  const bool seam = std::any_of(cut.on_seam.begin(), cut.on_seam.end(), [](std::uint8_t v) { return v != 0; });
+  const std::optional<DiscreteSurface> closed = seam && o.flatten && !o.offset_lines ? seams_closed(cut) : std::nullopt;
   if (closed && closed->loops.size() == 1) {
     QuadGrid whole = lay_out(face, cut, *closed, true, o);
     if (whole.distortion.flipped == 0) return whole;
   }
   QuadGrid opened = lay_out(face, cut, cut, false, o);
-  if (!closed || closed->loops.size() == 1) return opened;
-  // A ring's cut grid: no gap (coverage) and no overlap where the seam's two sides meet (an edge of
-  // the panels cut into triangles walked the same way twice once the sides are joined).
+  if (!seam) return opened;
+  // A cut grid: no gap (coverage) and no overlap where the seam's two sides meet (an edge of the
+  // panels cut into triangles walked the same way twice once the sides are joined).
   auto valid = [&](const QuadGrid& q) {
     std::set<std::pair<int, int>> directed;
     for (const auto& t : panel_triangles(q.grid))
@@ -267,7 +269,7 @@ QuadGrid make_quad_grid(const Face& face, const DiscreteSurface& cut, const Quad
   };
   if (valid(opened)) return opened;
   QuadGrid unsnapped = lay_out(face, cut, cut, false, o, false);
-  if (valid(unsnapped)) return unsnapped;
+  if (!closed || closed->loops.size() == 1 || valid(unsnapped)) return unsnapped;
   QuadGrid whole = lay_out(face, cut, *closed, true, o);
   return whole.distortion.flipped == 0 && valid(whole) ? whole : unsnapped;
 }

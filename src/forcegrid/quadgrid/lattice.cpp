@@ -514,9 +514,9 @@ class Builder {
     for (bool onto_seams : {o_.snap_onto_seams, false}) {
       uf = UnionFind(static_cast<int>(nodes_.size()));
       for (auto [keep, away] : merged_) uf.join(keep, away);
-      snap_line_ends(uf, onto_seams);
+      const bool onto_a_seam = snap_line_ends(uf, onto_seams);
       rods = live_rods(uf);
-      if (cells_of(rods, uf, lattice.cells)) break;
+      if (cells_of(rods, uf, lattice.cells) || !onto_a_seam) break;
     }
     close_poles(lattice.cells, rods);
     // Compact: the nodes that rods use, in order.
@@ -533,8 +533,8 @@ class Builder {
   }
 
   //! A lattice node closer than merge * s to the boundary point its line ends at moves there (onto a
-  //! seam only with onto_seams).
-  void snap_line_ends(UnionFind& uf, bool onto_seams) const {
+  //! seam only with onto_seams). Returns whether a node moved onto a seam.
+  bool snap_line_ends(UnionFind& uf, bool onto_seams) const {
     auto on_edge_of_surface = [&](int n) { return nodes_[n].kind != SurfacePoint::inside; };
     std::map<int, std::pair<double, int>> nearest;  // inside node -> (length, boundary node)
     for (const Rod& r : rods_) {
@@ -545,7 +545,12 @@ class Builder {
       const double length = (position(nodes_[in]) - position(nodes_[out])).norm();
       if (length < o_.merge * s_min_ && (!nearest.count(in) || length < nearest[in].first)) nearest[in] = {length, out};
     }
-    for (const auto& [in, hit] : nearest) uf.join(hit.second, in);
+    bool onto_a_seam = false;
+    for (const auto& [in, hit] : nearest) {
+      uf.join(hit.second, in);
+      onto_a_seam |= nodes_[hit.second].kind == SurfacePoint::seam;
+    }
+    return onto_a_seam;
   }
 
   //! Rods between distinct nodes, once each; then nodes left with one rod go (with their rod).

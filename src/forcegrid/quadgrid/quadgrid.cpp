@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <numeric>
 #include <set>
 
@@ -158,24 +159,11 @@ void triangulate_quads(Grid& g) {
   rebuild_rods(g);
 }
 
-//! The quad grid laid out on s: the cut surface, or it with its seams closed (then closed is true).
-QuadGrid lay_out(const Face& face, const DiscreteSurface& cut, const DiscreteSurface& s, bool closed,
-                 const QuadGridOptions& o, bool snap_onto_seams = true) {
-  QuadGrid r;
+//! The lattice of s laid out in the plane xy and mapped back onto the face: r's grid, quality,
+//! spacing and folds.
+void grid_from_plane(const Face& face, const DiscreteSurface& cut, const DiscreteSurface& s,
+                     const std::vector<Vec2>& xy, const QuadGridOptions& o, bool snap_onto_seams, QuadGrid& r) {
   auto t0 = Clock::now();
-  r.seams_closed = closed;
-  std::vector<Vec2> xy;
-  if (o.flatten) {
-    FlatSurface flat = flatten(s, o.flattening, o.iterations);
-    xy = std::move(flat.xy);
-    r.distortion = flat.distortion;
-  } else {
-    xy = scaled_parameters(s);
-    r.distortion = measure_distortion(s, xy);
-  }
-  r.flatten_s = seconds_since(t0);
-  t0 = Clock::now();
-
   SurfaceLocator locate(cut, face.periods());
   const auto uv_guides = o.guides_uv[0].empty() || o.guides_uv[1].empty() ? middle_iso_lines(face) : o.guides_uv;
   std::array<std::vector<Vec2>, 2> guides;
@@ -237,7 +225,34 @@ QuadGrid lay_out(const Face& face, const DiscreteSurface& cut, const DiscreteSur
   r.quality = measure_quad_quality(g);
   if (o.triangulate) triangulate_quads(g);
   r.lattice_s = seconds_since(t0);
-  return r;
+}
+
+//! The quad grid laid out on s: the cut surface, or it with its seams closed (then closed is true),
+//! flattened once. With valid, a cut surface's grid whose lattice nodes were snapped onto its seam
+//! is laid out again without that where valid finds it wanting; returns the grid and whether it
+//! passed (true without valid).
+std::pair<QuadGrid, bool> lay_out(const Face& face, const DiscreteSurface& cut, const DiscreteSurface& s, bool closed,
+                                  const QuadGridOptions& o, const std::function<bool(const QuadGrid&)>& valid) {
+  QuadGrid r;
+  auto t0 = Clock::now();
+  r.seams_closed = closed;
+  std::vector<Vec2> xy;
+  if (o.flatten) {
+    FlatSurface flat = flatten(s, o.flattening, o.iterations);
+    xy = std::move(flat.xy);
+    r.distortion = flat.distortion;
+  } else {
+    xy = scaled_parameters(s);
+    r.distortion = measure_distortion(s, xy);
+  }
+  r.flatten_s = seconds_since(t0);
+  grid_from_plane(face, cut, s, xy, o, true, r);
+  if (!valid || valid(r)) return {std::move(r), true};
+  if (closed) return {std::move(r), false};
+  r.grid = Grid{};
+  grid_from_plane(face, cut, s, xy, o, false, r);
+  const bool ok = valid(r);
+  return {std::move(r), ok};
 }
 
 QuadGrid make_quad_grid(const Face& face, const DiscreteSurface& cut, const QuadGridOptions& o) {
@@ -252,11 +267,9 @@ QuadGrid make_quad_grid(const Face& face, const DiscreteSurface& cut, const Quad
   const bool seam = std::any_of(cut.on_seam.begin(), cut.on_seam.end(), [](std::uint8_t v) { return v != 0; });
   const std::optional<DiscreteSurface> closed = seam && o.flatten && !o.offset_lines ? seams_closed(cut) : std::nullopt;
   if (closed && closed->loops.size() == 1) {
-    QuadGrid whole = lay_out(face, cut, *closed, true, o);
+    QuadGrid whole = lay_out(face, cut, *closed, true, o, nullptr).first;
     if (whole.distortion.flipped == 0) return whole;
   }
-  QuadGrid opened = lay_out(face, cut, cut, false, o);
-  if (!seam) return opened;
   // A cut grid: no gap (coverage) and no overlap where the seam's two sides meet (an edge of the
   // panels cut into triangles walked the same way twice once the sides are joined).
   auto valid = [&](const QuadGrid& q) {
@@ -267,11 +280,11 @@ QuadGrid make_quad_grid(const Face& face, const DiscreteSurface& cut, const Quad
     const Coverage c = measure_coverage(face, q.grid, 0.01 * 0.75 * std::min(q.spacing.x(), q.spacing.y()));
     return c.gap_nodes == 0 && c.area_ok();
   };
-  if (valid(opened)) return opened;
-  QuadGrid unsnapped = lay_out(face, cut, cut, false, o, false);
-  if (!closed || closed->loops.size() == 1 || valid(unsnapped)) return unsnapped;
-  QuadGrid whole = lay_out(face, cut, *closed, true, o);
-  return whole.distortion.flipped == 0 && valid(whole) ? whole : unsnapped;
+  auto [opened, opened_ok] =
+      lay_out(face, cut, cut, false, o, seam ? std::function<bool(const QuadGrid&)>(valid) : nullptr);
+  if (opened_ok || !closed || closed->loops.size() == 1) return std::move(opened);
+  auto [whole, whole_ok] = lay_out(face, cut, *closed, true, o, valid);
+  return whole.distortion.flipped == 0 && whole_ok ? std::move(whole) : std::move(opened);
 }
 
 }  // namespace forcegrid

@@ -266,13 +266,17 @@ Vec3 Face::normal(const Vec2& uv) const {
   return n;
 }
 
+Vec3 unit_normal(const Vec3& ru, const Vec3& rv) {
+  Vec3 n = ru.cross(rv);
+  double len = n.norm();
+  // Singular (a pole, a collapsed edge): r_u or r_v vanishes to rounding.
+  return len > 1e-9 * (ru.squaredNorm() + rv.squaredNorm()) ? Vec3(n / len) : Vec3::Zero();
+}
+
 void Face::point_and_normal(const Vec2& uv, Vec3& p, Vec3& n) const {
   Vec3 ru, rv;
   derivatives(uv, p, ru, rv);
-  n = ru.cross(rv);
-  double len = n.norm();
-  // Singular (a pole, a collapsed edge): r_u or r_v vanishes to rounding.
-  n = len > 1e-9 * (ru.squaredNorm() + rv.squaredNorm()) ? Vec3(n / len) : Vec3::Zero();
+  n = unit_normal(ru, rv);
 }
 
 Vec2 Face::project(const Vec3& x, const Vec2& guess) const {

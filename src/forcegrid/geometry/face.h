@@ -26,6 +26,10 @@ struct BoundaryLoop {
   bool outer = false;
 };
 
+//! The unit normal r_u x r_v / |r_u x r_v| from the tangents; the zero vector at a singular point
+//! (a pole, a collapsed edge), where |r_u x r_v| < 1e-9 (|r_u|^2 + |r_v|^2).
+Vec3 unit_normal(const Vec3& ru, const Vec3& rv);
+
 class Face {
  public:
   struct Impl;
@@ -36,8 +40,7 @@ class Face {
   Vec3 point(const Vec2& uv) const;
   //! Position and first derivatives r_u, r_v at uv [m, m per unit of u and v].
   void derivatives(const Vec2& uv, Vec3& p, Vec3& ru, Vec3& rv) const;
-  //! Unit normal r_u x r_v / |r_u x r_v|; the zero vector at a singular point (a pole), where
-  //! |r_u x r_v| < 1e-9 (|r_u|^2 + |r_v|^2).
+  //! unit_normal of the tangents at uv.
   Vec3 normal(const Vec2& uv) const;
   //! point(uv) and normal(uv) from one evaluation.
   void point_and_normal(const Vec2& uv, Vec3& p, Vec3& n) const;

@@ -15,10 +15,10 @@ void write_frame_members_csv(const Grid& grid, const FrameModel& m, const Member
   for (size_t i = 0; i < m.members.size(); ++i) {
     const FrameMember& e = m.members[i];
     const MemberForces& f = r.forces.at(i);
-    std::fprintf(out.f, "%zu,%d,%d,%.9g,%s,%s,%.6g,%.6g,%.6g,%.6g,%.4f,%s,%s\n", i, e.a, e.b,
-                 (m.xyz[e.b] - m.xyz[e.a]).norm(), std::string(to_string(grid.rod_tags[i])).c_str(),
-                 m.sections[e.section].name.c_str(), f.N, f.My_max, f.Mz_max, f.T, r.utilisation.at(i),
-                 i < r.governing_term.size() ? r.governing_term[i].c_str() : "",
+    std::fprintf(out.f, "%zu,%d,%d,%s,%s,%s,%s,%s,%s,%s,%.4f,%s,%s\n", i, e.a, e.b,
+                 Num((m.xyz[e.b] - m.xyz[e.a]).norm(), 9).c(), std::string(to_string(grid.rod_tags[i])).c_str(),
+                 m.sections[e.section].name.c_str(), Num(f.N, 6).c(), Num(f.My_max, 6).c(), Num(f.Mz_max, 6).c(),
+                 Num(f.T, 6).c(), r.utilisation.at(i), i < r.governing_term.size() ? r.governing_term[i].c_str() : "",
                  i < r.combination.size() ? r.combination[i].c_str() : "");
   }
 }
@@ -27,7 +27,7 @@ void write_frame_vtu(const FrameModel& m, const MemberResults& r, const std::fil
   TextFile out(path);
   std::FILE* f = out.f;
   begin_vtu(f, static_cast<size_t>(m.node_count()), m.members.size());
-  for (const auto& p : m.xyz) std::fprintf(f, "%.17g %.17g %.17g\n", p.x(), p.y(), p.z());
+  for (const auto& p : m.xyz) write_xyz(f, "", p, 17);
   begin_vtu_cells(f);
   for (const auto& e : m.members) std::fprintf(f, "%d %d\n", e.a, e.b);
   std::fprintf(f, "</DataArray>\n<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">\n");
@@ -36,12 +36,11 @@ void write_frame_vtu(const FrameModel& m, const MemberResults& r, const std::fil
   for (size_t i = 0; i < m.members.size(); ++i) std::fprintf(f, "3\n");
   std::fprintf(f, "</DataArray>\n</Cells>\n<PointData Vectors=\"displacement\">\n");
   std::fprintf(f, "<DataArray type=\"Float64\" Name=\"displacement\" NumberOfComponents=\"3\" format=\"ascii\">\n");
-  for (int i = 0; i < m.node_count(); ++i)
-    std::fprintf(f, "%.9g %.9g %.9g\n", r.displacement(6 * i), r.displacement(6 * i + 1), r.displacement(6 * i + 2));
+  for (int i = 0; i < m.node_count(); ++i) write_xyz(f, "", r.displacement.segment<3>(6 * i), 9);
   std::fprintf(f, "</DataArray>\n</PointData>\n<CellData Scalars=\"utilisation\">\n");
   auto column = [&](const std::string& name, auto value) {
     std::fprintf(f, "<DataArray type=\"Float64\" Name=\"%s\" format=\"ascii\">\n", markup_escape(name).c_str());
-    for (size_t i = 0; i < m.members.size(); ++i) std::fprintf(f, "%.6g\n", value(i));
+    for (size_t i = 0; i < m.members.size(); ++i) std::fprintf(f, "%s\n", Num(value(i), 6).c());
     std::fprintf(f, "</DataArray>\n");
   };
   column("utilisation", [&](size_t i) { return r.utilisation[i]; });

@@ -17,7 +17,7 @@ void write_obj(const Grid& grid, const std::filesystem::path& path) {
   TextFile out(path);
   std::fprintf(out.f, "# forcegrid grid: %d nodes, %zu triangles, %zu polygons, %zu rods\n", grid.node_count(),
                grid.triangles.size(), grid.polygons.size(), grid.rods.size());
-  for (const auto& p : grid.xyz) std::fprintf(out.f, "v %.17g %.17g %.17g\n", p.x(), p.y(), p.z());
+  for (const auto& p : grid.xyz) write_xyz(out.f, "v ", p, 17);
   for (const auto& t : grid.triangles) std::fprintf(out.f, "f %d %d %d\n", t[0] + 1, t[1] + 1, t[2] + 1);
   for (const auto& p : grid.polygons) {
     std::fprintf(out.f, "f");
@@ -33,7 +33,7 @@ void write_vtu(const Grid& grid, const std::filesystem::path& path) {
   const size_t panels = grid.triangles.size() + grid.polygons.size();
   const size_t cells = panels + grid.rods.size();
   begin_vtu(f, static_cast<size_t>(grid.node_count()), cells);
-  for (const auto& p : grid.xyz) std::fprintf(f, "%.17g %.17g %.17g\n", p.x(), p.y(), p.z());
+  for (const auto& p : grid.xyz) write_xyz(f, "", p, 17);
   begin_vtu_cells(f);
   for (const auto& t : grid.triangles) std::fprintf(f, "%d %d %d\n", t[0], t[1], t[2]);
   for (const auto& p : grid.polygons) {
@@ -59,7 +59,7 @@ void write_vtu(const Grid& grid, const std::filesystem::path& path) {
   for (size_t i = 0; i < grid.rods.size(); ++i) std::fprintf(f, "%d\n", static_cast<int>(grid.rod_tags[i]));
   std::fprintf(f, "</DataArray>\n<DataArray type=\"Float64\" Name=\"length_m\" format=\"ascii\">\n");
   for (size_t i = 0; i < panels; ++i) std::fprintf(f, "0\n");
-  for (size_t i = 0; i < grid.rods.size(); ++i) std::fprintf(f, "%.9g\n", rod_length(grid, i));
+  for (size_t i = 0; i < grid.rods.size(); ++i) std::fprintf(f, "%s\n", Num(rod_length(grid, i), 9).c());
   std::fprintf(
       f, "</DataArray>\n</CellData>\n<PointData>\n<DataArray type=\"Int32\" Name=\"valence\" format=\"ascii\">\n");
   for (int v : node_valence(grid)) std::fprintf(f, "%d\n", v);
@@ -74,8 +74,8 @@ void write_nodes_csv(const Grid& grid, const std::filesystem::path& path) {
   for (int i = 0; i < grid.node_count(); ++i) {
     const Vec3& p = grid.xyz[i];
     Vec2 uv = i < static_cast<int>(grid.uv.size()) ? grid.uv[i] : Vec2(NAN, NAN);
-    std::fprintf(out.f, "%d,%.12g,%.12g,%.12g,%.12g,%.12g,%d,%d\n", i, p.x(), p.y(), p.z(), uv.x(), uv.y(), boundary[i],
-                 valence[i]);
+    std::fprintf(out.f, "%d,%s,%s,%s,%s,%s,%d,%d\n", i, Num(p.x(), 12).c(), Num(p.y(), 12).c(), Num(p.z(), 12).c(),
+                 Num(uv.x(), 12).c(), Num(uv.y(), 12).c(), boundary[i], valence[i]);
   }
 }
 
@@ -83,7 +83,7 @@ void write_members_csv(const Grid& grid, const std::filesystem::path& path) {
   TextFile out(path);
   std::fprintf(out.f, "id,node_a,node_b,length_m,tag\n");
   for (size_t i = 0; i < grid.rods.size(); ++i)
-    std::fprintf(out.f, "%zu,%d,%d,%.9g,%s\n", i, grid.rods[i][0], grid.rods[i][1], rod_length(grid, i),
+    std::fprintf(out.f, "%zu,%d,%d,%s,%s\n", i, grid.rods[i][0], grid.rods[i][1], Num(rod_length(grid, i), 9).c(),
                  std::string(to_string(grid.rod_tags[i])).c_str());
 }
 
@@ -94,8 +94,9 @@ void write_dxf(const Grid& grid, const std::filesystem::path& path) {
   for (size_t i = 0; i < grid.rods.size(); ++i) {
     const Vec3 &a = grid.xyz[grid.rods[i][0]], &b = grid.xyz[grid.rods[i][1]];
     std::string layer = "RODS_" + std::string(to_string(grid.rod_tags[i]));
-    std::fprintf(f, "0\nLINE\n8\n%s\n10\n%.12g\n20\n%.12g\n30\n%.12g\n11\n%.12g\n21\n%.12g\n31\n%.12g\n", layer.c_str(),
-                 a.x(), a.y(), a.z(), b.x(), b.y(), b.z());
+    std::fprintf(f, "0\nLINE\n8\n%s\n10\n%s\n20\n%s\n30\n%s\n11\n%s\n21\n%s\n31\n%s\n", layer.c_str(),
+                 Num(a.x(), 12).c(), Num(a.y(), 12).c(), Num(a.z(), 12).c(), Num(b.x(), 12).c(), Num(b.y(), 12).c(),
+                 Num(b.z(), 12).c());
   }
   // 3DFACE has 3 or 4 corners: quads as they are, other panels as fans of triangles.
   std::vector<std::vector<int>> faces;
@@ -110,7 +111,8 @@ void write_dxf(const Grid& grid, const std::filesystem::path& path) {
     std::fprintf(f, "0\n3DFACE\n8\nPANELS\n");
     for (int k = 0; k < 4; ++k) {
       const Vec3& p = grid.xyz[face[std::min<size_t>(k, face.size() - 1)]];
-      std::fprintf(f, "%d\n%.12g\n%d\n%.12g\n%d\n%.12g\n", 10 + k, p.x(), 20 + k, p.y(), 30 + k, p.z());
+      std::fprintf(f, "%d\n%s\n%d\n%s\n%d\n%s\n", 10 + k, Num(p.x(), 12).c(), 20 + k, Num(p.y(), 12).c(), 30 + k,
+                   Num(p.z(), 12).c());
     }
   }
   std::fprintf(f, "0\nENDSEC\n0\nEOF\n");
@@ -121,7 +123,8 @@ void write_msh(const Grid& grid, const std::filesystem::path& path) {
   std::FILE* f = out.f;
   std::fprintf(f, "$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$Nodes\n%d\n", grid.node_count());
   for (int i = 0; i < grid.node_count(); ++i)
-    std::fprintf(f, "%d %.17g %.17g %.17g\n", i + 1, grid.xyz[i].x(), grid.xyz[i].y(), grid.xyz[i].z());
+    std::fprintf(f, "%d %s %s %s\n", i + 1, Num(grid.xyz[i].x(), 17).c(), Num(grid.xyz[i].y(), 17).c(),
+                 Num(grid.xyz[i].z(), 17).c());
   // Triangles (type 2), quadrangles (type 3); other polygons as fans of triangles.
   std::vector<std::array<int, 3>> triangles = grid.triangles;
   std::vector<const std::vector<int>*> quads;

@@ -10,7 +10,7 @@ void write_stress_vtu(const Grid& g, const std::vector<NodalStress>& s, const Ei
   TextFile out(path);
   std::FILE* f = out.f;
   begin_vtu(f, static_cast<size_t>(g.node_count()), g.triangles.size());
-  for (const auto& p : g.xyz) std::fprintf(f, "%.12g %.12g %.12g\n", p.x(), p.y(), p.z());
+  for (const auto& p : g.xyz) write_xyz(f, "", p, 12);
   begin_vtu_cells(f);
   for (const auto& t : g.triangles) std::fprintf(f, "%d %d %d\n", t[0], t[1], t[2]);
   std::fprintf(f, "</DataArray>\n<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">\n");
@@ -20,14 +20,13 @@ void write_stress_vtu(const Grid& g, const std::vector<NodalStress>& s, const Ei
   std::fprintf(f, "</DataArray>\n</Cells>\n<PointData Scalars=\"N1\" Vectors=\"d1\">\n");
   auto scalar = [&](const char* name, auto get) {
     std::fprintf(f, "<DataArray type=\"Float64\" Name=\"%s\" format=\"ascii\">\n", name);
-    for (const auto& n : s) std::fprintf(f, "%.9g\n", double(get(n)));
+    for (const auto& n : s) std::fprintf(f, "%s\n", Num(double(get(n)), 9).c());
     std::fprintf(f, "</DataArray>\n");
   };
   auto vector = [&](const char* name, auto get) {
     std::fprintf(f, "<DataArray type=\"Float64\" Name=\"%s\" NumberOfComponents=\"3\" format=\"ascii\">\n", name);
     for (size_t i = 0; i < s.size(); ++i) {
-      Vec3 v = get(i);
-      std::fprintf(f, "%.9g %.9g %.9g\n", v.x(), v.y(), v.z());
+      write_xyz(f, "", get(i), 9);
     }
     std::fprintf(f, "</DataArray>\n");
   };
@@ -44,7 +43,7 @@ void write_stress_vtu(const Grid& g, const std::vector<NodalStress>& s, const Ei
       std::fprintf(f, "<DataArray type=\"Float64\" Name=\"%s\" NumberOfComponents=\"3\" format=\"ascii\">\n", name);
       for (const auto& e : *elements) {
         const Eigen::Vector3d& v = name[0] == 'N' ? e.N : e.M;
-        std::fprintf(f, "%.9g %.9g %.9g\n", v.x(), v.y(), v.z());
+        write_xyz(f, "", v, 9);
       }
       std::fprintf(f, "</DataArray>\n");
     }
@@ -60,9 +59,9 @@ void write_stress_csv(const Grid& g, const std::vector<NodalStress>& s, const st
     const Vec3& p = g.xyz[i];
     Vec2 uv = i < int(g.uv.size()) ? g.uv[i] : Vec2(NAN, NAN);
     const NodalStress& n = s[i];
-    std::fprintf(out.f, "%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%d\n", p.x(), p.y(), p.z(),
-                 uv.x(), uv.y(), n.N1, n.N2, n.d1.x(), n.d1.y(), n.d1.z(), n.d2.x(), n.d2.y(), n.d2.z(),
-                 n.isotropic ? 1 : 0);
+    std::fprintf(out.f, "%s,%s,%s,%s,%s,%s,%s,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%d\n", Num(p.x(), 9).c(), Num(p.y(), 9).c(),
+                 Num(p.z(), 9).c(), Num(uv.x(), 9).c(), Num(uv.y(), 9).c(), Num(n.N1, 9).c(), Num(n.N2, 9).c(),
+                 n.d1.x(), n.d1.y(), n.d1.z(), n.d2.x(), n.d2.y(), n.d2.z(), n.isotropic ? 1 : 0);
   }
 }
 

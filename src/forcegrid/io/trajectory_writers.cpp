@@ -15,8 +15,8 @@ void write_trajectories_csv(const Face& face, const std::vector<SurfaceCurve>& c
     for (size_t i = 0; i < curves[c].xyz.size(); ++i) {
       const Vec3& p = curves[c].xyz[i];
       Vec2 uv = face.wrap(curves[c].uv[i]);
-      std::fprintf(out.f, "%zu,%s,%d,%.9g,%.9g,%.9g,%.12g,%.12g\n", c, family_name(curves[c].family),
-                   curves[c].closed ? 1 : 0, p.x(), p.y(), p.z(), uv.x(), uv.y());
+      std::fprintf(out.f, "%zu,%s,%d,%s,%s,%s,%s,%s\n", c, family_name(curves[c].family), curves[c].closed ? 1 : 0,
+                   Num(p.x(), 9).c(), Num(p.y(), 9).c(), Num(p.z(), 9).c(), Num(uv.x(), 12).c(), Num(uv.y(), 12).c());
     }
 }
 
@@ -24,7 +24,7 @@ void write_trajectories_obj(const std::vector<SurfaceCurve>& curves, const std::
   TextFile out(path);
   std::fprintf(out.f, "# forcegrid stress trajectories: %zu curves\n", curves.size());
   for (const auto& c : curves)
-    for (const auto& p : c.xyz) std::fprintf(out.f, "v %.12g %.12g %.12g\n", p.x(), p.y(), p.z());
+    for (const auto& p : c.xyz) write_xyz(out.f, "v ", p, 12);
   size_t base = 1;
   for (const auto& c : curves) {
     std::fprintf(out.f, "l");
@@ -41,7 +41,7 @@ void write_trajectories_vtu(const std::vector<SurfaceCurve>& curves, const std::
   for (const auto& c : curves) points += c.xyz.size();
   begin_vtu(f, points, curves.size());
   for (const auto& c : curves)
-    for (const auto& p : c.xyz) std::fprintf(f, "%.12g %.12g %.12g\n", p.x(), p.y(), p.z());
+    for (const auto& p : c.xyz) write_xyz(f, "", p, 12);
   begin_vtu_cells(f);
   for (size_t i = 0; i < points; ++i) std::fprintf(f, "%zu\n", i);
   std::fprintf(f, "</DataArray>\n<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">\n");

@@ -34,7 +34,12 @@ class Optimizer {
     sliding_.resize(m_.xyz.size());
     for (const auto& e : c.locked_edges) locked_.insert(edge_key(e[0], e[1]));
     normal_.resize(m_.xyz.size());
-    for (size_t i = 0; i < m_.xyz.size(); ++i) normal_[i] = face_.normal(m_.uv[i]);
+    tangents_.resize(m_.xyz.size());
+    for (size_t i = 0; i < m_.xyz.size(); ++i) {
+      Vec3 p;
+      face_.derivatives(m_.uv[i], p, tangents_[i].ru, tangents_[i].rv);
+      normal_[i] = unit_normal(tangents_[i].ru, tangents_[i].rv);
+    }
     build_adjacency();
     classify_nodes();
   }
@@ -72,7 +77,24 @@ class Optimizer {
   std::vector<SlidingNode> sliding_;
   OptimizeOptions opt_;
   std::set<Edge> locked_;
-  std::vector<Vec3> normal_;  //!< surface normal at each node (zero at a pole)
+  struct Tangents {
+    Vec3 ru, rv;
+  };
+  std::vector<Vec3> normal_;        //!< surface normal at each node (zero at a pole)
+  std::vector<Tangents> tangents_;  //!< r_u, r_v at each node's (u,v): its tangent map without a new evaluation
+  //! What a move changes at a node, to keep the best candidate or go back without evaluating again.
+  struct NodeState {
+    Vec2 uv;
+    Vec3 xyz, normal;
+    Tangents tangents;
+  };
+  NodeState state(int i) const { return {m_.uv[i], m_.xyz[i], normal_[i], tangents_[i]}; }
+  void restore(int i, const NodeState& s) {
+    m_.uv[i] = s.uv;
+    m_.xyz[i] = s.xyz;
+    normal_[i] = s.normal;
+    tangents_[i] = s.tangents;
+  }
   std::vector<std::vector<int>> node_tris_;
   std::vector<int> valence_, ideal_;
 
@@ -146,11 +168,11 @@ class Optimizer {
       if (!(tt > 0)) return false;
       t = edge_clamp(slide, slide.t + edge_tangent_at_i.dot(delta) / tt);
       m_.uv[i] = face_.edge_uv(slide.loop, slide.edge, t);
-      evaluate(m_.uv[i], m_.xyz[i], normal_[i]);
+      evaluate(i);
       m_.xyz[i] = face_.edge_point(slide.loop, slide.edge, t);
     } else {
       m_.uv[i] = face_.wrap(old_uv + T * delta);
-      evaluate(m_.uv[i], m_.xyz[i], normal_[i]);
+      evaluate(i);
     }
     return true;
   }
@@ -168,8 +190,7 @@ class Optimizer {
 
   //! Returned as a 2x3 map: delta_uv = T * delta.
   Eigen::Matrix<double, 2, 3> tangent_map(int i) const {
-    Vec3 p, ru, rv;
-    face_.derivatives(m_.uv[i], p, ru, rv);
+    const Vec3 &ru = tangents_[i].ru, &rv = tangents_[i].rv;
     Mat2 M;
     M << ru.dot(ru), ru.dot(rv), ru.dot(rv), rv.dot(rv);
     Eigen::Matrix<double, 2, 3> J;
@@ -179,7 +200,11 @@ class Optimizer {
     return M.inverse() * J;
   }
 
-  void evaluate(const Vec2& uv, Vec3& xyz, Vec3& normal) const { face_.point_and_normal(uv, xyz, normal); }
+  //! Node i's point, tangents and normal at its (u,v).
+  void evaluate(int i) {
+    face_.derivatives(m_.uv[i], m_.xyz[i], tangents_[i].ru, tangents_[i].rv);
+    normal_[i] = unit_normal(tangents_[i].ru, tangents_[i].rv);
+  }
 
   //! Smallest angle of a triangle [rad]: opposite its shortest side, by the law of cosines (one
   //! acos instead of three atan2; this runs for every candidate move).
@@ -233,10 +258,9 @@ class Optimizer {
       spring /= ring.size();
       double before;
       if (!local(i, before)) continue;
-      const Vec2 old_uv = m_.uv[i];
-      const Vec3 old_normal = normal_[i];
+      const NodeState old = state(i);
+      NodeState best_state = old;
       double best = before - 1e-12 * before;
-      Vec2 best_uv = old_uv;
       double best_t = sliding_[i].t;
       const SlidingNode slide = sliding_[i];
       const Eigen::Matrix<double, 2, 3> T = tangent_map(i);
@@ -246,7 +270,7 @@ class Optimizer {
       for (const Vec3& goal : {centroid, spring})
         for (double step : {1.0, 0.5}) {
           double t = slide.t;
-          if (!place(i, old_uv, step * (goal - old_xyz), T, curve_tangent, t)) continue;
+          if (!place(i, old.uv, step * (goal - old_xyz), T, curve_tangent, t)) continue;
           double after;
           if (normal_[i].squaredNorm() > 0 && local(i, after)) {
             double angle = local_min_angle(i);
@@ -257,21 +281,16 @@ class Optimizer {
             if (accept) {
               best = std::min(best, after);
               best_angle = angle;
-              best_uv = m_.uv[i];
+              best_state = state(i);
               best_t = t;
             }
           }
         }
-      m_.uv[i] = best_uv;
-      if (best_uv == old_uv) {
-        m_.xyz[i] = old_xyz;
-        normal_[i] = old_normal;
+      if (best_state.uv == old.uv) {
+        restore(i, old);
       } else {
-        evaluate(best_uv, m_.xyz[i], normal_[i]);
-        if (slide.loop >= 0) {
-          sliding_[i].t = best_t;
-          m_.xyz[i] = face_.edge_point(slide.loop, slide.edge, best_t);
-        }
+        restore(i, best_state);
+        if (slide.loop >= 0) sliding_[i].t = best_t;
         ++moved;
       }
     }
@@ -295,15 +314,14 @@ class Optimizer {
         for (int n : m_.triangles[t])
           if (n != i) centroid += m_.xyz[n], ++count;
       centroid /= count;
-      const Vec2 old_uv = m_.uv[i];
-      const Vec3 old_xyz = m_.xyz[i], old_normal = normal_[i];
+      const NodeState old = state(i);
       const Eigen::Matrix<double, 2, 3> T = tangent_map(i);
       const SlidingNode slide = sliding_[i];
       const Vec3 tangent = slide.loop >= 0 ? edge_tangent(slide) : Vec3::Zero();
       bool accepted = false;
       double t = slide.t;
       for (double step : {1.0, 0.5, 0.25}) {
-        if (!place(i, old_uv, step * (centroid - old_xyz), T, tangent, t)) break;
+        if (!place(i, old.uv, step * (centroid - old.xyz), T, tangent, t)) break;
         double after;
         if (normal_[i].squaredNorm() > 0 && local(i, after) && after < (1 + kEtMargin) * before &&
             local_min_angle(i) > angle0 + 1e-9) {
@@ -315,9 +333,7 @@ class Optimizer {
         if (slide.loop >= 0) sliding_[i].t = t;
         ++moved;
       } else {
-        m_.uv[i] = old_uv;
-        m_.xyz[i] = old_xyz;
-        normal_[i] = old_normal;
+        restore(i, old);
       }
     }
     return moved;

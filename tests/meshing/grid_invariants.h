@@ -54,6 +54,9 @@ inline std::vector<std::string> check_grid(const Face& face, const Grid& g, doub
     Vec3 c = (g.xyz[tri[0]] + g.xyz[tri[1]] + g.xyz[tri[2]]) / 3.0;
     Vec2 guess = singular[tri[0]] ? g.uv[tri[1]] : g.uv[tri[0]];
     Vec3 s = face.normal(face.project(c, guess));
+    // Where the centre projects onto a pole the parametrisation has no normal: the corners' then.
+    if (s.squaredNorm() == 0)
+      for (int k = 0; k < 3; ++k) s += face.normal(g.uv[tri[k]]);
     if (orientation && !(n.dot(s) > 0)) fail("triangle " + std::to_string(t) + " faces against the surface normal");
   }
 

@@ -117,5 +117,34 @@ TEST_P(RandomPipeline, PrincipalLayoutGivesAValidGrid) {
 
 INSTANTIATE_TEST_SUITE_P(Shards, RandomPipeline, ::testing::Range(0, kShards));
 
+// Surfaces of revolution closed by a pole, which the shards above sample at one size: the principal
+// layout at rods of 1.5, 2 and 2.5 times the face's size on every 6th generated face with a pole
+// (seeds 3 to 297) failed on 13 of these 14 (a triangle facing against the surface, or a front that
+// could not close) while (u,v) alone judged the front near the pole, where one triangle spans a wide
+// range of u; on seed 15 at 1.5 the check itself failed (a triangle's centre projected onto the pole,
+// which has no normal). Three of the 150 still fail and are left out here (docs/principal-grid.md, known limits):
+// seed 69 at 2 (the front does not close), 159 at 2.5 (a fold at the pole), 231 at 2.5 (a
+// triangle negative in (u,v)).
+TEST(RandomPipeline, PrincipalLayoutStaysValidAtPoles) {
+  const std::vector<std::pair<std::uint64_t, double>> cases = {
+      {15, 1.5}, {21, 2.0},  {39, 2.5},  {63, 1.5},  {81, 2.5},  {87, 1.5},  {87, 2.0},
+      {93, 1.5}, {135, 2.0}, {183, 1.5}, {219, 2.5}, {249, 2.0}, {273, 1.5}, {291, 1.5}};
+  for (const auto& [seed, factor] : cases) {
+    const testing::RandomFace rf = testing::random_face(seed);
+    ASSERT_NE(rf.description.find("with a pole"), std::string::npos) << rf.description;
+    const double h = factor * rf.size;
+    Project p = project_for(rf.face, h);
+    p.layout = GridLayout::principal;
+    Progress quiet;
+    try {
+      GridRun r = grid_project(p, rf.face, quiet);
+      for (const auto& problem : testing::check_grid(rf.face, r.guided.mesh.grid, h))
+        ADD_FAILURE() << rf.description << ", rods " << h << " m: " << problem;
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << rf.description << ", rods " << h << " m: threw " << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace forcegrid

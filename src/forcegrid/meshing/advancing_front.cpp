@@ -22,6 +22,10 @@ constexpr double kNodeClearance = 0.75;
 //! The most sides of a hole that AdvancingFrontOptions::close_holes closes without a new node.
 constexpr int kMaxHoleSides = 6;
 
+//! A front node inside a candidate triangle, or a front segment across its sides, by more than this
+//! multiple of the target size in the triangle's tangent plane refuses it, whatever (u,v) says.
+constexpr double kTangentMargin = 0.02;
+
 double orient(const Vec2& a, const Vec2& b, const Vec2& c) {
   return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
 }
@@ -38,6 +42,41 @@ double point_segment_distance(const Vec3& p, const Vec3& a, const Vec3& b) {
   double t = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
   return (p - (a + t * ab)).norm();
 }
+
+//! The surface near a triangle seen in its tangent plane: (u,v) can be far from its 3D shape near a
+//! pole, where one triangle may span a wide range of u, so the front's tests in (u,v) are repeated
+//! here for what lies clearly inside or clearly across (by more than margin), where the two views
+//! disagree only because (u,v) misrepresents the surface.
+class TangentView {
+ public:
+  TangentView(const Vec3& origin, const Vec3& along, const Vec3& normal, double margin)
+      : origin_(origin), normal_(normal.normalized()), margin_(margin) {
+    e1_ = (along - along.dot(normal_) * normal_).normalized();
+    e2_ = normal_.cross(e1_);
+  }
+  //! Whether a point with surface normal n belongs to this view (its side of the surface); a pole,
+  //! which has no normal, belongs to every view near it.
+  bool sees(const Vec3& n) const { return n.dot(normal_) > 0.5 || n.squaredNorm() == 0.0; }
+  Vec2 operator()(const Vec3& x) const { return {(x - origin_).dot(e1_), (x - origin_).dot(e2_)}; }
+  //! q lies inside triangle (a, b, c) (counter-clockwise) by more than the margin from each side.
+  bool clearly_inside(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& q) const {
+    return beyond(a, b, q) > margin_ && beyond(b, c, q) > margin_ && beyond(c, a, q) > margin_;
+  }
+  //! Segments pq and rs cross with each end more than the margin from the other's line.
+  bool clearly_cross(const Vec2& p, const Vec2& q, const Vec2& r, const Vec2& s) const {
+    auto opposite = [&](double x, double y) { return (x > margin_ && y < -margin_) || (x < -margin_ && y > margin_); };
+    return opposite(beyond(p, q, r), beyond(p, q, s)) && opposite(beyond(r, s, p), beyond(r, s, q));
+  }
+
+ private:
+  Vec3 origin_, normal_, e1_, e2_;
+  double margin_;
+  //! Signed distance of x to the left of the line a -> b.
+  static double beyond(const Vec2& a, const Vec2& b, const Vec2& x) {
+    double len = (b - a).norm();
+    return len > 0 ? orient(a, b, x) / len : 0.0;
+  }
+};
 
 //! Buckets of the parameter plane holding front nodes and segments, for local queries.
 class UvBins {
@@ -333,8 +372,8 @@ class Front {
     double area2 = orient(ua, ub, uv_c);
     if (!(area2 > uv_eps_)) return false;
     // A triangular hole in the front (b->c and c->a are front segments too) closes whatever its
-    // shape in 3D: nothing else can fill it; swaps and smoothing mend a sliver afterwards.
-    // (Unless a curve ends inside it: then it is no hole.)
+    // shape in 3D: nothing else can fill it; swaps and smoothing mend a sliver afterwards, the
+    // optimisation's untangling a fold. (Unless a curve ends inside it: then it is no hole.)
     if (!new_point && index_.count(pair_key(b, c)) && index_.count(pair_key(c, a))) return !front_node_inside(a, b, c);
     if (!degenerate_base) {
       Vec3 nc = new_point ? face_.normal(uv_c) : normal_[c];
@@ -355,11 +394,28 @@ class Front {
     hi += pad;
     bool ok = true;
     const double eps = 1e-10 * area2;
+    const Vec3 &xa = mesh_.xyz[a], &xb = mesh_.xyz[b];
+    const TangentView view(xa, xb - xa, (xb - xa).cross(xyz_c - xa), kTangentMargin * d);
+    const Vec2 pa = view(xa), pb = view(xb), pc = view(xyz_c);
+    const Vec3 centre = (xa + xb + xyz_c) / 3.0;
+    const double reach = 2.0 * std::max({(xb - xa).norm(), (xyz_c - xb).norm(), (xa - xyz_c).norm()});
+    // A corner at a pole stands for every (u,v) of the pole: what lies near the triangle in 3D may be
+    // far from its (u,v) box, so the box grows to the surface discs the other corners reach.
+    if (normal_[a].squaredNorm() == 0 || normal_[b].squaredNorm() == 0 || (!new_point && normal_[c].squaredNorm() == 0))
+      for (const Vec2* corner : {&ua, &ub, &uv_c}) {
+        if (face_.normal(*corner).squaredNorm() == 0) continue;
+        Vec2 blo, bhi;
+        uv_box(*corner, reach, blo, bhi);
+        lo = lo.cwiseMin(blo);
+        hi = hi.cwiseMax(bhi);
+      }
+    auto in_view = [&](int n) { return view.sees(normal_[n]) && (mesh_.xyz[n] - centre).norm() < reach; };
     bins_.nodes_in(lo, hi, [&](int n) {
       if (!ok || front_count_[n] == 0 || n == a || n == b || n == c) return;
       const Vec2& q = mesh_.uv[n];
-      // Inside or on the triangle (its edges included) blocks it.
-      if (orient(ua, ub, q) >= -eps && orient(ub, uv_c, q) >= -eps && orient(uv_c, ua, q) >= -eps) {
+      // Inside or on the triangle (its edges included) blocks it, in (u,v) or in 3D.
+      if ((orient(ua, ub, q) >= -eps && orient(ub, uv_c, q) >= -eps && orient(uv_c, ua, q) >= -eps) ||
+          (in_view(n) && view.clearly_inside(pa, pb, pc, view(mesh_.xyz[n])))) {
         ok = false;
         return;
       }
@@ -372,9 +428,14 @@ class Front {
       const Segment& s = segments_[sid];
       if (!s.alive) return;
       const Vec2 &p = mesh_.uv[s.a], &q = mesh_.uv[s.b];
-      if (s.a != a && s.b != a && s.a != c && s.b != c && segments_cross(ua, uv_c, p, q, seg_eps))
+      const bool seen = in_view(s.a) && in_view(s.b);
+      const Vec2 pp = seen ? view(mesh_.xyz[s.a]) : Vec2::Zero(), pq = seen ? view(mesh_.xyz[s.b]) : Vec2::Zero();
+      auto cross = [&](const Vec2& from_uv, const Vec2& to_uv, const Vec2& from, const Vec2& to) {
+        return segments_cross(from_uv, to_uv, p, q, seg_eps) || (seen && view.clearly_cross(from, to, pp, pq));
+      };
+      if (s.a != a && s.b != a && s.a != c && s.b != c && cross(ua, uv_c, pa, pc))
         ok = false;
-      else if (s.a != b && s.b != b && s.a != c && s.b != c && segments_cross(uv_c, ub, p, q, seg_eps))
+      else if (s.a != b && s.b != b && s.a != c && s.b != c && cross(uv_c, ub, pc, pb))
         ok = false;
       else if (new_point && s.a != a && s.b != a && s.a != b && s.b != b &&
                point_segment_distance(xyz_c, mesh_.xyz[s.a], mesh_.xyz[s.b]) < 0.3 * d)

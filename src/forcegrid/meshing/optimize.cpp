@@ -24,6 +24,8 @@ constexpr double kSwapEtGrowth = 1.5;
 constexpr double kSwapEtLimit = 3.0;
 constexpr double kSliverAngle = 25.0 * kDegree;
 constexpr double kSliverGain = 3.0 * kDegree;
+// Untangling sweeps before the optimisation (each stops the loop when it moves no node).
+constexpr int kUntangleSweeps = 5;
 Edge edge_key(int a, int b) { return {std::min(a, b), std::max(a, b)}; }
 
 class Optimizer {
@@ -47,6 +49,8 @@ class Optimizer {
   OptimizeResult run(Progress* progress) {
     OptimizeResult r;
     r.et_total_before = total_quality();
+    for (int s = 0; s < kUntangleSweeps && untangle_sweep() > 0; ++s) {
+    }
     for (int round = 0; round < opt_.rounds; ++round) {
       if (progress) progress->update(double(round) / (opt_.rounds + 1));
       int changed = 0;
@@ -297,6 +301,51 @@ class Optimizer {
     return moved;
   }
 
+  int folded_around(int i) const {
+    int n = 0;
+    for (int t : node_tris_[i]) n += !upright(m_.triangles[t]);
+    return n;
+  }
+
+  //! Untangling: a node of a triangle that faces against the surface (a fold the front left where
+  //! (u,v) misrepresents the surface, near a pole) moves toward its neighbours' centroid (full, half,
+  //! quarter step) when fewer of its triangles are folded then. Smoothing skips such nodes: it
+  //! judges E(T) on upright triangles only.
+  int untangle_sweep() {
+    int moved = 0;
+    for (int i = 0; i < static_cast<int>(m_.xyz.size()); ++i) {
+      if (fixed_[i] || node_tris_[i].empty()) continue;
+      const int folded = folded_around(i);
+      if (folded == 0) continue;
+      Vec3 centroid = Vec3::Zero();
+      int count = 0;
+      for (int t : node_tris_[i])
+        for (int n : m_.triangles[t])
+          if (n != i) centroid += m_.xyz[n], ++count;
+      centroid /= count;
+      const NodeState old = state(i);
+      const Eigen::Matrix<double, 2, 3> T = tangent_map(i);
+      const SlidingNode slide = sliding_[i];
+      const Vec3 tangent = slide.loop >= 0 ? edge_tangent(slide) : Vec3::Zero();
+      bool accepted = false;
+      double t = slide.t;
+      for (double step : {1.0, 0.5, 0.25}) {
+        if (!place(i, old.uv, step * (centroid - old.xyz), T, tangent, t)) break;
+        if (normal_[i].squaredNorm() > 0 && folded_around(i) < folded) {
+          accepted = true;
+          break;
+        }
+      }
+      if (accepted) {
+        if (slide.loop >= 0) sliding_[i].t = t;
+        ++moved;
+      } else {
+        restore(i, old);
+      }
+    }
+    return moved;
+  }
+
   //! Polish around the worst angles: a node next to an angle below kPoorAngle moves toward its
   //! neighbours' centroid (full, half, quarter step) only if its own worst angle opens and the
   //! local E(T) grows by at most kEtMargin.
@@ -374,8 +423,9 @@ class Optimizer {
       double old_max = std::max(q1, q2), new_max = std::max(p1, p2);
       double old_angle = std::min(angle_of(t1), angle_of(t2)), new_angle = std::min(angle_of(n1), angle_of(n2));
       const bool sliver = old_angle < kSliverAngle && new_angle > old_angle + kSliverGain;
-      bool better =
-          sliver || (!slivers_only && ((dv < 0 && new_max <= kSwapEtGrowth * old_max && new_max < kSwapEtLimit) ||
+      const bool unfolds = !upright(t1) || !upright(t2);  // the new pair is upright (above)
+      bool better = sliver || unfolds ||
+                    (!slivers_only && ((dv < 0 && new_max <= kSwapEtGrowth * old_max && new_max < kSwapEtLimit) ||
                                        (dv == 0 && p1 + p2 < q1 + q2 - 1e-9)));
       if (!better) continue;
       t1 = n1;

@@ -307,16 +307,13 @@ class Optimizer {
     return n;
   }
 
-  //! Untangling: a node of a triangle that faces against the surface (a fold the front left where
-  //! (u,v) misrepresents the surface, near a pole) moves toward its neighbours' centroid (full, half,
-  //! quarter step) when fewer of its triangles are folded then. Smoothing skips such nodes: it
-  //! judges E(T) on upright triangles only.
-  int untangle_sweep() {
+  //! For each movable node that wanted(i) picks: moves it toward its neighbours' centroid at full,
+  //! half or quarter step, the first that accepted(i) takes with the node moved, else puts it back.
+  template <class Wanted, class Accepted>
+  int centroid_sweep(Wanted&& wanted, Accepted&& accepted) {
     int moved = 0;
     for (int i = 0; i < static_cast<int>(m_.xyz.size()); ++i) {
-      if (fixed_[i] || node_tris_[i].empty()) continue;
-      const int folded = folded_around(i);
-      if (folded == 0) continue;
+      if (fixed_[i] || node_tris_[i].empty() || !wanted(i)) continue;
       Vec3 centroid = Vec3::Zero();
       int count = 0;
       for (int t : node_tris_[i])
@@ -327,16 +324,16 @@ class Optimizer {
       const Eigen::Matrix<double, 2, 3> T = tangent_map(i);
       const SlidingNode slide = sliding_[i];
       const Vec3 tangent = slide.loop >= 0 ? edge_tangent(slide) : Vec3::Zero();
-      bool accepted = false;
+      bool taken = false;
       double t = slide.t;
       for (double step : {1.0, 0.5, 0.25}) {
         if (!place(i, old.uv, step * (centroid - old.xyz), T, tangent, t)) break;
-        if (normal_[i].squaredNorm() > 0 && folded_around(i) < folded) {
-          accepted = true;
+        if (normal_[i].squaredNorm() > 0 && accepted(i)) {
+          taken = true;
           break;
         }
       }
-      if (accepted) {
+      if (taken) {
         if (slide.loop >= 0) sliding_[i].t = t;
         ++moved;
       } else {
@@ -346,46 +343,27 @@ class Optimizer {
     return moved;
   }
 
+  //! Untangling: a node of a triangle that faces against the surface (a fold the front left where
+  //! (u,v) misrepresents the surface, near a pole) moves toward its neighbours' centroid when fewer
+  //! of its triangles are folded then. Smoothing skips such nodes: it judges E(T) on upright
+  //! triangles only.
+  int untangle_sweep() {
+    int folded = 0;
+    return centroid_sweep([&](int i) { return (folded = folded_around(i)) > 0; },
+                          [&](int i) { return folded_around(i) < folded; });
+  }
+
   //! Polish around the worst angles: a node next to an angle below kPoorAngle moves toward its
-  //! neighbours' centroid (full, half, quarter step) only if its own worst angle opens and the
-  //! local E(T) grows by at most kEtMargin.
+  //! neighbours' centroid only if its own worst angle opens and the local E(T) grows by at most
+  //! kEtMargin.
   int angle_sweep() {
-    int moved = 0;
-    for (int i = 0; i < static_cast<int>(m_.xyz.size()); ++i) {
-      if (fixed_[i] || node_tris_[i].empty()) continue;
-      double angle0 = local_min_angle(i);
-      if (angle0 >= kPoorAngle) continue;
-      double before;
-      if (!local(i, before)) continue;
-      Vec3 centroid = Vec3::Zero();
-      int count = 0;
-      for (int t : node_tris_[i])
-        for (int n : m_.triangles[t])
-          if (n != i) centroid += m_.xyz[n], ++count;
-      centroid /= count;
-      const NodeState old = state(i);
-      const Eigen::Matrix<double, 2, 3> T = tangent_map(i);
-      const SlidingNode slide = sliding_[i];
-      const Vec3 tangent = slide.loop >= 0 ? edge_tangent(slide) : Vec3::Zero();
-      bool accepted = false;
-      double t = slide.t;
-      for (double step : {1.0, 0.5, 0.25}) {
-        if (!place(i, old.uv, step * (centroid - old.xyz), T, tangent, t)) break;
-        double after;
-        if (normal_[i].squaredNorm() > 0 && local(i, after) && after < (1 + kEtMargin) * before &&
-            local_min_angle(i) > angle0 + 1e-9) {
-          accepted = true;
-          break;
-        }
-      }
-      if (accepted) {
-        if (slide.loop >= 0) sliding_[i].t = t;
-        ++moved;
-      } else {
-        restore(i, old);
-      }
-    }
-    return moved;
+    double angle0 = 0, before = 0;
+    return centroid_sweep([&](int i) { return (angle0 = local_min_angle(i)) < kPoorAngle && local(i, before); },
+                          [&](int i) {
+                            double after;
+                            return local(i, after) && after < (1 + kEtMargin) * before &&
+                                   local_min_angle(i) > angle0 + 1e-9;
+                          });
   }
 
   int cost(int n, int delta) const { return std::abs(valence_[n] + delta - ideal_[n]); }

@@ -118,8 +118,8 @@ TEST_P(RandomPipeline, PrincipalLayoutGivesAValidGrid) {
 INSTANTIATE_TEST_SUITE_P(Shards, RandomPipeline, ::testing::Range(0, kShards));
 
 // Surfaces of revolution closed by a pole, which the shards above sample at one size: the principal
-// layout at rods of 1.5, 2 and 2.5 times the face's size on every 6th generated face with a pole
-// (seeds 3 to 297) failed on 13 of these 14 (a triangle facing against the surface, or a front that
+// layout at rods of 1.5, 2 and 2.5 times the face's size on the 50 generated faces with a pole among
+// seeds 3 to 297 (every 6th seed) failed on 13 of these 14 (a triangle facing against the surface, or a front that
 // could not close) while (u,v) alone judged the front near the pole, where one triangle spans a wide
 // range of u; on seed 15 at 1.5 the check itself failed (a triangle's centre projected onto the pole,
 // which has no normal). Three of the 150 still fail and are left out here (docs/principal-grid.md, known limits):

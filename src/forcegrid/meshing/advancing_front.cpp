@@ -375,10 +375,8 @@ class Front {
     // shape in 3D: nothing else can fill it; swaps and smoothing mend a sliver afterwards, the
     // optimisation's untangling a fold. (Unless a curve ends inside it: then it is no hole.)
     if (!new_point && index_.count(pair_key(b, c)) && index_.count(pair_key(c, a))) return !front_node_inside(a, b, c);
-    if (!degenerate_base) {
-      Vec3 nc = new_point ? face_.normal(uv_c) : normal_[c];
-      if (!upright(a, b, xyz_c, nc, min_cos)) return false;
-    }
+    const Vec3 nc = new_point ? face_.normal(uv_c) : normal_[c];
+    if (!degenerate_base && !upright(a, b, xyz_c, nc, min_cos)) return false;
     // A front segment a->c or c->b already bounds unmeshed region on the triangle's side.
     if (!new_point && (index_.count(pair_key(a, c)) || index_.count(pair_key(c, b)))) return false;
     // Bounding box of the triangle, padded, for the local queries.
@@ -401,14 +399,18 @@ class Front {
     const double reach = 2.0 * std::max({(xb - xa).norm(), (xyz_c - xb).norm(), (xa - xyz_c).norm()});
     // A corner at a pole stands for every (u,v) of the pole: what lies near the triangle in 3D may be
     // far from its (u,v) box, so the box grows to the surface discs the other corners reach.
-    if (normal_[a].squaredNorm() == 0 || normal_[b].squaredNorm() == 0 || (!new_point && normal_[c].squaredNorm() == 0))
-      for (const Vec2* corner : {&ua, &ub, &uv_c}) {
-        if (face_.normal(*corner).squaredNorm() == 0) continue;
-        Vec2 blo, bhi;
-        uv_box(*corner, reach, blo, bhi);
-        lo = lo.cwiseMin(blo);
-        hi = hi.cwiseMax(bhi);
-      }
+    auto grow = [&](const Vec2& corner, const Vec3& normal) {
+      if (normal.squaredNorm() == 0) return;
+      Vec2 blo, bhi;
+      uv_box(corner, reach, blo, bhi);
+      lo = lo.cwiseMin(blo);
+      hi = hi.cwiseMax(bhi);
+    };
+    if (normal_[a].squaredNorm() == 0 || normal_[b].squaredNorm() == 0 || nc.squaredNorm() == 0) {
+      grow(ua, normal_[a]);
+      grow(ub, normal_[b]);
+      grow(uv_c, nc);
+    }
     auto in_view = [&](int n) { return view.sees(normal_[n]) && (mesh_.xyz[n] - centre).norm() < reach; };
     bins_.nodes_in(lo, hi, [&](int n) {
       if (!ok || front_count_[n] == 0 || n == a || n == b || n == c) return;

@@ -37,10 +37,9 @@ class Optimizer {
     for (const auto& e : c.locked_edges) locked_.insert(edge_key(e[0], e[1]));
     normal_.resize(m_.xyz.size());
     tangents_.resize(m_.xyz.size());
-    for (size_t i = 0; i < m_.xyz.size(); ++i) {
-      Vec3 p;
-      face_.derivatives(m_.uv[i], p, tangents_[i].ru, tangents_[i].rv);
-      normal_[i] = unit_normal(tangents_[i].ru, tangents_[i].rv);
+    for (int i = 0; i < static_cast<int>(m_.xyz.size()); ++i) {
+      Vec3 p;  // the node stays where the mesher put it (on its boundary curve, its trajectory)
+      evaluate(i, p);
     }
     build_adjacency();
     classify_nodes();
@@ -49,8 +48,8 @@ class Optimizer {
   OptimizeResult run(Progress* progress) {
     OptimizeResult r;
     r.et_total_before = total_quality();
-    for (int s = 0; s < kUntangleSweeps && untangle_sweep() > 0; ++s) {
-    }
+    for (int s = 0; s < kUntangleSweeps; ++s)
+      if (untangle_sweep() == 0) break;
     for (int round = 0; round < opt_.rounds; ++round) {
       if (progress) progress->update(double(round) / (opt_.rounds + 1));
       int changed = 0;
@@ -204,11 +203,13 @@ class Optimizer {
     return M.inverse() * J;
   }
 
-  //! Node i's point, tangents and normal at its (u,v).
-  void evaluate(int i) {
-    face_.derivatives(m_.uv[i], m_.xyz[i], tangents_[i].ru, tangents_[i].rv);
+  //! Node i's tangents and normal at its (u,v), and the surface point there into p.
+  void evaluate(int i, Vec3& p) {
+    face_.derivatives(m_.uv[i], p, tangents_[i].ru, tangents_[i].rv);
     normal_[i] = unit_normal(tangents_[i].ru, tangents_[i].rv);
   }
+  //! Node i put on the surface at its (u,v), with its tangents and normal there.
+  void evaluate(int i) { evaluate(i, m_.xyz[i]); }
 
   //! Smallest angle of a triangle [rad]: opposite its shortest side, by the law of cosines (one
   //! acos instead of three atan2; this runs for every candidate move).

@@ -52,7 +52,7 @@ Lattice lay_out_lattice(const DiscreteSurface& surface, const std::vector<Vec2>&
 //! Signed distance in the plane from p to polyline (extended at both ends along its end segments).
 double signed_distance(const std::vector<Vec2>& polyline, const Vec2& p);
 
-//! line without the points that lie within tolerance of the line through their kept neighbours
+//! line without the points that lie within tolerance of the segment between their kept neighbours
 //! (Douglas-Peucker): every dropped point is within tolerance of the simplified line.
 std::vector<Vec2> simplified(const std::vector<Vec2>& line, double tolerance);
 

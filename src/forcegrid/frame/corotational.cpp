@@ -1,103 +1,19 @@
 #include "forcegrid/frame/corotational.h"
 
-#include <unsupported/Eigen/AutoDiff>
-
 #include <cmath>
 
 #include "forcegrid/core/parallel.h"
+#include "forcegrid/frame/corotational_element.h"
 
 namespace forcegrid {
 namespace {
 
-using Grad = Eigen::Matrix<double, 12, 1>;
-using AD = Eigen::AutoDiffScalar<Grad>;
-
-template <class T>
-using V3 = Eigen::Matrix<T, 3, 1>;
-template <class T>
-using M3 = Eigen::Matrix<T, 3, 3>;
-
-template <class T>
-M3<T> skew(const V3<T>& w) {
-  M3<T> S;
-  const T zero = w.x() * 0.0;
-  S << zero, -w.z(), w.y(), w.z(), zero, -w.x(), -w.y(), w.x(), zero;
-  return S;
-}
-
-//! Stiffness constants of one element.
-struct Stiffness {
-  double EA, GJ, EIy, EIz, L;
-};
-
-//! The element's deformational quantities: chord elongation, end rotations relative to the
-//! co-rotated frame (local axes), and that frame.
-template <class T>
-struct Deformation {
-  T stretch;
-  V3<T> ta, tb;
-  M3<T> frame;
-};
-
-//! Deformation with the ends at xa, xb and end triads Qa, Qb (columns: the element's axes carried by
-//! each node's rotation).
-template <class T>
-Deformation<T> deformation(const V3<T>& xa, const V3<T>& xb, const M3<T>& Qa, const M3<T>& Qb, double L) {
-  Deformation<T> d;
-  const V3<T> chord = xb - xa;
-  const T l = sqrt(chord.squaredNorm());
-  const V3<T> e1 = chord / l;
-  const V3<T> p = (Qa.col(1) + Qb.col(1)) * 0.5;
-  V3<T> e2 = p - e1 * p.dot(e1);
-  e2 /= sqrt(e2.squaredNorm());
-  const V3<T> e3 = e1.cross(e2);
-  d.frame.col(0) = e1;
-  d.frame.col(1) = e2;
-  d.frame.col(2) = e3;
-  // The rotation vector t n of D = frame^T Q: with a = axial(D - D^T) = 2 sin(t) n, the blend
-  // (sin t + 2 (2 tan(t / 2))) / 3 n = a (1/6 + 4 / (3 (1 + tr D))) is t n within t^5 / 120.
-  auto relative = [&](const M3<T>& Q) {
-    const M3<T> D = d.frame.transpose() * Q;
-    const V3<T> a(D(2, 1) - D(1, 2), D(0, 2) - D(2, 0), D(1, 0) - D(0, 1));
-    return V3<T>(a * (1.0 / 6.0 + 4.0 / (3.0 * (1.0 + D.trace()))));
-  };
-  d.ta = relative(Qa);
-  d.tb = relative(Qb);
-  d.stretch = l - L;
-  return d;
-}
-
-template <class T>
-T axial_strain(const Deformation<T>& d, double L) {
-  auto plane = [](const T& a, const T& b) { return (2.0 * a * a - a * b + 2.0 * b * b) / 30.0; };
-  return d.stretch / L + plane(d.ta.y(), d.tb.y()) + plane(d.ta.z(), d.tb.z());
-}
-
-template <class T>
-T strain_energy(const Deformation<T>& d, const Stiffness& k) {
-  const T eps = axial_strain(d, k.L);
-  auto bend = [](const T& a, const T& b) { return 2.0 * (a * a + a * b + b * b); };
-  const T twist = d.tb.x() - d.ta.x();
-  return (0.5 * k.EA * k.L) * eps * eps + (0.5 * k.GJ / k.L) * twist * twist +
-         (k.EIy / k.L) * bend(d.ta.y(), d.tb.y()) + (k.EIz / k.L) * bend(d.ta.z(), d.tb.z());
-}
-
-//! Gradient of the element's energy with respect to (dxa, wa, dxb, wb) at q, from the state
-//! (xa, xb, Qa, Qb); rotations perturbed by the second-order expansion of exp(w).
-Grad energy_gradient(const Vec3& xa, const Vec3& xb, const Eigen::Matrix3d& Qa, const Eigen::Matrix3d& Qb,
-                     const Stiffness& k, const Grad& q) {
-  Eigen::Matrix<AD, 12, 1> v;
-  for (int i = 0; i < 12; ++i) v(i) = AD(q(i), 12, i);
-  auto rotate = [](const V3<AD>& w, const Eigen::Matrix3d& Q) {
-    const M3<AD> S = skew(w);
-    M3<AD> E = S + S * S * 0.5;
-    for (int i = 0; i < 3; ++i) E(i, i) += 1.0;
-    return M3<AD>(E * Q.cast<AD>());
-  };
-  const V3<AD> pa = xa.cast<AD>() + v.segment<3>(0), pb = xb.cast<AD>() + v.segment<3>(6);
-  const Deformation<AD> d = deformation<AD>(pa, pb, rotate(v.segment<3>(3), Qa), rotate(v.segment<3>(9), Qb), k.L);
-  return strain_energy(d, k).derivatives();
-}
+using corotational::axial_strain;
+using corotational::Deformation;
+using corotational::deformation;
+using corotational::energy_gradient;
+using corotational::skew;
+using corotational::Stiffness;
 
 Eigen::Matrix3d exp_map(const Vec3& w) {
   const double t = w.norm();
@@ -153,12 +69,12 @@ Stiffness stiffness_of(const FrameModel& m, const FrameMember& e, double L) {
 Eigen::VectorXd CorotationalFrame::internal_forces(const FrameState& s) const {
   const FrameModel& m = model_;
   // Each element's gradient on the machine's cores, summed in element order.
-  std::vector<Grad> g(m.members.size());
+  std::vector<Vec12> g(m.members.size());
   parallel_ranges(m.members.size(), 512, [&](size_t begin, size_t end) {
     for (size_t i = begin; i < end; ++i) {
       const FrameMember& e = m.members[i];
-      g[i] = energy_gradient(s.x[e.a], s.x[e.b], s.R[e.a] * axes_[i], s.R[e.b] * axes_[i],
-                             stiffness_of(m, e, length_[i]), Grad::Zero());
+      g[i] =
+          energy_gradient(s.x[e.a], s.x[e.b], s.R[e.a] * axes_[i], s.R[e.b] * axes_[i], stiffness_of(m, e, length_[i]));
     }
   });
   Eigen::VectorXd f = Eigen::VectorXd::Zero(6 * m.node_count());
@@ -176,13 +92,27 @@ Mat12 CorotationalFrame::element_tangent(size_t i, const FrameState& s, bool con
   const Stiffness k = stiffness_of(m, e, length_[i]);
   Eigen::Matrix<double, 12, 12> H;
   if (consistent) {
+    // Each freedom moved by +-h: the end's point by h along an axis, or its triad by exp(h axis).
+    // The gradients there are by spins at the moved triads, which differ from the derivatives by
+    // the freedoms by -(h / 2) axis x g in the turned end's spin rows: a skew block S(g) / 2 in the
+    // quotient, which the symmetric mean removes.
+    auto moved = [&](int j, double h) {
+      Vec3 xa = s.x[e.a], xb = s.x[e.b];
+      Eigen::Matrix3d A = Qa, B = Qb;
+      const Vec3 step = h * Vec3::Unit(j % 3);
+      if (j < 3)
+        xa += step;
+      else if (j < 6)
+        A = exp_map(step) * Qa;
+      else if (j < 9)
+        xb += step;
+      else
+        B = exp_map(step) * Qb;
+      return energy_gradient(xa, xb, A, B, k);
+    };
     for (int j = 0; j < 12; ++j) {
       const double h = j % 6 < 3 ? 1e-7 * length_[i] : 1e-7;
-      Grad q = Grad::Zero();
-      q(j) = h;
-      const Grad plus = energy_gradient(s.x[e.a], s.x[e.b], Qa, Qb, k, q);
-      q(j) = -h;
-      H.col(j) = (plus - energy_gradient(s.x[e.a], s.x[e.b], Qa, Qb, k, q)) / (2 * h);
+      H.col(j) = (moved(j, h) - moved(j, -h)) / (2 * h);
     }
     H = 0.5 * (H + H.transpose()).eval();
   } else {

@@ -6,10 +6,11 @@
 //   eps = (l - L) / L + (2 ta^2 - ta tb + 2 tb^2) / 30   (per bending plane, ta, tb end rotations)
 // so that one element reproduces the consistent geometric stiffness of the linear buckling analysis.
 // Large rotations of the nodes are kept as rotation matrices and updated by the exponential map of
-// the spin increments. An element's internal forces are the gradient of its strain energy, taken by
-// forward automatic differentiation (Eigen's AutoDiff module); its tangent stiffness is the central
-// difference of that exact gradient, made symmetric (exact at equilibrium for conservative loads), or
-// for large frames the linear and geometric stiffness in the co-rotated axes.
+// the spin increments. An element's internal forces are the gradient of its strain energy, written
+// out by the chain rule through the co-rotated frame (corotational_element.h; a test checks it
+// against automatic differentiation); its tangent stiffness is the central difference of that exact
+// gradient, made symmetric (exact at equilibrium for conservative loads), or for large frames the
+// linear and geometric stiffness in the co-rotated axes.
 #include <vector>
 
 #include <Eigen/Sparse>

@@ -211,5 +211,65 @@ TEST(LoadPath, APerfectColumnMeetsItsBifurcationAtEulersLoad) {
   EXPECT_LT(r.bifurcation_above - r.bifurcation_factor, 0.051);
 }
 
+TEST(LoadPath, ASlowlyRisingPathIsNotTakenForALimitPoint) {
+  // An imperfect pin-ended column has no limit point: its load creeps up to P_cr while the bow grows,
+  // and rises on past it along the elastica's stable branch (P / P_cr = 1.02 at a bow of 0.13 L).
+  // Near P_cr the steps add little load each; the path must keep going, not call the top found.
+  const double L = 6;
+  const int n = 16;
+  FrameModel m(n + 1);
+  m.sections = {solid_round(0.05)};
+  add_line(m, {0, 0, 0}, {0, 0, L}, n, 0, Vec3::UnitY());
+  for (int k = 0; k <= n; ++k) m.xyz[k].x() = L / 300 * std::sin(M_PI * k / n);
+  hold_in_plane(m);
+  for (int d : {0, 2}) m.fixed[d] = 1;
+  m.fixed[6 * n] = 1;
+  m.load(6 * n + 2) = -M_PI * M_PI * m.material.E * m.sections[0].Iy / (L * L);
+  PathOptions o;
+  o.stop_factor = 1.02;
+  o.first_increment = 0.1;
+  o.max_steps = 200;
+  const PathResult r = follow_path(m, o);
+  std::printf("[ value    ] imperfect column: lambda %.4f after %zu points (%s)\n", r.path.back().lambda, r.path.size(),
+              r.stopped.c_str());
+  EXPECT_FALSE(r.limit_point);
+  EXPECT_TRUE(r.reached_stop);
+}
+
+TEST(LoadPath, LeesFramesLimitLoadDoesNotDependOnTheStepSize) {
+  // Lee's frame (as above) in steps that each add less than 0.1 % of the limit load: the path
+  // must not take a run of small steps for the top, and its limit must be the one found in large
+  // steps, within 0.1 %.
+  const int n = 10;
+  FrameModel m(2 * n + 1);
+  Section s;
+  s.name = "Lee";
+  s.A = 6e-4, s.Iy = 2e-8, s.Iz = 2e-8, s.J = 4e-8, s.Wy = s.Wz = 1e-6, s.b = s.h = 0.03;
+  m.sections = {s};
+  m.material.E = 720e4;
+  m.material.G = m.material.E / 2.6;
+  add_line(m, {0, 0, 0}, {0, 0, 1.2}, n, 0, Vec3::UnitY());
+  for (int k = 1; k <= n; ++k) {
+    m.xyz[n + k] = Vec3(1.2 * k / n, 0, 1.2);
+    m.members.push_back({n + k - 1, n + k, 0, Vec3::UnitY(), Vec3::Zero()});
+  }
+  hold_in_plane(m);
+  for (int d : {0, 2}) m.fixed[d] = 1;
+  for (int d : {0, 2}) m.fixed[6 * (2 * n) + d] = 1;
+  m.load(6 * (n + 2) + 2) = -1.0;
+  PathOptions coarse;
+  coarse.stop_factor = 40;
+  coarse.first_increment = 0.5;
+  coarse.steps_past_limit = 1;
+  PathOptions fine = coarse;
+  fine.first_increment = fine.max_increment = 0.0015;
+  fine.max_steps = 2000;
+  const PathResult a = follow_path(m, coarse), b = follow_path(m, fine);
+  std::printf("[ value    ] Lee's frame: limit %.5f kN in %zu points, %.5f kN in %zu points (%s)\n", a.limit_factor,
+              a.path.size(), b.limit_factor, b.path.size(), b.stopped.c_str());
+  ASSERT_TRUE(a.limit_point && b.limit_point);
+  EXPECT_NEAR(b.limit_factor / a.limit_factor, 1.0, 1e-3);
+}
+
 }  // namespace
 }  // namespace forcegrid

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "forcegrid/core/errors.h"
 #include "forcegrid/frame/sparse_cholesky.h"
@@ -200,9 +201,13 @@ int correct(const CorotationalFrame& frame, const Freedoms& dof, TangentAssemble
 //! What the path has met, step by step: bifurcation, limit point, a flattened path, the target.
 class PathWatch {
  public:
-  //! Records the step that ended at lambda (having added dlambda) with a tangent of `negative`
-  //! negative pivots; returns true when the path should stop (out.stopped says why).
-  bool after_step(double lambda, double dlambda, int negative, const PathOptions& o, PathResult& out) {
+  //! Records the step of length arc (its translations) that ended at lambda (having added dlambda)
+  //! with a tangent of `negative` negative pivots; returns true when the path should stop
+  //! (out.stopped says why).
+  bool after_step(double lambda, double dlambda, double arc, int negative, const PathOptions& o, PathResult& out) {
+    along_ += arc;
+    recent_[0] = recent_[1], recent_[1] = recent_[2], recent_[2] = {along_, lambda};
+    ++steps_;
     const double sign = dlambda >= 0 ? 1 : -1;
     if (negative > previous_negative_ && sign > 0 && last_sign_ > 0 && !out.bifurcation && past_limit_ < 0) {
       out.bifurcation = true;  // withdrawn below if the load turns right there: a limit point
@@ -226,10 +231,13 @@ class PathWatch {
       out.stopped = "the load factor reached its target";
       return true;
     }
-    // A path that has flattened: three steps in a row that raise lambda by less than 0.1 % of it put
-    // the limit within that of the present lambda.
+    // A path that has flattened: three steps in a row that raise lambda by less than 0.1 % of it,
+    // and the parabola through the last three points, lambda against the arc length, turning within
+    // 0.05 % of the present lambda (half the 0.1 % claimed: the parabola is a local model). Small
+    // steps alone do not say that the top is near: a path followed in small steps makes them all
+    // the way, and the Sun Valley's paths in steps of 0.1 % stopped 0.65 % below their tops.
     flat_ = sign > 0 && dlambda < 1e-3 * lambda ? flat_ + 1 : 0;
-    if (flat_ >= 3 && past_limit_ < 0) {
+    if (flat_ >= 3 && past_limit_ < 0 && steps_ >= 3 && rise_ahead() < 5e-4 * lambda) {
       out.limit_point = true;
       out.stopped = "the path flattened: the limit is within 0.1 % of the last load factor";
       return true;
@@ -244,8 +252,25 @@ class PathWatch {
  private:
   int past_limit_ = -1;  //!< steps since the limit point (-1: not met)
   double last_sign_ = 1;
+  //! The rise of lambda to the top of the parabola through the last three points (s, lambda);
+  //! infinity where it does not turn ahead (straight or bending upwards).
+  double rise_ahead() const {
+    const auto& [s0, l0] = recent_[0];
+    const auto& [s1, l1] = recent_[1];
+    const auto& [s2, l2] = recent_[2];
+    if (!(s1 > s0 && s2 > s1)) return std::numeric_limits<double>::infinity();
+    const double m1 = (l1 - l0) / (s1 - s0), m2 = (l2 - l1) / (s2 - s1);
+    const double curvature = 2 * (m2 - m1) / (s2 - s0);  // d2 lambda / ds2
+    const double slope = m2 + 0.5 * curvature * (s2 - s1);  // at s2
+    if (!(curvature < 0)) return std::numeric_limits<double>::infinity();
+    return slope > 0 ? slope * slope / (-2 * curvature) : 0.0;
+  }
+
   int previous_negative_ = 0;
   int flat_ = 0;
+  double along_ = 0;                          //!< the path's arc length so far
+  std::pair<double, double> recent_[3] = {};  //!< the last three points (arc length, lambda)
+  int steps_ = 0;
 };
 
 }  // namespace
@@ -298,7 +323,7 @@ PathResult follow_path(const FrameModel& m, const PathOptions& o) {
     lambda += dlambda;
     factored_at_s = K.factorize(assembler.assemble(s, o.consistent_tangent));
     record(m, s, lambda, K.negative_pivots(), o.watch_node, out);
-    if (watch.after_step(lambda, dlambda, K.negative_pivots(), o, out)) return out;
+    if (watch.after_step(lambda, dlambda, arc, K.negative_pivots(), o, out)) return out;
     double grow = std::clamp(std::sqrt(double(o.desired_iterations) / std::max(1, iterations)), 0.5, 2.0);
     if (o.max_increment > 0 && std::abs(dlambda) * grow > o.max_increment) grow = o.max_increment / std::abs(dlambda);
     arc *= grow;

@@ -165,7 +165,10 @@ StabilityDesign design_for_stability(FrameModel& m, SizingResult& sizing, const 
     po.consistent_tangent = false;
     po.tolerance = 1e-5;
     po.steps_past_limit = 1;
-    po.desired_iterations = 16;
+    // Nine modified-Newton iterations a step keep the tangent's refresh (every tenth) out of most
+    // steps: a factorisation costs about ten iterations. On the Sun Valley the critical path took
+    // 5.5 s against 8.9 s at sixteen (medians of three), in more, shorter steps.
+    po.desired_iterations = 9;
     d.path = d.carried ? follow_path(imp.frame.model, po) : PathResult{};
     d.limit_met = d.carried && d.path.reached_stop;
     if (d.limit_met || d.rounds == o.max_rounds) break;

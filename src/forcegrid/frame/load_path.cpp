@@ -260,7 +260,7 @@ class PathWatch {
     const auto& [s2, l2] = recent_[2];
     if (!(s1 > s0 && s2 > s1)) return std::numeric_limits<double>::infinity();
     const double m1 = (l1 - l0) / (s1 - s0), m2 = (l2 - l1) / (s2 - s1);
-    const double curvature = 2 * (m2 - m1) / (s2 - s0);  // d2 lambda / ds2
+    const double curvature = 2 * (m2 - m1) / (s2 - s0);     // d2 lambda / ds2
     const double slope = m2 + 0.5 * curvature * (s2 - s1);  // at s2
     if (!(curvature < 0)) return std::numeric_limits<double>::infinity();
     return slope > 0 ? slope * slope / (-2 * curvature) : 0.0;

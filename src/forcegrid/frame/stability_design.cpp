@@ -179,7 +179,10 @@ StabilityDesign design_for_stability(FrameModel& m, SizingResult& sizing, const 
     // only stiffen modes above it, which leaves lambda_cr where it is.
     if (d.stiffening.exhausted && d.members_grown_second_order == grown) break;
     st.buckling_factor_min = std::max(st.buckling_factor_min, 1.05 * lambda * o.stability_factor_min / limit);
-    d.stiffening = stiffen_for_buckling(m, sizing, loads, combination, so, member_catalogue, catalogues, st);
+    // With no section grown since, the last stiffening's analyses are this one's first round.
+    const StiffeningResult last = d.stiffening;
+    d.stiffening = stiffen_for_buckling(m, sizing, loads, combination, so, member_catalogue, catalogues, st,
+                                        d.members_grown_second_order == grown ? &last : nullptr);
     if (!d.stiffening.met) break;  // the catalogue can stiffen no further
   }
   d.seconds_path = seconds_since(t0);
@@ -207,7 +210,7 @@ CombinedStability design_for_combinations(FrameModel& m, SizingResult& sizing, c
     StabilityDesign& d = out.by_combination[c];
     d.stiffening = joint;
     d.stiffening.buckling = joint.by_combination[c];
-    d.stiffening.refined_mode = joint.refined_modes[c];
+    d.stiffening.refined_mode = (*joint.refined)[c].mode;
   }
   out.passes = 1;
   out.settled = true;

@@ -113,7 +113,7 @@ bool stiffening_of_one(const StiffeningResult& joint, int c, double target, Stif
   out = joint;
   out.critical = c;
   out.buckling = joint.by_combination[c];
-  out.refined_mode = joint.refined_modes[c];
+  out.refined_mode = (*joint.refined)[c].mode;
   out.met = !(out.buckling.factor < target);
   out.exhausted = !out.met;
   if (out.met) out.why.clear();
@@ -122,14 +122,17 @@ bool stiffening_of_one(const StiffeningResult& joint, int c, double target, Stif
 
 StiffeningResult stiffen_for_buckling(FrameModel& m, SizingResult& sizing, const LoadSet& loads, int combination,
                                       const SizingOptions& so, const std::vector<int>& member_catalogue,
-                                      const std::vector<std::vector<int>>& catalogues, const StiffeningOptions& o) {
-  return stiffen_for_buckling(m, sizing, loads, std::vector<int>{combination}, so, member_catalogue, catalogues, o);
+                                      const std::vector<std::vector<int>>& catalogues, const StiffeningOptions& o,
+                                      const StiffeningResult* known) {
+  return stiffen_for_buckling(m, sizing, loads, std::vector<int>{combination}, so, member_catalogue, catalogues, o,
+                              known);
 }
 
 StiffeningResult stiffen_for_buckling(FrameModel& m, SizingResult& sizing, const LoadSet& loads,
                                       const std::vector<int>& combinations, const SizingOptions& so,
                                       const std::vector<int>& member_catalogue,
-                                      const std::vector<std::vector<int>>& given, const StiffeningOptions& o) {
+                                      const std::vector<std::vector<int>>& given, const StiffeningOptions& o,
+                                      const StiffeningResult* known) {
   StiffeningResult out;
   const std::vector<std::vector<int>> catalogues = sorted_catalogues(m, given);
   const int count = static_cast<int>(m.members.size());
@@ -137,16 +140,25 @@ StiffeningResult stiffen_for_buckling(FrameModel& m, SizingResult& sizing, const
   std::vector<int> start(count);
   for (int i = 0; i < count; ++i) start[i] = m.members[i].section;
   out.by_combination.assign(loads.combinations.size(), {});
-  out.refined_modes.assign(loads.combinations.size(), {});
   for (out.rounds = 1;; ++out.rounds) {
     // Each combination's lowest modes (one factorisation for the linear analyses, one for the
     // eigenproblems); the one of the lowest lambda_cr is the frame's.
     const RefinedFrame refined = refine_members(m, o.elements_per_member);
-    const std::vector<FrameSolution> states =
-        solve_combinations(refined.model, refine_loads(loads, refined), so.member_weight);
-    std::vector<const FrameSolution*> chosen;
-    for (int c : combinations) chosen.push_back(&states[c]);
-    const std::vector<BucklingResult> found = buckling_factors(refined.model, chosen, o.modes);
+    std::vector<BucklingResult> found;
+    const bool reuse =
+        out.rounds == 1 && known && known->refined && known->elements_per_member == o.elements_per_member &&
+        std::all_of(combinations.begin(), combinations.end(), [&](int c) {
+          return !(*known->refined)[c].modes.empty() && static_cast<int>((*known->refined)[c].modes.size()) >= o.modes;
+        });
+    if (reuse) {
+      for (int c : combinations) found.push_back((*known->refined)[c]);
+    } else {
+      const std::vector<FrameSolution> states =
+          solve_combinations(refined.model, refine_loads(loads, refined), so.member_weight);
+      std::vector<const FrameSolution*> chosen;
+      for (int c : combinations) chosen.push_back(&states[c]);
+      found = buckling_factors(refined.model, chosen, o.modes);
+    }
     bool converged = true;
     out.critical = -1;
     for (size_t k = 0; k < combinations.size(); ++k) {
@@ -198,11 +210,9 @@ StiffeningResult stiffen_for_buckling(FrameModel& m, SizingResult& sizing, const
   apply_combination(m, loads, loads.primary, so.member_weight);
   for (int i = 0; i < count; ++i) out.members_stiffened += m.members[i].section != start[i];
   out.elements_per_member = o.elements_per_member;
-  for (int c : combinations) {
-    if (!out.by_combination[c].modes.empty()) out.refined_modes[c] = out.by_combination[c].modes[0];
-    keep_own_nodes(out.by_combination[c], 6 * m.node_count());
-  }
-  out.refined_mode = out.refined_modes[out.critical];
+  out.refined = std::make_shared<const std::vector<BucklingResult>>(out.by_combination);
+  for (int c : combinations) keep_own_nodes(out.by_combination[c], 6 * m.node_count());
+  out.refined_mode = (*out.refined)[out.critical].mode;
   out.buckling = out.by_combination[out.critical];
   return out;
 }

@@ -9,6 +9,7 @@
 // dU_i / (U need) per kilogram until every estimate reaches the target, checks
 // the strength again (sections only grow) and finds the new lowest mode. The estimate holds the mode
 // and the axial forces fixed; it is an upper bound, so the rounds go on until the target is met.
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -27,8 +28,10 @@ struct StiffeningOptions {
 struct StiffeningResult {
   BucklingResult buckling;  //!< of the final frame under its critical combination, modes over its own nodes
   std::vector<BucklingResult> by_combination;  //!< per combination of the loads (those not stiffened for: empty)
-  std::vector<Eigen::VectorXd> refined_modes;  //!< per combination: its lowest mode over the refined frame
-  int critical = -1;                           //!< the combination of the lowest lambda_cr
+  //! Per combination: the last buckling analysis over the refined frame, every mode (shared: the
+  //! results are copied per combination).
+  std::shared_ptr<const std::vector<BucklingResult>> refined;
+  int critical = -1;  //!< the combination of the lowest lambda_cr
   //! The lowest mode over the refined frame's nodes (refine.h: the frame's nodes, then each member's
   //! interior nodes), largest translation 1: members that buckle between their joints show there.
   Eigen::VectorXd refined_mode;
@@ -51,14 +54,18 @@ BucklingResult refined_buckling(const FrameModel& m, int n, int modes);
 //! Stiffens m (sized for strength in sizing under loads) until lambda_cr under each of the
 //! combinations of loads is at least o.buckling_factor_min: each round finds every combination's
 //! lowest modes and raises all that are short at once; the strength is checked again for every
-//! ultimate combination, and sizing is updated with the final analysis.
+//! ultimate combination, and sizing is updated with the final analysis. known: a stiffening of m
+//! with its present sections and as many elements per member (for another target, or for several
+//! combinations at once), whose last analyses of these combinations stand for the first round's.
 StiffeningResult stiffen_for_buckling(FrameModel& m, SizingResult& sizing, const LoadSet& loads,
                                       const std::vector<int>& combinations, const SizingOptions& so,
                                       const std::vector<int>& member_catalogue,
-                                      const std::vector<std::vector<int>>& catalogues, const StiffeningOptions& o);
+                                      const std::vector<std::vector<int>>& catalogues, const StiffeningOptions& o,
+                                      const StiffeningResult* known = nullptr);
 //! The same for one combination.
 StiffeningResult stiffen_for_buckling(FrameModel& m, SizingResult& sizing, const LoadSet& loads, int combination,
                                       const SizingOptions& so, const std::vector<int>& member_catalogue,
-                                      const std::vector<std::vector<int>>& catalogues, const StiffeningOptions& o);
+                                      const std::vector<std::vector<int>>& catalogues, const StiffeningOptions& o,
+                                      const StiffeningResult* known = nullptr);
 
 }  // namespace forcegrid

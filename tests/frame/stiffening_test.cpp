@@ -53,5 +53,32 @@ TEST(Stiffening, SaysWhyWhenTheCatalogueHasNothingStiffer) {
   EXPECT_EQ(r.members_stiffened, 0);
 }
 
+TEST(Stiffening, StartedFromAKnownStiffeningItEndsAsStartedAfresh) {
+  // A stiffening for a higher target may take the last analysis of a stiffening of the same sections
+  // as its first round: the sections it then chooses and the lambda_cr it reaches must be those of
+  // the same stiffening made from scratch (the same analyses, made once fewer).
+  FrameModel m = testing::lattice_dome(40.0);
+  SizingOptions so;
+  const LoadSet loads = own_loads(m);
+  SizingResult sizing = size_members(m, so, loads);
+  StiffeningOptions o;
+  o.buckling_factor_min = 1.2 * refined_buckling(m, 2, 1).factor;
+  const StiffeningResult first = stiffen_for_buckling(m, sizing, loads, 0, so, {}, {}, o);
+  ASSERT_TRUE(first.met) << first.why;
+  o.buckling_factor_min = 1.3 * first.buckling.factor;
+  FrameModel fresh = m, reused = m;
+  SizingResult fresh_sizing = sizing, reused_sizing = sizing;
+  const StiffeningResult a = stiffen_for_buckling(fresh, fresh_sizing, loads, 0, so, {}, {}, o);
+  const StiffeningResult b = stiffen_for_buckling(reused, reused_sizing, loads, 0, so, {}, {}, o, &first);
+  std::printf("[ value    ] lambda_cr %.6f afresh, %.6f from the known analysis; %d and %d members grown\n",
+              a.buckling.factor, b.buckling.factor, a.members_stiffened, b.members_stiffened);
+  ASSERT_TRUE(a.met && b.met);
+  EXPECT_GT(a.members_stiffened, 0);
+  EXPECT_EQ(b.analyses, a.analyses - 1);
+  EXPECT_NEAR(b.buckling.factor, a.buckling.factor, 1e-9 * a.buckling.factor);
+  for (size_t i = 0; i < m.members.size(); ++i)
+    EXPECT_EQ(reused.members[i].section, fresh.members[i].section) << "member " << i;
+}
+
 }  // namespace
 }  // namespace forcegrid

@@ -158,6 +158,7 @@ StiffeningResult stiffen_for_buckling(FrameModel& m, SizingResult& sizing, const
       std::vector<const FrameSolution*> chosen;
       for (int c : combinations) chosen.push_back(&states[c]);
       found = buckling_factors(refined.model, chosen, o.modes);
+      ++out.analyses;
     }
     bool converged = true;
     out.critical = -1;

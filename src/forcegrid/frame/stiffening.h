@@ -36,7 +36,8 @@ struct StiffeningResult {
   //! interior nodes), largest translation 1: members that buckle between their joints show there.
   Eigen::VectorXd refined_mode;
   int elements_per_member = 1;
-  int rounds = 0;  //!< buckling analyses made
+  int rounds = 0;    //!< rounds, each beginning with a buckling analysis
+  int analyses = 0;  //!< buckling analyses made: the rounds, less the first where it was known
   int members_stiffened = 0;
   bool met = false;        //!< lambda_cr >= target (or nothing is in compression)
   bool exhausted = false;  //!< not met because no section in the catalogue is stiffer where the short modes bend

@@ -1,7 +1,8 @@
 // The co-rotational frame analysis and its path following against closed forms and published
 // benchmarks: the linear stiffness at rest (an invariant), Mattiasson's elastica cantilever, an
 // imperfect pin-ended column against the amplification 1 / (1 - P / P_cr), Lee's frame (limit load and
-// the path past it), a perfect column's bifurcation at Euler's load.
+// the path past it, and the same limit in steps of 0.1 %), a perfect column's bifurcation at Euler's
+// load, an imperfect column's rising path past P_cr (no limit point).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -25,6 +26,22 @@ void hold_in_plane(FrameModel& m) {
   for (int i = 0; i < m.node_count(); ++i)
     for (int d : {1, 3, 5}) m.fixed[6 * i + d] = 1;
 }
+
+//! A pin-ended column of a 50 mm round bar, L long, in n elements along z, bowed by bow sin(pi z / L)
+//! in x, held in the x-z plane, its top free to move along its axis; load(6 n + 2) is its end load.
+FrameModel pin_ended_column(double L, int n, double bow) {
+  FrameModel m(n + 1);
+  m.sections = {solid_round(0.05)};
+  add_line(m, {0, 0, 0}, {0, 0, L}, n, 0, Vec3::UnitY());
+  for (int k = 0; k <= n; ++k) m.xyz[k].x() = bow * std::sin(M_PI * k / n);
+  hold_in_plane(m);
+  for (int d : {0, 2}) m.fixed[d] = 1;
+  m.fixed[6 * n] = 1;
+  return m;
+}
+
+//! Euler's load of the column.
+double euler_load(const FrameModel& m, double L) { return M_PI * M_PI * m.material.E * m.sections[0].Iy / (L * L); }
 
 TEST(Corotational, AtRestTheTangentIsTheLinearStiffness) {
   FrameModel m(4);
@@ -98,14 +115,8 @@ TEST(Corotational, ImperfectColumnAmplifiesItsBowByOneOverOneMinusPOverPcr) {
   // that below 1e-4.
   const double L = 6, e0 = L / 1000;
   const int n = 16;
-  FrameModel m(n + 1);
-  m.sections = {solid_round(0.05)};
-  add_line(m, {0, 0, 0}, {0, 0, L}, n, 0, Vec3::UnitY());
-  for (int k = 0; k <= n; ++k) m.xyz[k].x() = e0 * std::sin(M_PI * k / n);
-  hold_in_plane(m);
-  for (int d : {0, 2}) m.fixed[d] = 1;
-  m.fixed[6 * n] = 1;
-  const double Pcr = M_PI * M_PI * m.material.E * m.sections[0].Iy / (L * L);
+  FrameModel m = pin_ended_column(L, n, e0);
+  const double Pcr = euler_load(m, L);
   for (double ratio : {0.3, 0.6, 0.9}) {
     m.load = Eigen::VectorXd::Zero(6 * m.node_count());
     m.load(6 * n + 2) = -ratio * Pcr;
@@ -141,32 +152,38 @@ TEST(Corotational, ARollerHoldsItsDirectionAlongThePath) {
   EXPECT_GT((s.x[4] - m.xyz[4]).norm(), 0.1 * largest);
 }
 
-TEST(LoadPath, LeesFramePassesItsLimitLoad) {
-  // Lee's frame (Lee, Manuel & Rossow 1968): an L of two 120 cm members, clamp-pinned, E = 720
-  // kN/cm^2, A = 6 cm^2, I = 2 cm^4, a downward load 24 cm from the corner. Limit load 1.85 kN
-  // (Schweizerhof & Wriggers 1986; Battini & Pacoste 2002), after which the path falls.
-  const int n = 10;
-  FrameModel m(2 * n + 2);
-  Section s;
-  s.name = "Lee";
-  s.A = 6e-4, s.Iy = 2e-8, s.Iz = 2e-8, s.J = 4e-8, s.Wy = s.Wz = 1e-6, s.b = s.h = 0.03;
-  m.sections = {s};
-  m.material.E = 720e4;  // kN/m^2
-  m.material.G = m.material.E / 2.6;
-  add_line(m, {0, 0, 0}, {0, 0, 1.2}, n, 0, Vec3::UnitY());  // the column, nodes 0..n
-  // The beam from the corner (node n) to (1.2, 0, 1.2) in ten elements, the load node 24 cm along.
-  for (int k = 1; k <= n; ++k) {
-    m.xyz[n + k] = Vec3(1.2 * k / n, 0, 1.2);
-    m.members.push_back({n + k - 1, n + k, 0, Vec3::UnitY(), Vec3::Zero()});
+//! Lee's frame (Lee, Manuel & Rossow 1968): an L of two 120 cm members in ten elements each,
+//! clamp-pinned, E = 720 kN/cm^2, A = 6 cm^2, I = 2 cm^4, a downward load of 1 kN 24 cm from the
+//! corner (node Lee::loaded). Limit load 1.85 kN (Schweizerhof & Wriggers 1986; Battini & Pacoste
+//! 2002), after which the path falls.
+struct Lee {
+  static constexpr int n = 10;
+  static constexpr int loaded = n + 2;  // 24 cm from the corner
+  static FrameModel frame() {
+    FrameModel m(2 * n + 1);
+    Section s;
+    s.name = "Lee";
+    s.A = 6e-4, s.Iy = 2e-8, s.Iz = 2e-8, s.J = 4e-8, s.Wy = s.Wz = 1e-6, s.b = s.h = 0.03;
+    m.sections = {s};
+    m.material.E = 720e4;  // kN/m^2
+    m.material.G = m.material.E / 2.6;
+    add_line(m, {0, 0, 0}, {0, 0, 1.2}, n, 0, Vec3::UnitY());  // the column, nodes 0..n
+    // The beam from the corner (node n) to (1.2, 0, 1.2).
+    for (int k = 1; k <= n; ++k) {
+      m.xyz[n + k] = Vec3(1.2 * k / n, 0, 1.2);
+      m.members.push_back({n + k - 1, n + k, 0, Vec3::UnitY(), Vec3::Zero()});
+    }
+    hold_in_plane(m);
+    for (int d : {0, 2}) m.fixed[d] = 1;                // the column's foot pinned
+    for (int d : {0, 2}) m.fixed[6 * (2 * n) + d] = 1;  // the beam's end pinned
+    m.load(6 * loaded + 2) = -1.0;
+    return m;
   }
-  m.xyz.resize(2 * n + 1);
-  m.fixed.resize(6 * (2 * n + 1));
-  m.load = Eigen::VectorXd::Zero(6 * (2 * n + 1));
-  hold_in_plane(m);
-  for (int d : {0, 2}) m.fixed[d] = 1;                // the column's foot pinned
-  for (int d : {0, 2}) m.fixed[6 * (2 * n) + d] = 1;  // the beam's end pinned
-  const int loaded = n + 2;                           // 24 cm from the corner
-  m.load(6 * loaded + 2) = -1.0;
+};
+
+TEST(LoadPath, LeesFramePassesItsLimitLoad) {
+  const FrameModel m = Lee::frame();
+  const int loaded = Lee::loaded;
   PathOptions o;
   o.stop_factor = 40;
   o.first_increment = 2;
@@ -186,14 +203,8 @@ TEST(LoadPath, APerfectColumnMeetsItsBifurcationAtEulersLoad) {
   // rising while its tangent loses positive definiteness at P_cr, a bifurcation.
   const double L = 6;
   const int n = 8;
-  FrameModel m(n + 1);
-  m.sections = {solid_round(0.05)};
-  add_line(m, {0, 0, 0}, {0, 0, L}, n, 0, Vec3::UnitY());
-  hold_in_plane(m);
-  for (int d : {0, 2}) m.fixed[d] = 1;
-  m.fixed[6 * n] = 1;
-  const double Pcr = M_PI * M_PI * m.material.E * m.sections[0].Iy / (L * L);
-  m.load(6 * n + 2) = -Pcr;
+  FrameModel m = pin_ended_column(L, n, 0.0);
+  m.load(6 * n + 2) = -euler_load(m, L);
   PathOptions o;
   o.stop_factor = 1.2;
   o.first_increment = 0.05;
@@ -217,14 +228,8 @@ TEST(LoadPath, ASlowlyRisingPathIsNotTakenForALimitPoint) {
   // Near P_cr the steps add little load each; the path must keep going, not call the top found.
   const double L = 6;
   const int n = 16;
-  FrameModel m(n + 1);
-  m.sections = {solid_round(0.05)};
-  add_line(m, {0, 0, 0}, {0, 0, L}, n, 0, Vec3::UnitY());
-  for (int k = 0; k <= n; ++k) m.xyz[k].x() = L / 300 * std::sin(M_PI * k / n);
-  hold_in_plane(m);
-  for (int d : {0, 2}) m.fixed[d] = 1;
-  m.fixed[6 * n] = 1;
-  m.load(6 * n + 2) = -M_PI * M_PI * m.material.E * m.sections[0].Iy / (L * L);
+  FrameModel m = pin_ended_column(L, n, L / 300);
+  m.load(6 * n + 2) = -euler_load(m, L);
   PathOptions o;
   o.stop_factor = 1.02;
   o.first_increment = 0.1;
@@ -237,26 +242,9 @@ TEST(LoadPath, ASlowlyRisingPathIsNotTakenForALimitPoint) {
 }
 
 TEST(LoadPath, LeesFramesLimitLoadDoesNotDependOnTheStepSize) {
-  // Lee's frame (as above) in steps that each add less than 0.1 % of the limit load: the path
-  // must not take a run of small steps for the top, and its limit must be the one found in large
-  // steps, within 0.1 %.
-  const int n = 10;
-  FrameModel m(2 * n + 1);
-  Section s;
-  s.name = "Lee";
-  s.A = 6e-4, s.Iy = 2e-8, s.Iz = 2e-8, s.J = 4e-8, s.Wy = s.Wz = 1e-6, s.b = s.h = 0.03;
-  m.sections = {s};
-  m.material.E = 720e4;
-  m.material.G = m.material.E / 2.6;
-  add_line(m, {0, 0, 0}, {0, 0, 1.2}, n, 0, Vec3::UnitY());
-  for (int k = 1; k <= n; ++k) {
-    m.xyz[n + k] = Vec3(1.2 * k / n, 0, 1.2);
-    m.members.push_back({n + k - 1, n + k, 0, Vec3::UnitY(), Vec3::Zero()});
-  }
-  hold_in_plane(m);
-  for (int d : {0, 2}) m.fixed[d] = 1;
-  for (int d : {0, 2}) m.fixed[6 * (2 * n) + d] = 1;
-  m.load(6 * (n + 2) + 2) = -1.0;
+  // Lee's frame in steps that each add less than 0.1 % of the limit load: the path must not take a
+  // run of small steps for the top, and its limit must be the one found in large steps, within 0.1 %.
+  const FrameModel m = Lee::frame();
   PathOptions coarse;
   coarse.stop_factor = 40;
   coarse.first_increment = 0.5;

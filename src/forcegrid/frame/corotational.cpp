@@ -157,13 +157,9 @@ std::vector<MemberForces> CorotationalFrame::member_forces(const FrameState& s) 
     const Stiffness k = stiffness_of(m, e, length_[i]);
     const Deformation<double> d =
         deformation<double>(s.x[e.a], s.x[e.b], s.R[e.a] * axes_[i], s.R[e.b] * axes_[i], k.L);
-    const double N = k.EA * axial_strain(d, k.L), L = k.L;
-    // End moments: the energy's derivatives by the end rotations (the bending and the axial parts).
-    const double Mya = k.EIy / L * (4 * d.ta.y() + 2 * d.tb.y()) + N * L * (4 * d.ta.y() - d.tb.y()) / 30;
-    const double Myb = k.EIy / L * (2 * d.ta.y() + 4 * d.tb.y()) + N * L * (4 * d.tb.y() - d.ta.y()) / 30;
-    const double Mza = k.EIz / L * (4 * d.ta.z() + 2 * d.tb.z()) + N * L * (4 * d.ta.z() - d.tb.z()) / 30;
-    const double Mzb = k.EIz / L * (2 * d.ta.z() + 4 * d.tb.z()) + N * L * (4 * d.tb.z() - d.ta.z()) / 30;
-    const double T = k.GJ / L * (d.tb.x() - d.ta.x());
+    const corotational::EnergyDerivatives by = corotational::energy_derivatives(d, k);
+    const double N = by.N, L = k.L, T = by.by_tb.x();
+    const double Mya = by.by_ta.y(), Myb = by.by_tb.y(), Mza = by.by_ta.z(), Mzb = by.by_tb.z();
     Vec12 local;
     local << -N, (Mza + Mzb) / L, -(Mya + Myb) / L, -T, Mya, Mza, N, -(Mza + Mzb) / L, (Mya + Myb) / L, T, Myb, Mzb;
     out.push_back(forcegrid::member_forces(local - equivalent_[i], axes_[i].transpose() * e.load, L));

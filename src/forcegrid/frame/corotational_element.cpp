@@ -29,6 +29,16 @@ void relative_rotation(const M& F, const Jac (&JF)[3], const M& Q, int spin, Vec
 
 }  // namespace
 
+EnergyDerivatives energy_derivatives(const Deformation<double>& d, const Stiffness& k) {
+  const double L = k.L, N = k.EA * axial_strain(d, L), T = k.GJ / L * (d.tb.x() - d.ta.x());
+  const Vec3 &a = d.ta, &b = d.tb;
+  return {N,
+          Vec3(-T, k.EIy / L * (4 * a.y() + 2 * b.y()) + N * L * (4 * a.y() - b.y()) / 30,
+               k.EIz / L * (4 * a.z() + 2 * b.z()) + N * L * (4 * a.z() - b.z()) / 30),
+          Vec3(T, k.EIy / L * (2 * a.y() + 4 * b.y()) + N * L * (4 * b.y() - a.y()) / 30,
+               k.EIz / L * (2 * a.z() + 4 * b.z()) + N * L * (4 * b.z() - a.z()) / 30)};
+}
+
 Vec12 energy_gradient(const Vec3& xa, const Vec3& xb, const M& Qa, const M& Qb, const Stiffness& k) {
   // The co-rotated frame F = [e1 e2 e3] and its derivatives, as in deformation().
   const Vec3 chord = xb - xa;
@@ -55,23 +65,14 @@ Vec12 energy_gradient(const Vec3& xa, const Vec3& xb, const M& Qa, const M& Qb, 
   M F;
   F << e1, e2, e3;
 
-  Vec3 ta, tb;
+  Deformation<double> d{l - k.L, {}, {}, F};
   Jac Jta, Jtb;
-  relative_rotation(F, JF, Qa, 3, &ta, &Jta);
-  relative_rotation(F, JF, Qb, 9, &tb, &Jtb);
-
-  // The energy's derivatives by the deformational quantities (strain_energy).
-  const double L = k.L;
-  auto plane = [](double a, double b) { return (2 * a * a - a * b + 2 * b * b) / 30; };
-  const double N = k.EA * ((l - L) / L + plane(ta.y(), tb.y()) + plane(ta.z(), tb.z()));
-  const double GJt = k.GJ / L * (tb.x() - ta.x());
-  const Vec3 ga(-GJt, N * L * (4 * ta.y() - tb.y()) / 30 + k.EIy / L * (4 * ta.y() + 2 * tb.y()),
-                N * L * (4 * ta.z() - tb.z()) / 30 + k.EIz / L * (4 * ta.z() + 2 * tb.z()));
-  const Vec3 gb(GJt, N * L * (4 * tb.y() - ta.y()) / 30 + k.EIy / L * (2 * ta.y() + 4 * tb.y()),
-                N * L * (4 * tb.z() - ta.z()) / 30 + k.EIz / L * (2 * ta.z() + 4 * tb.z()));
-  Vec12 g = (ga.transpose() * Jta + gb.transpose() * Jtb).transpose();
-  g.segment<3>(0) -= N * e1;
-  g.segment<3>(6) += N * e1;
+  relative_rotation(F, JF, Qa, 3, &d.ta, &Jta);
+  relative_rotation(F, JF, Qb, 9, &d.tb, &Jtb);
+  const EnergyDerivatives by = energy_derivatives(d, k);
+  Vec12 g = (by.by_ta.transpose() * Jta + by.by_tb.transpose() * Jtb).transpose();
+  g.segment<3>(0) -= by.N * e1;
+  g.segment<3>(6) += by.N * e1;
   return g;
 }
 

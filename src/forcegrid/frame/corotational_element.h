@@ -85,6 +85,14 @@ T strain_energy(const Deformation<T>& d, const Stiffness& k) {
          (k.EIy / k.L) * bend(d.ta.y(), d.tb.y()) + (k.EIz / k.L) * bend(d.ta.z(), d.tb.z());
 }
 
+//! The energy's derivatives by the deformational quantities: by the stretch (the axial force N) and
+//! by the end rotations (the end moments: the bending and the axial parts; x: the torque).
+struct EnergyDerivatives {
+  double N;
+  Vec3 by_ta, by_tb;
+};
+EnergyDerivatives energy_derivatives(const Deformation<double>& d, const Stiffness& k);
+
 //! The energy's gradient by (dxa, wa, dxb, wb) in the state (xa, xb, Qa, Qb), a spin w moving a
 //! triad Q to exp(w) Q: the chain rule through the frame and the end rotations written out.
 Vec12 energy_gradient(const Vec3& xa, const Vec3& xb, const Eigen::Matrix3d& Qa, const Eigen::Matrix3d& Qb,

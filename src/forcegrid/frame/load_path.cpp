@@ -207,7 +207,6 @@ class PathWatch {
   bool after_step(double lambda, double dlambda, double arc, int negative, const PathOptions& o, PathResult& out) {
     along_ += arc;
     recent_[0] = recent_[1], recent_[1] = recent_[2], recent_[2] = {along_, lambda};
-    ++steps_;
     const double sign = dlambda >= 0 ? 1 : -1;
     if (negative > previous_negative_ && sign > 0 && last_sign_ > 0 && !out.bifurcation && past_limit_ < 0) {
       out.bifurcation = true;  // withdrawn below if the load turns right there: a limit point
@@ -237,7 +236,7 @@ class PathWatch {
     // steps alone do not say that the top is near: a path followed in small steps makes them all
     // the way, and the Sun Valley's paths in steps of 0.1 % stopped 0.65 % below their tops.
     flat_ = sign > 0 && dlambda < 1e-3 * lambda ? flat_ + 1 : 0;
-    if (flat_ >= 3 && past_limit_ < 0 && steps_ >= 3 && rise_ahead() < 5e-4 * lambda) {
+    if (flat_ >= 3 && past_limit_ < 0 && rise_ahead() < 5e-4 * lambda) {
       out.limit_point = true;
       out.stopped = "the path flattened: the limit is within 0.1 % of the last load factor";
       return true;
@@ -270,7 +269,6 @@ class PathWatch {
   int flat_ = 0;
   double along_ = 0;                          //!< the path's arc length so far
   std::pair<double, double> recent_[3] = {};  //!< the last three points (arc length, lambda)
-  int steps_ = 0;
 };
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "forcegrid/core/errors.h"
 #include "forcegrid/core/stopwatch.h"
@@ -180,7 +181,7 @@ StabilityDesign design_for_stability(FrameModel& m, SizingResult& sizing, const 
     if (d.stiffening.exhausted && d.members_grown_second_order == grown) break;
     st.buckling_factor_min = std::max(st.buckling_factor_min, 1.05 * lambda * o.stability_factor_min / limit);
     // With no section grown since, the last stiffening's analyses are this one's first round.
-    const StiffeningResult last = d.stiffening;
+    const StiffeningResult last = std::move(d.stiffening);
     d.stiffening = stiffen_for_buckling(m, sizing, loads, combination, so, member_catalogue, catalogues, st,
                                         d.members_grown_second_order == grown ? &last : nullptr);
     if (!d.stiffening.met) break;  // the catalogue can stiffen no further

@@ -147,9 +147,8 @@ StiffeningResult stiffen_for_buckling(FrameModel& m, SizingResult& sizing, const
     std::vector<BucklingResult> found;
     const bool reuse =
         out.rounds == 1 && known && known->refined && known->elements_per_member == o.elements_per_member &&
-        std::all_of(combinations.begin(), combinations.end(), [&](int c) {
-          return !(*known->refined)[c].modes.empty() && static_cast<int>((*known->refined)[c].modes.size()) >= o.modes;
-        });
+        std::all_of(combinations.begin(), combinations.end(),
+                    [&](int c) { return static_cast<int>((*known->refined)[c].modes.size()) >= std::max(1, o.modes); });
     if (reuse) {
       for (int c : combinations) found.push_back((*known->refined)[c]);
     } else {

@@ -76,6 +76,11 @@ TEST(StabilityDesign, CombinationsDesignedAtOnceGiveWhatOneAfterTheOtherGives) {
   std::printf("\n");
   ASSERT_GT(one.stability.by_combination[0].members_grown_second_order, 0);
   ASSERT_GT(grown, 0);
+  // Each limit reported is of the frame delivered: where a design settled, its path was followed
+  // on the final sections (also where its last stiffening grew sections and could not meet its
+  // target).
+  ASSERT_TRUE(one.stability.settled);
+  for (const StabilityDesign& d : one.stability.by_combination) EXPECT_EQ(d.path_sections, one.sections);
   for (const char* threads : {"2", "3"}) {
     const Designed many = design_with(threads, o);
     EXPECT_EQ(many.sections, one.sections) << threads << " threads";

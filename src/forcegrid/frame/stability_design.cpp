@@ -38,6 +38,12 @@ double plan_span(const std::vector<Vec3>& xyz) {
 
 namespace {
 
+std::vector<int> member_sections(const FrameModel& m) {
+  std::vector<int> s;
+  for (const FrameMember& e : m.members) s.push_back(e.section);
+  return s;
+}
+
 //! The refined frame of m moved along its lowest buckling modes to an offset of amplitude.
 struct Imperfect {
   RefinedFrame frame;
@@ -144,6 +150,7 @@ StabilityDesign design_for_stability(FrameModel& m, SizingResult& sizing, const 
                            : stiffen_for_buckling(m, sizing, loads, combination, so, member_catalogue, catalogues, st);
   if (!o.second_order) return d;
   const auto t0 = Clock::now();
+  bool last_round = false;
   for (d.rounds = 1; d.rounds <= o.max_rounds; ++d.rounds) {
     // 2. Second-order strength of the imperfect frame, sections growing until every u <= 1.
     // Elements per rod in the nonlinear analyses: one where the lowest mode is global (one element's
@@ -173,8 +180,9 @@ StabilityDesign design_for_stability(FrameModel& m, SizingResult& sizing, const 
     // 5.5 s against 8.9 s at sixteen (medians of three), in more, shorter steps.
     po.desired_iterations = 9;
     d.path = d.carried ? follow_path(imp.frame.model, po) : PathResult{};
+    d.path_sections = member_sections(m);
     d.limit_met = d.carried && d.path.reached_stop;
-    if (d.limit_met || d.rounds == o.max_rounds) break;
+    if (d.limit_met || d.rounds == o.max_rounds || last_round) break;
     const double limit = d.carried ? d.path.limit_factor : 0.5;
     const double lambda = d.stiffening.buckling.factor;
     if (!(limit > 0) || !std::isfinite(lambda)) break;
@@ -184,9 +192,14 @@ StabilityDesign design_for_stability(FrameModel& m, SizingResult& sizing, const 
     st.buckling_factor_min = std::max(st.buckling_factor_min, 1.05 * lambda * o.stability_factor_min / limit);
     // With no section grown since, the last stiffening's analyses are this one's first round.
     const StiffeningResult last = std::move(d.stiffening);
+    const std::vector<int> before = member_sections(m);
     d.stiffening = stiffen_for_buckling(m, sizing, loads, combination, so, member_catalogue, catalogues, st,
                                         d.members_grown_second_order == grown ? &last : nullptr);
-    if (!d.stiffening.met) break;  // the catalogue can stiffen no further
+    if (d.stiffening.met) continue;
+    // The catalogue can stiffen no further. Where this stiffening still grew sections, the path
+    // above is of the lighter ones: one more round gives the limit of the frame delivered.
+    if (member_sections(m) == before) break;
+    last_round = true;
   }
   d.seconds_path = seconds_since(t0);
   analyse_combinations(m, so, loads, sizing);
@@ -199,11 +212,7 @@ CombinedStability design_for_combinations(FrameModel& m, SizingResult& sizing, c
                                           const StabilityDesignOptions& o, int max_passes) {
   CombinedStability out;
   out.by_combination.resize(loads.combinations.size());
-  auto sections = [&] {
-    std::vector<int> s;
-    for (const FrameMember& e : m.members) s.push_back(e.section);
-    return s;
-  };
+  auto sections = [&] { return member_sections(m); };
   const std::vector<int> ultimate = ultimate_combinations(loads);
   // The linear stiffening for all of them at once: every round raises the short modes of each.
   const StiffeningResult joint =

@@ -36,6 +36,7 @@ struct StabilityDesign {
   double amplitude = 0;         //!< the imperfection's largest node offset [m]
   std::string imperfection_rule;
   PathResult path;                            //!< of the imperfect frame (second order)
+  std::vector<int> path_sections;             //!< #members: the sections whose path it is (those left at the end)
   bool carried = false;                       //!< the imperfect frame found equilibrium at the design load
   std::vector<MemberForces> forces;           //!< #members: second-order forces at the design load (the worst element)
   std::vector<double> utilisation;            //!< #members, from those forces

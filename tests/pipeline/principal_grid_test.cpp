@@ -82,10 +82,10 @@ TEST(PrincipalGrid, EveryBuiltinFaceGivesAValidNet) {
     for (const auto& problem : testing::check_grid(face, g, p.grid.h)) ADD_FAILURE() << problem;
     const NetCells cells = net_cells(g);
     std::printf(
-        "[ value    ] %s principal: %zu rods, %zu cells, %d fill triangles, aligned %.1f %%, in range %.1f %%, "
-        "min angle %.1f deg\n",
-        name.c_str(), g.rods.size(), cells.cells.size(), cells.other_triangles, 100 * r.alignment.aligned_share_10deg,
-        100 * r.quality.rods_in_range, r.quality.min_angle_deg);
+        "[ value    ] %s principal: %zu rods, %zu cells, %d closed round a node, %d fill triangles, aligned %.1f %%, "
+        "in range %.1f %%, min angle %.1f deg\n",
+        name.c_str(), g.rods.size(), cells.cells.size(), cells.centred_cells, cells.other_triangles,
+        100 * r.alignment.aligned_share_10deg, 100 * r.quality.rods_in_range, r.quality.min_angle_deg);
     EXPECT_GE(cells.cells.size(), g.triangles.size() / 10) << "the net makes a good part of the grid";
     EXPECT_GE(r.quality.min_angle_deg, 15.0);
     EXPECT_EQ(r.report["grid"]["layout"], "principal");
@@ -138,11 +138,26 @@ TEST(PrincipalGrid, SunValleyFollowsBothDirections) {
   EXPECT_GE(r.alignment.aligned_share_10deg, 0.50);
   EXPECT_GE(r.alignment.aligned_share_d1_10deg, 0.2);
   EXPECT_GE(r.alignment.aligned_share_d2_10deg, 0.2);
-  // The smallest angle, 25 degrees, is met (25.1: the optimisation's node inside the
-  // slivers next to short trajectory rods, docs/meshing.md §4). Its 95 % of rods in [h_min, h_max]
-  // is not (0.92, docs/principal-grid.md); this guards what is.
-  EXPECT_GE(q.rods_in_range, 0.90);
+  // The smallest angle, 25 degrees (25.1: the optimisation's node inside the slivers next
+  // to short trajectory rods, docs/meshing.md §4), and its 95 % of rods in [h_min, h_max] (0.952:
+  // the cells too wide for a brace closed round a node inside, docs/principal-grid.md §4).
+  EXPECT_GE(q.rods_in_range, 0.95);
   EXPECT_GE(q.min_angle_deg, 25.0);
+  ASSERT_TRUE(r.net);
+  EXPECT_GT(r.net->centred_cells, 0);
+
+  // brace = "none": the cells are panels (none is centred); rods in range 0.954, aligned 0.671
+  // (the 0.85 is not met: the front's fill, docs/principal-grid.md). The panels' own
+  // invariants are checked on every built-in face (EveryBuiltinFaceGivesAValidNet).
+  p.brace = Bracing::none;
+  const GridRun none = grid_project(p, face, quiet);
+  std::printf("[ value    ] unbraced: %d rods, aligned %.1f %%, %.1f %% in range, min angle %.1f deg\n",
+              none.quality.rods, 100 * none.alignment.aligned_share_10deg, 100 * none.quality.rods_in_range,
+              none.quality.min_angle_deg);
+  EXPECT_GE(none.quality.rods_in_range, 0.95);
+  EXPECT_GE(none.alignment.aligned_share_10deg, 0.65);
+  ASSERT_TRUE(none.net);
+  EXPECT_EQ(none.net->centred_cells, 0);
 }
 
 }  // namespace

@@ -656,11 +656,65 @@ class Front {
       for (size_t j = i + 2; j < best.size(); ++j)
         if ((i > 0 || j + 1 < best.size()) && (segment(best[i], best[j]) >= 0 || segment(best[j], best[i]) >= 0))
           return false;
-    const std::vector<std::array<int, 3>> triangles = hole_triangles(best);
-    if (triangles.empty() || !is_hole(best, triangles)) return false;
+    std::vector<std::array<int, 3>> triangles = hole_triangles(best);
+    if (triangles.empty()) {
+      // No brace within h_max: a cell whose diagonals are longer than h_max has half-diagonals above
+      // h_max / 2 (at least h_min wherever h_max >= 2 h_min), so a node at its middle can join every
+      // corner with a rod in range.
+      if (!opt_.centre_wide_holes) return false;
+      triangles = centred_hole(best);
+      if (triangles.empty()) return false;
+    } else if (!is_hole(best, triangles)) {
+      return false;
+    }
     for (size_t i = 0; i < best.size(); ++i) kill(segment(best[i], best[(i + 1) % best.size()]));
     mesh_.triangles.insert(mesh_.triangles.end(), triangles.begin(), triangles.end());
     return true;
+  }
+
+  //! The hole q closed by a fan round a new node at the surface point nearest its corners' centroid:
+  //! taken (the node added, the fan returned) where every spoke is within [h_min, h_max] and every
+  //! triangle is valid and upright, else nothing is changed and the fan is empty.
+  std::vector<std::array<int, 3>> centred_hole(const std::vector<int>& q) {
+    Vec2 guess = Vec2::Zero();
+    Vec3 middle = Vec3::Zero();
+    for (int v : q) guess += mesh_.uv[v], middle += mesh_.xyz[v];
+    const double corners = static_cast<double>(q.size());
+    const Vec2 uv = face_.project(middle / corners, guess / corners);
+    Vec3 xyz, normal;
+    face_.point_and_normal(uv, xyz, normal);
+    const int c = static_cast<int>(mesh_.uv.size());
+    std::vector<std::array<int, 3>> fan;
+    for (size_t i = 0; i < q.size(); ++i) {
+      const int a = q[i], b = q[(i + 1) % q.size()];
+      const double spoke = (mesh_.xyz[a] - xyz).norm();
+      if (spoke < opt_.size.h_min || spoke > opt_.size.h_max || !(orient(mesh_.uv[a], mesh_.uv[b], uv) > uv_eps_) ||
+          !upright(a, b, xyz, normal, 0.17))
+        return {};
+      fan.push_back({a, b, c});
+    }
+    add_node(uv, xyz, normal);
+    if (is_hole(q, fan)) return fan;
+    remove_last_node();
+    return {};
+  }
+
+  void add_node(const Vec2& uv, const Vec3& xyz, const Vec3& normal) {
+    mesh_.uv.push_back(uv);
+    mesh_.xyz.push_back(xyz);
+    front_count_.push_back(0);
+    outgoing_.emplace_back();
+    in_bins_.push_back(0);
+    normal_.push_back(normal);
+  }
+
+  void remove_last_node() {
+    mesh_.uv.pop_back();
+    mesh_.xyz.pop_back();
+    front_count_.pop_back();
+    outgoing_.pop_back();
+    in_bins_.pop_back();
+    normal_.pop_back();
   }
 
   bool advance(int id) {
@@ -709,14 +763,7 @@ class Front {
         // (closing a front may need a sliver, whose normal is ill-defined; swaps mend it later).
         const double min_cos = pass < 2 ? 0.17 : 0.0;
         if (!valid(s.a, s.b, c, cand.uv, cand.xyz, is_new, d, degenerate, min_cos)) continue;
-        if (is_new) {
-          mesh_.uv.push_back(cand.uv);
-          mesh_.xyz.push_back(cand.xyz);
-          front_count_.push_back(0);
-          outgoing_.emplace_back();
-          in_bins_.push_back(0);
-          normal_.push_back(face_.normal(cand.uv));
-        }
+        if (is_new) add_node(cand.uv, cand.xyz, face_.normal(cand.uv));
         kill(id);
         mesh_.triangles.push_back({s.a, s.b, c});
         add(s.a, c, s.kind, s.layer + 1);

@@ -37,6 +37,9 @@ struct AdvancingFrontOptions {
   //! it with triangles on its corners, the diagonals as short as can be and none above h_max (a
   //! quadrilateral: its shorter diagonal, one brace per cell).
   bool close_holes = false;
+  //! A small hole with no such brace (its diagonals longer than h_max) gets a node inside, joined to
+  //! every corner by a rod within [h_min, h_max], where one can be placed (else the front fills it).
+  bool centre_wide_holes = false;
 };
 
 struct FrontMesh {

@@ -251,12 +251,7 @@ class Optimizer {
     std::vector<int> ring;
     for (int i = 0; i < static_cast<int>(m_.xyz.size()); ++i) {
       if (fixed_[i] || node_tris_[i].empty()) continue;
-      ring.clear();
-      for (int t : node_tris_[i])
-        for (int n : m_.triangles[t])
-          if (n != i) ring.push_back(n);
-      std::sort(ring.begin(), ring.end());
-      ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
+      ring_of(i, ring);
       const Vec3 old_xyz = m_.xyz[i];
       const double h = opt_.size.at(old_xyz);
       Vec3 centroid = Vec3::Zero(), spring = Vec3::Zero();
@@ -307,6 +302,27 @@ class Optimizer {
       }
     }
     return moved;
+  }
+
+  //! How many of the rods from node i to its ring lie outside [h_min, h_max] (counted where
+  //! OptimizeOptions::rods_in_range asks, else 0): the angle polish takes no move that adds one.
+  int rods_outside(int i) const {
+    if (!opt_.rods_in_range) return 0;
+    std::vector<int> ring;
+    ring_of(i, ring);
+    int n = 0;
+    for (int r : ring) n += !in_range(i, r);
+    return n;
+  }
+
+  //! The nodes joined to i by a rod, sorted, into ring.
+  void ring_of(int i, std::vector<int>& ring) const {
+    ring.clear();
+    for (int t : node_tris_[i])
+      for (int n : m_.triangles[t])
+        if (n != i) ring.push_back(n);
+    std::sort(ring.begin(), ring.end());
+    ring.erase(std::unique(ring.begin(), ring.end()), ring.end());
   }
 
   int folded_around(int i) const {
@@ -366,12 +382,17 @@ class Optimizer {
   //! kEtMargin.
   int angle_sweep() {
     double angle0 = 0, before = 0;
-    return centroid_sweep([&](int i) { return (angle0 = local_min_angle(i)) < kPoorAngle && local(i, before); },
-                          [&](int i) {
-                            double after;
-                            return local(i, after) && after < (1 + kEtMargin) * before &&
-                                   local_min_angle(i) > angle0 + 1e-9;
-                          });
+    int outside = 0;
+    return centroid_sweep(
+        [&](int i) {
+          outside = rods_outside(i);
+          return (angle0 = local_min_angle(i)) < kPoorAngle && local(i, before);
+        },
+        [&](int i) {
+          double after;
+          return local(i, after) && after < (1 + kEtMargin) * before && local_min_angle(i) > angle0 + 1e-9 &&
+                 rods_outside(i) <= outside;
+        });
   }
 
   int cost(int n, int delta) const { return std::abs(valence_[n] + delta - ideal_[n]); }
@@ -516,6 +537,11 @@ class Optimizer {
     return splits;
   }
 
+  bool in_range(int a, int b) const {
+    const double l = (m_.xyz[a] - m_.xyz[b]).norm();
+    return l >= opt_.size.h_min && l <= opt_.size.h_max;
+  }
+
   int swap_sweep(bool slivers_only = false) {
     std::map<Edge, std::array<int, 2>> edge_tris = edge_triangles();
     std::vector<std::uint8_t> touched(m_.triangles.size(), 0);
@@ -544,6 +570,9 @@ class Optimizer {
       double old_angle = std::min(angle_of(t1), angle_of(t2)), new_angle = std::min(angle_of(n1), angle_of(n2));
       const bool sliver = old_angle < kSliverAngle && new_angle > old_angle + kSliverGain;
       const bool unfolds = !upright(t1) || !upright(t2);  // the new pair is upright (above)
+      // A rod within [h_min, h_max] is not swapped for one outside, unless that unfolds the pair or
+      // opens a sliver.
+      if (opt_.rods_in_range && !unfolds && !sliver && in_range(a, b) && !in_range(c, d)) continue;
       bool better = sliver || unfolds ||
                     (!slivers_only && ((dv < 0 && new_max <= kSwapEtGrowth * old_max && new_max < kSwapEtLimit) ||
                                        (dv == 0 && p1 + p2 < q1 + q2 - 1e-9)));

@@ -20,6 +20,10 @@ struct OptimizeOptions {
   int rounds = 4;            //!< smoothing + swapping rounds
   int smoothing_sweeps = 3;  //!< smoothing sweeps per round
   bool swaps = true;
+  //! No move of the angle polish, and no swap other than one that unfolds a pair or opens a sliver,
+  //! takes a rod out of [size.h_min, size.h_max]. (The E(T) smoothing is left free: it evens lengths
+  //! already, and held to the range as well it left a 13.8 degree angle on the built-in Sun Valley.)
+  bool rods_in_range = false;
 };
 
 struct OptimizeResult {

@@ -50,6 +50,14 @@ NetCells net_cells(const Grid& grid) {
         nodes.insert(a);
         if (!edges.erase({b, a})) edges.insert({a, b});
       }
+    // A fan round one node inside: every triangle has it, and the outline has every other node.
+    std::set<int> outline;
+    for (const auto& e : edges) outline.insert(e[0]);
+    if (tris.size() >= 4 && tris.size() == edges.size() && outline.size() == edges.size() &&
+        nodes.size() == outline.size() + 1 && edges.size() <= kMaxCellSides) {
+      ++out.centred_cells;
+      continue;
+    }
     std::map<int, int> next;
     bool simple = tris.size() >= 2 && edges.size() == nodes.size() && edges.size() <= kMaxCellSides;
     for (const auto& [a, b] : edges) simple = simple && next.emplace(a, b).second;

@@ -27,6 +27,9 @@ struct NetCells {
   std::vector<std::vector<int>> cells;           //!< each cell's corners, counter-clockwise in (u,v)
   std::vector<std::vector<int>> cell_triangles;  //!< each cell's triangles (indices into grid.triangles)
   int other_triangles = 0;                       //!< triangles in no cell: the front's fill
+  //! Cells too wide for a brace closed by a fan round a node inside (AdvancingFrontOptions::
+  //! centre_wide_holes): counted here, their triangles neither in cells nor in other_triangles.
+  int centred_cells = 0;
 };
 NetCells net_cells(const Grid& grid);
 

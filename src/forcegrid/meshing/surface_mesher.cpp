@@ -216,6 +216,7 @@ SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, const Bou
   af.layer_factor = options.layer_factor_per_h * options.size.h;
   af.layer_cap = options.layer_cap;
   af.close_holes = options.close_holes;
+  af.centre_wide_holes = options.centre_wide_holes;
   progress.begin("advancing front");
   FrontMesh mesh = advance_front(face, std::move(f.uv), std::move(f.xyz), f.segments, af, progress);
   progress.end();
@@ -232,6 +233,7 @@ SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, const Bou
     OptimizeOptions oo;
     oo.size = options.size;
     oo.rounds = options.optimize_rounds;
+    oo.rods_in_range = options.rods_in_range;
     progress.begin("optimisation");
     result.optimization = optimize_mesh(
         face, mesh, optimisation_constraints(face, division, f, guide, merged, mesh.xyz.size()), oo, &progress);

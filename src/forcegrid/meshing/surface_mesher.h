@@ -19,7 +19,9 @@ struct MeshOptions {
   double boundary_kind = 10.0;  //!< v of the boundary's segments
   bool optimize = true;
   int optimize_rounds = 4;
-  bool close_holes = false;  //!< see AdvancingFrontOptions::close_holes
+  bool close_holes = false;        //!< see AdvancingFrontOptions::close_holes
+  bool centre_wide_holes = false;  //!< see AdvancingFrontOptions::centre_wide_holes
+  bool rods_in_range = false;      //!< see OptimizeOptions::rods_in_range
 };
 
 struct MeshTimings {

@@ -44,10 +44,11 @@ const char* method_name(GridLayout layout, bool membrane_free) {
 }
 
 NetFigures net_figures(const Grid& g, double cell, Bracing brace) {
-  NetFigures n{cell, brace, {}, 0};
+  NetFigures n{cell, brace, {}, 0, 0};
   if (brace == Bracing::diagonal) {
     const NetCells cells = net_cells(g);
     for (const auto& c : cells.cells) ++n.cells_by_sides[static_cast<int>(c.size())];
+    n.centred_cells = cells.centred_cells;
     n.fill_triangles = cells.other_triangles;
   } else {
     for (const auto& q : g.polygons) ++n.cells_by_sides[static_cast<int>(q.size())];
@@ -65,6 +66,7 @@ nlohmann::json net_section(const NetFigures& n) {
           {"brace", name_of(n.brace)},
           {"cells_by_sides", sides},
           {"quad_cells", quads == n.cells_by_sides.end() ? 0 : quads->second},
+          {"centred_cells", n.centred_cells},
           {"fill_triangles", n.fill_triangles}};
 }
 
@@ -104,6 +106,8 @@ GridRun grid_project(const Project& p, const Face& face, Analysis analysis, Prog
   if (principal) {
     o.mesh.size.h = cell;
     o.mesh.close_holes = true;
+    o.mesh.rods_in_range = true;
+    o.mesh.centre_wide_holes = p.brace == Bracing::diagonal;  // a panel of brace = "none" stays open
   }
   // Without membrane force there is no flow to follow: the plain grid, as `forcegrid mesh` makes it.
   const bool plain = r.trace.analysis.membrane_free || p.layout == GridLayout::plain;

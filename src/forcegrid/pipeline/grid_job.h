@@ -17,11 +17,13 @@
 namespace forcegrid {
 
 //! The principal layout's own figures: its cells by sides (counted before the braces are taken out;
-//! brace = "none": the panels) and the triangles that fill the rest.
+//! brace = "none": the panels), the cells too wide for a brace that a node inside closes, and the
+//! triangles that fill the rest.
 struct NetFigures {
   double cell_m = 0;
   Bracing brace = Bracing::diagonal;
   std::map<int, int> cells_by_sides;
+  int centred_cells = 0;
   int fill_triangles = 0;
 };
 

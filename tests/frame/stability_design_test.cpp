@@ -97,5 +97,17 @@ TEST(StabilityDesign, CombinationsDesignedAtOnceGiveWhatOneAfterTheOtherGives) {
   }
 }
 
+TEST(StabilityDesign, LargeFramesDesignOneCombinationAtATime) {
+  // Two at once on the Sun Valley at h = 2 and h = 1 (5759 and 23 508 members: 145 MB measured, and
+  // an estimated 0.6 GB, more than one); one at a time from about 43 000 members, so a 100 000-rod
+  // roof holds one design's memory; never more than the threads, never none.
+  EXPECT_EQ(designs_at_once(5759, 2), 2u);
+  EXPECT_EQ(designs_at_once(23508, 2), 2u);
+  EXPECT_EQ(designs_at_once(100000, 2), 1u);
+  EXPECT_EQ(designs_at_once(5759, 1), 1u);
+  EXPECT_EQ(designs_at_once(0, 2), 2u);
+  EXPECT_EQ(designs_at_once(100000, 0), 1u);
+}
+
 }  // namespace
 }  // namespace forcegrid

@@ -9,6 +9,7 @@
 
 #include "forcegrid/geometry/builtin_surfaces.h"
 #include "forcegrid/io/project_file.h"
+#include "forcegrid/pipeline/mesh_job.h"
 #include "meshing/grid_invariants.h"
 
 namespace forcegrid {
@@ -19,6 +20,24 @@ double distance_to_polyline(const Vec3& p, const std::vector<Vec3>& line) {
   for (size_t i = 1; i < line.size(); ++i)
     best = std::min(best, testing::point_segment_distance(p, line[i - 1], line[i]));
   return best;
+}
+
+TEST(GridJob, ARodShorterThanHalfOfHMinIsWarnedOfWithItsPlace) {
+  // The 20 m plate in three triangles, one of whose rods is 0.3 m long (h_min 1.5 m): the warning
+  // names how many, how short and where (its middle), and both causes it can have.
+  const Face plate = builtin_surface("plate");
+  Grid g;
+  g.uv = {{0, 0}, {20, 0}, {20, 20}, {0, 20}, {0.3, 0}};
+  for (const Vec2& p : g.uv) g.xyz.push_back(plate.point(p));
+  g.triangles = {{0, 4, 3}, {4, 1, 2}, {4, 2, 3}};
+  rebuild_rods(g);
+  Progress quiet;
+  const Coverage c = check_grid(plate, g, {2.0, 1.5, 3.0}, quiet);
+  EXPECT_TRUE(c.area_ok());
+  ASSERT_EQ(quiet.warnings().size(), 1u);
+  EXPECT_EQ(quiet.warnings()[0],
+            "1 rod(s) are shorter than half of h_min = 1.5 m (the shortest 0.3 m, at (0.150, 0.000, 0.000)): a detail "
+            "of the face smaller than the grid, or guide lines that meet closer than it");
 }
 
 TEST(GridJob, SunValleyMeetsTheGuidedGridBar) {

@@ -22,6 +22,17 @@ std::string span_rule(double option) {
   return rule;
 }
 
+size_t designs_at_once(int members, unsigned threads) {
+  // Each design holds its own copy of the frame, its sizing analyses, the refined and the imperfect
+  // frame and the path's factorisations: on the Sun Valley at h = 2 the second design raised the
+  // peak resident memory by 145 MB at 5759 members (about 25 kB a member).
+  constexpr double kBytesPerMember = 25e3;
+  constexpr double kExtraDesignBytes = 1024.0 * (1 << 20);
+  const double one = kBytesPerMember * std::max(members, 1);
+  const size_t fit = 1 + static_cast<size_t>(kExtraDesignBytes / one);
+  return std::max<size_t>(1, std::min<size_t>(threads, fit));
+}
+
 double plan_span(const std::vector<Vec3>& xyz) {
   double span = 0;
   for (int k = 0; k < 180; ++k) {
@@ -242,7 +253,7 @@ CombinedStability design_for_combinations(FrameModel& m, SizingResult& sizing, c
     StabilityDesign design;
     std::exception_ptr failure;
   };
-  const size_t threads = worker_threads();
+  const size_t threads = designs_at_once(static_cast<int>(m.members.size()), worker_threads());
   for (out.passes = 1; out.passes <= max_passes; ++out.passes) {
     for (size_t next = 0; next < ultimate.size();) {
       const std::vector<int> start = sections();

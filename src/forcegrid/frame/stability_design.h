@@ -13,6 +13,7 @@
 // Each member is cut into elements_per_rod elements in the linear stability analyses; the nonlinear
 // ones use one element per rod where the lowest mode is global (lambda_cr with one element within 2 %
 // of the refined value), else elements_per_rod.
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,11 @@ struct StabilityDesign {
   double seconds_path = 0;
 };
 
+//! How many of the combinations' second-order designs run at once (design_for_combinations): as
+//! many as threads, as far as those beyond the first keep within 1 GiB at an estimated 25 kB a
+//! member each (a roof of 100 000 members designs one combination at a time).
+size_t designs_at_once(int members, unsigned threads);
+
 //! The horizontal span of the nodes: the largest extent of their plan over 180 directions.
 double plan_span(const std::vector<Vec3>& xyz);
 
@@ -70,7 +76,7 @@ StabilityDesign design_for_stability(FrameModel& m, SizingResult& sizing, const 
 //! them at once (stiffening.h); second order, then design_for_stability for each in turn, sections
 //! only growing, and again for those whose design was made for sections that have changed since,
 //! until every one is of the final sections (at most max_passes). "In turn" as to the results:
-//! worker_threads() designs run at once from the same sections, and those after one that grew a
+//! designs_at_once() designs run at once from the same sections, and those after one that grew a
 //! section run again, so the results do not depend on the thread count. Returns one design per combination
 //! of loads (those of serviceability ones empty); passes: how many were made, settled: whether every
 //! design is of the final sections.

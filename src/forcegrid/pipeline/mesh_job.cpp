@@ -42,15 +42,18 @@ Coverage check_grid(const Face& face, const Grid& grid, const QualityOptions& q,
                   num(c.first_gap.x(), "%.3f") + ", " + num(c.first_gap.y(), "%.3f") + ", " +
                   num(c.first_gap.z(), "%.3f") + ")): the grid leaves a gap or a T-junction there");
   double shortest = 1e300;
+  Vec3 where = Vec3::Zero();
   int below_half = 0;
   for (const auto& r : grid.rods) {
     const double l = (grid.xyz[r[1]] - grid.xyz[r[0]]).norm();
-    shortest = std::min(shortest, l);
+    if (l < shortest) shortest = l, where = 0.5 * (grid.xyz[r[0]] + grid.xyz[r[1]]);
     below_half += l < 0.5 * q.h_min;
   }
   if (below_half > 0)
     progress.warn(std::to_string(below_half) + " rod(s) are shorter than half of h_min = " + num(q.h_min, "%g") +
-                  " m (the shortest " + num(shortest, "%.4g") + " m): the face has details smaller than the grid");
+                  " m (the shortest " + num(shortest, "%.4g") + " m, at (" + num(where.x(), "%.3f") + ", " +
+                  num(where.y(), "%.3f") + ", " + num(where.z(), "%.3f") +
+                  ")): a detail of the face smaller than the grid, or guide lines that meet closer than it");
   return c;
 }
 

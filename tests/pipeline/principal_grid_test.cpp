@@ -111,6 +111,31 @@ TEST(PrincipalGrid, EveryBuiltinFaceGivesAValidNet) {
   }
 }
 
+TEST(PrincipalGrid, LinesEndingTogetherBesideAThirdMeetOnIt) {
+  // A load the repository does not use (50 kN at one node and wind from +x on the canopy with the
+  // hole, h = 1.5 m): two lines' free ends that faced each other met at one node 0.27 m beside a
+  // third line, and the front joined the two with a 0.27 m rod (5.8 degree triangles). They meet
+  // on the third line now.
+  Project p = parse_project(
+      "[surface]\nsource = \"builtin:canopy-hole\"\n[grid]\nsize = 1.5\nlayout = \"principal\"\n"
+      "[material]\nE = 2.1e8\nnu = 0.3\nthickness = 0.1\n[[support]]\nloops = [0]\ntype = \"pinned\"\n"
+      "[[load]]\nname = \"P\"\ntype = \"point\"\nvector = [0, 0, -50]\npoint = [5, 3, 0]\n"
+      "[[load]]\nname = \"W\"\ntype = \"wind\"\nvalue = 0.8\ndirection = [1, 0, 0]\n"
+      "[combination]\nP = 1.0\nW = 1.0\n",
+      "canopy_foreign.toml");
+  const Face face = builtin_surface("canopy-hole");
+  Progress quiet;
+  const GridRun r = grid_project(p, face, quiet);
+  const Grid& g = r.guided.mesh.grid;
+  for (const auto& problem : testing::check_grid(face, g, p.grid.h)) ADD_FAILURE() << problem;
+  double shortest = 1e300;
+  for (const auto& rod : g.rods) shortest = std::min(shortest, (g.xyz[rod[1]] - g.xyz[rod[0]]).norm());
+  std::printf("[ value    ] canopy, point load and wind: %zu rods, shortest %.3f m, min angle %.1f deg\n",
+              g.rods.size(), shortest, r.quality.min_angle_deg);
+  EXPECT_GE(shortest, 0.5 * p.grid.h_min);
+  EXPECT_GE(r.quality.min_angle_deg, 12.0);
+}
+
 TEST(PrincipalGrid, SunValleyFollowsBothDirections) {
   Project p = read_project(std::string(FORCEGRID_SOURCE_DIR) + "/examples/sun_valley.toml");
   p.layout = GridLayout::principal;
@@ -146,7 +171,7 @@ TEST(PrincipalGrid, SunValleyFollowsBothDirections) {
   ASSERT_TRUE(r.net);
   EXPECT_GT(r.net->centred_cells, 0);
 
-  // brace = "none": the cells are panels (none is centred); rods in range 0.954, aligned 0.671
+  // brace = "none": the cells are panels (none is centred); rods in range 0.953, aligned 0.669
   // (the 0.85 is not met: the front's fill, docs/principal-grid.md). The panels' own
   // invariants are checked on every built-in face (EveryBuiltinFaceGivesAValidNet).
   p.brace = Bracing::none;

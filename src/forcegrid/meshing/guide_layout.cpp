@@ -505,28 +505,55 @@ int mark_crossings(const Face& face, const std::vector<Piece>& pieces, Layout& l
 //! both (a fixed point of the other piece), and end_nodes holds it; two free ends that face each
 //! other share one node (shared_end: it does not give way to a crossing next to it). Returns how many
 //! ends were carried.
+//! The point of a piece other than skip_a and skip_b nearest x, if one lies within kMergeDistance
+//! sizes: its piece j (else pieces.size()), chord b and fraction r.
+struct NearestPiece {
+  size_t j, b = 0;
+  double r = 0;
+};
+NearestPiece nearest_piece(const std::vector<Piece>& pieces, const SizeField& size, const Vec3& x, size_t skip_a,
+                           size_t skip_b) {
+  NearestPiece out{pieces.size()};
+  double best = kMergeDistance * size.at(x);
+  for (size_t j = 0; j < pieces.size(); ++j) {
+    if (j == skip_a || j == skip_b) continue;
+    const Piece& Q = pieces[j];
+    for (size_t b = 0; b < segment_count(Q); ++b) {
+      const Vec3 &q0 = Q.xyz[b], &q1 = Q.xyz[(b + 1) % Q.xyz.size()];
+      const Vec3 e = q1 - q0;
+      const double r = e.squaredNorm() > 0 ? std::clamp((x - q0).dot(e) / e.squaredNorm(), 0.0, 1.0) : 0.0;
+      if (const double d = (x - (q0 + r * e)).norm(); d < best) best = d, out = {j, b, r};
+    }
+  }
+  return out;
+}
+
 int carry_free_ends(const Face& face, const SizeField& size, const std::vector<Piece>& pieces, Layout& layout,
                     std::vector<std::vector<FixedPoint>>& fixed, std::vector<std::array<int, 2>>& end_nodes,
                     std::vector<std::array<char, 2>>& shared_end) {
   int carried = 0;
+  // A node on piece j at chord b, fraction r, a fixed point of it; or, where j already has a fixed
+  // point within kMergeDistance there, that point's node (reuse_near) or none (-1).
+  auto node_on = [&](const NearestPiece& n, bool reuse_near) {
+    const Piece& Q = pieces[n.j];
+    const std::vector<double> sq = weighted_length(Q, size);
+    const double at_q = length_at(sq, 0.0, n.b, n.r);
+    for (const FixedPoint& fp : fixed[n.j])
+      if (std::abs(length_at(sq, 0.0, fp.at) - at_q) < kMergeDistance) return reuse_near ? fp.node : -1;
+    const Vec2 uv = (1 - n.r) * Q.uv[n.b] + n.r * Q.uv[(n.b + 1) % Q.uv.size()];
+    const int node = layout.new_node(uv, face.point(face.wrap(uv)));
+    fixed[n.j].push_back({double(n.b) + n.r, node, false});
+    return node;
+  };
   for (size_t i = 0; i < pieces.size(); ++i) {
     const Piece& p = pieces[i];
     if (p.closed) continue;
     for (int side = 0; side < 2; ++side) {
       if ((side == 0 ? p.start_pin : p.end_pin) >= 0 || end_nodes[i][side] >= 0) continue;
       const Vec3& x = side == 0 ? p.xyz.front() : p.xyz.back();
-      double best = kMergeDistance * size.at(x), best_r = 0;
-      size_t best_j = pieces.size(), best_b = 0;
-      for (size_t j = 0; j < pieces.size(); ++j) {
-        if (j == i) continue;
-        const Piece& Q = pieces[j];
-        for (size_t b = 0; b < segment_count(Q); ++b) {
-          const Vec3 &q0 = Q.xyz[b], &q1 = Q.xyz[(b + 1) % Q.xyz.size()];
-          const Vec3 e = q1 - q0;
-          const double r = e.squaredNorm() > 0 ? std::clamp((x - q0).dot(e) / e.squaredNorm(), 0.0, 1.0) : 0.0;
-          if (const double d = (x - (q0 + r * e)).norm(); d < best) best = d, best_j = j, best_b = b, best_r = r;
-        }
-      }
+      const NearestPiece near = nearest_piece(pieces, size, x, i, i);
+      const size_t best_j = near.j, best_b = near.b;
+      const double best_r = near.r;
       if (best_j == pieces.size()) continue;
       const Piece& Q = pieces[best_j];
       ++carried;
@@ -538,7 +565,10 @@ int carry_free_ends(const Face& face, const SizeField& size, const std::vector<P
         int& q_end = end_nodes[best_j][q_side];
         if (q_end < 0) {
           const size_t k = q_side == 0 ? 0 : Q.uv.size() - 1;
-          q_end = layout.new_node(Q.uv[k], Q.xyz[k]);
+          // Where a third piece passes as close, the two ends meet on it (at its node there, if it
+          // has one): else they would end beside it, with a short rod across.
+          const NearestPiece third = nearest_piece(pieces, size, Q.xyz[k], i, best_j);
+          q_end = third.j < pieces.size() ? node_on(third, true) : layout.new_node(Q.uv[k], Q.xyz[k]);
           shared_end[best_j][q_side] = 1;
         }
         end_nodes[i][side] = q_end;
@@ -548,17 +578,12 @@ int carry_free_ends(const Face& face, const SizeField& size, const std::vector<P
       // Where the end would land beside a node the other piece has already (a crossing, another
       // end), joining the two would bend one of the lines, and a free end there would make
       // slivers: the piece is cut back to its last node before the end instead.
-      bool beside = false;
-      for (const FixedPoint& fp : fixed[best_j])
-        beside = beside || std::abs(length_at(sq, 0.0, fp.at) - at_q) < kMergeDistance;
-      if (beside) {
+      const int node = node_on(near, false);
+      if (node < 0) {
         --carried;
         end_nodes[i][side] = kCutBack;
         continue;
       }
-      const Vec2 uv = (1 - best_r) * Q.uv[best_b] + best_r * Q.uv[(best_b + 1) % Q.uv.size()];
-      const int node = layout.new_node(uv, face.point(face.wrap(uv)));
-      fixed[best_j].push_back({double(best_b) + best_r, node, false});
       end_nodes[i][side] = node;
     }
   }

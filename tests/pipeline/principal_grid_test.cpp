@@ -164,14 +164,14 @@ TEST(PrincipalGrid, SunValleyFollowsBothDirections) {
   EXPECT_GE(r.alignment.aligned_share_d1_10deg, 0.2);
   EXPECT_GE(r.alignment.aligned_share_d2_10deg, 0.2);
   // The smallest angle, 25 degrees (25.1: the optimisation's node inside the slivers next
-  // to short trajectory rods, docs/meshing.md §4), and its 95 % of rods in [h_min, h_max] (0.952:
+  // to short trajectory rods, docs/meshing.md §4), and its 95 % of rods in [h_min, h_max] (0.954:
   // the cells too wide for a brace closed round a node inside, docs/principal-grid.md §4).
   EXPECT_GE(q.rods_in_range, 0.95);
   EXPECT_GE(q.min_angle_deg, 25.0);
   ASSERT_TRUE(r.net);
   EXPECT_GT(r.net->centred_cells, 0);
 
-  // brace = "none": the cells are panels (none is centred); rods in range 0.953, aligned 0.669
+  // brace = "none": the cells are panels (none is centred); rods in range 0.957, aligned 0.672
   // (the 0.85 is not met: the front's fill, docs/principal-grid.md). The panels' own
   // invariants are checked on every built-in face (EveryBuiltinFaceGivesAValidNet).
   p.brace = Bracing::none;
@@ -183,6 +183,22 @@ TEST(PrincipalGrid, SunValleyFollowsBothDirections) {
   EXPECT_GE(none.alignment.aligned_share_10deg, 0.65);
   ASSERT_TRUE(none.net);
   EXPECT_EQ(none.net->centred_cells, 0);
+
+  // Under the example's own guiding combination (0.81 G + 0.83 W): 25.1 degrees and 0.951 in range
+  // since the net's lines keep 0.65 cells clear of the boundary (24.1 degrees at 0.6: a thin cell
+  // between the boundary and a line 1.25 m from it); aligned 0.491, below the 0.50
+  // (docs/principal-grid.md: the trade of the centred cells).
+  Project example = read_project(std::string(FORCEGRID_SOURCE_DIR) + "/examples/sun_valley.toml");
+  example.layout = GridLayout::principal;
+  const GridRun own = grid_project(example, face, quiet);
+  std::printf(
+      "[ value    ] the example's combination: %d rods, aligned %.1f %%, %.1f %% in range, min angle %.1f deg\n",
+      own.quality.rods, 100 * own.alignment.aligned_share_10deg, 100 * own.quality.rods_in_range,
+      own.quality.min_angle_deg);
+  for (const auto& problem : testing::check_grid(face, own.guided.mesh.grid, example.grid.h)) ADD_FAILURE() << problem;
+  EXPECT_GE(own.quality.min_angle_deg, 25.0);
+  EXPECT_GE(own.quality.rods_in_range, 0.95);
+  EXPECT_GE(own.alignment.aligned_share_10deg, 0.48);
 }
 
 }  // namespace

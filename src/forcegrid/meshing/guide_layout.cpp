@@ -12,10 +12,9 @@
 namespace forcegrid {
 namespace {
 
-constexpr double kBoundaryClearance = 0.6;  //!< samples closer than this many sizes to the boundary are cut
-constexpr double kMinPiece = 0.75;          //!< shorter pieces (in sizes) guide nothing
-constexpr double kMergeDistance = 0.5;      //!< fixed points closer than this many sizes become one
-constexpr int kCutBack = -2;                //!< an end node that is none: the piece ends at its last node before it
+constexpr double kMinPiece = 0.75;      //!< shorter pieces (in sizes) guide nothing
+constexpr double kMergeDistance = 0.5;  //!< fixed points closer than this many sizes become one
+constexpr int kCutBack = -2;            //!< an end node that is none: the piece ends at its last node before it
 
 //! A stretch of a guide curve inside the domain, with its dense samples.
 struct Piece {
@@ -197,21 +196,21 @@ bool runs_along_seam(const Face& face, const BoundaryLocator& locator, const Pie
   return std::abs(t.dot(seam)) >= std::cos(M_PI / 6) * t.norm() * seam.norm() && seam.norm() > 0;
 }
 
-//! Cuts a piece where it comes closer than kBoundaryClearance sizes to the boundary, or runs along a
+//! Cuts a piece where it comes closer than `clearance` sizes to the boundary, or runs along a
 //! seam as close. An end that runs into the boundary (heading within 60 degrees of the nearest
 //! boundary point) is carried onto it and pinned there.
 std::vector<Piece> trim_at_boundary(const Face& face, const Piece& piece, const BoundaryLocator& locator,
-                                    const SizeField& size, std::vector<BoundaryPin>& pins) {
+                                    const SizeField& size, double clearance, std::vector<BoundaryPin>& pins) {
   const size_t n = piece.xyz.size();
   std::vector<char> along_seam(n);
   for (size_t i = 0; i < n; ++i)
-    along_seam[i] = runs_along_seam(face, locator, piece, i, kBoundaryClearance * size.at(piece.xyz[i]));
+    along_seam[i] = runs_along_seam(face, locator, piece, i, clearance * size.at(piece.xyz[i]));
   // Where the piece ends on a pin of the seam it crosses the seam there: the stretch near the seam
   // that leads to that end is the crossing, not a run along the seam, if it is no longer than a
   // crossing at 15 degrees stays within the clearance (clearance / sin 15 degrees) and the piece
   // leaves the seam after it. A piece that zigzags along the seam from pin to pin is cut.
   auto spare_crossing = [&](size_t i, long step) {
-    const double reach = kBoundaryClearance * size.at(piece.xyz[i]) / std::sin(M_PI / 12);
+    const double reach = clearance * size.at(piece.xyz[i]) / std::sin(M_PI / 12);
     double s = 0;
     long k = static_cast<long>(i);
     for (; k >= 0 && k < static_cast<long>(n) && along_seam[k]; k += step)
@@ -224,14 +223,14 @@ std::vector<Piece> trim_at_boundary(const Face& face, const Piece& piece, const 
   std::vector<char> keep(n);
   for (size_t i = 0; i < n; ++i) {
     bool pinned_end = (i == 0 && piece.start_pin >= 0) || (i + 1 == n && piece.end_pin >= 0);
-    keep[i] = pinned_end ||
-              (locator.nearest(piece.xyz[i]).distance >= kBoundaryClearance * size.at(piece.xyz[i]) && !along_seam[i]);
+    keep[i] =
+        pinned_end || (locator.nearest(piece.xyz[i]).distance >= clearance * size.at(piece.xyz[i]) && !along_seam[i]);
   }
   return cut_piece(piece, keep, [&](Piece& out, const Piece& p, size_t at, size_t inward, bool front) {
     BoundaryHit hit = locator.nearest(p.xyz[at]);
     Vec3 heading = p.xyz[at] - p.xyz[inward], to_boundary = hit.xyz - p.xyz[at];
     // Only an end cut for the boundary's clearance (not one cut along a seam) goes onto the boundary.
-    if (hit.loop < 0 || hit.distance > 1.5 * kBoundaryClearance * size.at(p.xyz[at]) || heading.norm() == 0 ||
+    if (hit.loop < 0 || hit.distance > 1.5 * clearance * size.at(p.xyz[at]) || heading.norm() == 0 ||
         to_boundary.dot(heading) < 0.5 * heading.norm() * to_boundary.norm())
       return;
     int pin = static_cast<int>(pins.size());
@@ -299,16 +298,17 @@ class SegmentBuckets {
   std::unordered_map<long long, std::vector<int>> cells_;
 };
 
-//! Cuts a piece where it runs alongside an earlier piece closer than kBoundaryClearance sizes (two
+//! Cuts a piece where it runs alongside an earlier piece closer than `clearance` sizes (two
 //! families nearly parallel, or curves the user drew close): the rods between would be slivers.
-std::vector<Piece> keep_clear_of(const Piece& piece, const SegmentBuckets& kept, const SizeField& size) {
+std::vector<Piece> keep_clear_of(const Piece& piece, const SegmentBuckets& kept, const SizeField& size,
+                                 double clearance) {
   const size_t n = piece.xyz.size();
   std::vector<char> keep(n, 1);
   for (size_t i = 0; i < n; ++i) {
     size_t prev = i > 0 ? i - 1 : (piece.closed ? n - 1 : i), next = i + 1 < n ? i + 1 : (piece.closed ? 0 : i);
     Vec3 t = piece.xyz[next] - piece.xyz[prev];
     if (t.norm() == 0) continue;
-    keep[i] = !kept.runs_along(piece.xyz[i], t, kBoundaryClearance * size.at(piece.xyz[i]));
+    keep[i] = !kept.runs_along(piece.xyz[i], t, clearance * size.at(piece.xyz[i]));
   }
   return cut_piece(piece, keep, [](Piece&, const Piece&, size_t, size_t, bool) {});
 }
@@ -593,15 +593,15 @@ int carry_free_ends(const Face& face, const SizeField& size, const std::vector<P
 //! The curves' pieces the layout keeps: split at seams, trimmed at the boundary, clear of the
 //! pieces of the curves before (out counts the ones too short to keep).
 std::vector<Piece> layout_pieces(const Face& face, const BoundaryLocator& locator, const SizeField& size,
-                                 const std::vector<GuideCurve>& curves, GuideLayout& out) {
+                                 double clearance, const std::vector<GuideCurve>& curves, GuideLayout& out) {
   std::vector<Piece> pieces;
   SegmentBuckets kept(size.h);
   for (const GuideCurve& c : curves) {
     if (c.uv.size() < 2) continue;
     std::vector<Piece> of_curve;
     for (const Piece& p : split_at_seams(face, locator, c, out.pins))
-      for (const Piece& q : trim_at_boundary(face, p, locator, size, out.pins))
-        for (Piece& r : keep_clear_of(q, kept, size)) {
+      for (const Piece& q : trim_at_boundary(face, p, locator, size, clearance, out.pins))
+        for (Piece& r : keep_clear_of(q, kept, size, clearance)) {
           std::vector<double> s = weighted_length(r, size);
           double length = s.back() + (r.closed ? (r.xyz.back() - r.xyz.front()).norm() / size.at(r.xyz[0]) : 0.0);
           if (r.uv.size() < 2 || length < kMinPiece) {
@@ -664,12 +664,13 @@ std::vector<int> open_chain(const Piece& p, size_t i, std::vector<FixedPoint> f,
 
 }  // namespace
 
-GuideLayout lay_out_guides(const Face& face, const SizeField& size, const std::vector<GuideCurve>& curves) {
+GuideLayout lay_out_guides(const Face& face, const SizeField& size, const std::vector<GuideCurve>& curves,
+                           double clearance) {
   const double spacing = std::max(1e-9, size.h_min / 8.0);
   BoundaryLocator locator(face, spacing);
   Layout layout(face, size);
   GuideLayout& out = layout.out;
-  std::vector<Piece> pieces = layout_pieces(face, locator, size, curves, out);
+  std::vector<Piece> pieces = layout_pieces(face, locator, size, clearance, curves, out);
 
   std::vector<std::vector<FixedPoint>> fixed(pieces.size());
   out.crossings = mark_crossings(face, pieces, layout, fixed);

@@ -34,6 +34,9 @@ struct GuideLayout {
   int dropped_pieces = 0;  //!< pieces left out: shorter than 0.75 h, or crossing an earlier piece
 };
 
-GuideLayout lay_out_guides(const Face& face, const SizeField& size, const std::vector<GuideCurve>& curves);
+//! clearance: how close, in sizes, a curve may run to the boundary, along a seam or alongside an
+//! earlier curve before it is cut there.
+GuideLayout lay_out_guides(const Face& face, const SizeField& size, const std::vector<GuideCurve>& curves,
+                           double clearance = 0.6);
 
 }  // namespace forcegrid

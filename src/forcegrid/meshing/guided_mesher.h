@@ -15,6 +15,7 @@ struct GuidedMeshOptions {
   double trajectory_kind = 0.0;  //!< v of segments advanced from a trajectory
   double boundary_kind = 10.0;   //!< v of segments advanced from the boundary
   double layer_factor = 10.0;    //!< R [m]
+  double clearance = 0.6;        //!< lay_out_guides' clearance [sizes]
 };
 
 struct GuidedMesh {

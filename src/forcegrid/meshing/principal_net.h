@@ -20,6 +20,15 @@ double principal_cell_size(const SizeField& size);
 constexpr double kNetSpacingMargin = 1.13;
 double principal_stop_ratio(const SizeField& size);
 
+//! How close, in cells, a line of the net may run to the boundary, a seam or another line before it
+//! is cut there (lay_out_guides' clearance; the guided layout keeps 0.6). 0.65 cells, 1.31 m at
+//! h = 2 in [1.5, 3]: a line kept closer makes rods shorter than h_min across to the boundary and
+//! thin cells. Measured on the Sun Valley (docs/principal-grid.md), 0.6 / 0.65 / 0.7 / 0.75: rods
+//! in range 0.952 / 0.954 / 0.955 / 0.957 and aligned 0.501 / 0.501 / 0.501 / 0.499 in the paper's
+//! case; min angle 24.1 / 25.1 / 25.1 / 25.1 degrees under the example's combination; on the
+//! built-in Sun Valley under self-weight and snow 20.1 / 21.5 / 14.7 degrees (0.6 / 0.65 / 0.7).
+constexpr double kNetClearance = 0.65;
+
 //! The cells of a braced net: clusters of triangles joined across interior rods (braces) with no
 //! node inside, outlined by trajectory and boundary rods, of 4 to kMaxCellSides sides.
 constexpr size_t kMaxCellSides = 6;

@@ -108,6 +108,7 @@ GridRun grid_project(const Project& p, const Face& face, Analysis analysis, Prog
     o.mesh.close_holes = true;
     o.mesh.rods_in_range = true;
     o.mesh.centre_wide_holes = p.brace == Bracing::diagonal;  // a panel of brace = "none" stays open
+    o.clearance = kNetClearance;
   }
   // Without membrane force there is no flow to follow: the plain grid, as `forcegrid mesh` makes it.
   const bool plain = r.trace.analysis.membrane_free || p.layout == GridLayout::plain;

@@ -500,11 +500,6 @@ int mark_crossings(const Face& face, const std::vector<Piece>& pieces, Layout& l
   return crossings;
 }
 
-//! A free end that stops short of another piece (a trajectory stopped by the spacing rule just before
-//! it would cross, or meet, another) is carried onto it: the nearest point there becomes a node of
-//! both (a fixed point of the other piece), and end_nodes holds it; two free ends that face each
-//! other share one node (shared_end: it does not give way to a crossing next to it). Returns how many
-//! ends were carried.
 //! The point of a piece other than skip_a and skip_b nearest x, if one lies within kMergeDistance
 //! sizes: its piece j (else pieces.size()), chord b and fraction r.
 struct NearestPiece {
@@ -528,6 +523,11 @@ NearestPiece nearest_piece(const std::vector<Piece>& pieces, const SizeField& si
   return out;
 }
 
+//! A free end that stops short of another piece (a trajectory stopped by the spacing rule just before
+//! it would cross, or meet, another) is carried onto it: the nearest point there becomes a node of
+//! both (a fixed point of the other piece), and end_nodes holds it; two free ends that face each
+//! other share one node (shared_end: it does not give way to a crossing next to it), on a third piece
+//! where one passes as close. Returns how many ends were carried.
 int carry_free_ends(const Face& face, const SizeField& size, const std::vector<Piece>& pieces, Layout& layout,
                     std::vector<std::vector<FixedPoint>>& fixed, std::vector<std::array<int, 2>>& end_nodes,
                     std::vector<std::array<char, 2>>& shared_end) {

@@ -552,8 +552,7 @@ int carry_free_ends(const Face& face, const SizeField& size, const std::vector<P
       if ((side == 0 ? p.start_pin : p.end_pin) >= 0 || end_nodes[i][side] >= 0) continue;
       const Vec3& x = side == 0 ? p.xyz.front() : p.xyz.back();
       const NearestPiece near = nearest_piece(pieces, size, x, i, i);
-      const size_t best_j = near.j, best_b = near.b;
-      const double best_r = near.r;
+      const auto& [best_j, best_b, best_r] = near;
       if (best_j == pieces.size()) continue;
       const Piece& Q = pieces[best_j];
       ++carried;

@@ -385,8 +385,9 @@ class Optimizer {
     int outside = 0;
     return centroid_sweep(
         [&](int i) {
-          outside = rods_outside(i);
-          return (angle0 = local_min_angle(i)) < kPoorAngle && local(i, before);
+          if (!((angle0 = local_min_angle(i)) < kPoorAngle && local(i, before))) return false;
+          outside = rods_outside(i);  // only for the nodes the polish moves: a ring each
+          return true;
         },
         [&](int i) {
           double after;
@@ -409,14 +410,6 @@ class Optimizer {
     return out;
   }
 
-  //! Slivers the swaps left (run after them): a triangle with an angle below kSliverAngle, typically
-  //! on a short locked rod (a trajectory) or boundary rod with its apex far across the cell. The
-  //! triangle and its neighbours across its other two sides, where those are free rods, make a
-  //! cavity; a node inside it, joined to its outline, replaces them. The node starts at the
-  //! outline's centroid (on the surface) and moves by a pattern search to where the star's smallest
-  //! angle is widest; the star is taken when every triangle is upright, of E(T) below kSwapEtLimit,
-  //! and its smallest angle is kSliverGain wider than the cavity's, or wider and at least
-  //! kSliverAngle. Returns the nodes added.
   //! The cavity round sliver t (its shortest side p q, apex r): t and its neighbours across q r and
   //! r p where those are free rods, with its outline counter-clockwise (p, q, [the far node across
   //! q r], r, [across r p]) and the apex r. False where a neighbour was changed in this pass
@@ -483,6 +476,14 @@ class Optimizer {
     return best_angle;
   }
 
+  //! Slivers the swaps left (run after them): a triangle with an angle below kSliverAngle, typically
+  //! on a short locked rod (a trajectory) or boundary rod with its apex far across the cell. The
+  //! triangle and its neighbours across its other two sides, where those are free rods, make a
+  //! cavity; a node inside it, joined to its outline, replaces them. The node starts at the
+  //! outline's centroid (on the surface) and moves by a pattern search to where the star's smallest
+  //! angle is widest; the star is taken when every triangle is upright, of E(T) below kSwapEtLimit,
+  //! and its smallest angle is kSliverGain wider than the cavity's, or wider and at least
+  //! kSliverAngle. Returns the nodes added.
   int split_slivers() {
     std::map<Edge, std::array<int, 2>> edge_tris = edge_triangles();
     std::vector<std::uint8_t> touched(m_.triangles.size(), 0);

@@ -171,16 +171,18 @@ TEST(PrincipalGrid, SunValleyFollowsBothDirections) {
   ASSERT_TRUE(r.net);
   EXPECT_GT(r.net->centred_cells, 0);
 
-  // brace = "none": the cells are panels (none is centred); rods in range 0.957, aligned 0.672
-  // (the 0.85 is not met: the front's fill, docs/principal-grid.md). The panels' own
-  // invariants are checked on every built-in face (EveryBuiltinFaceGivesAValidNet).
+  // brace = "none": the cells are panels (none is centred), a cell too wide for a brace one panel
+  // too; the bars are 0.85 aligned and 0.95 in range (0.865 and 0.962, docs/principal-
+  // grid.md). The panels' own invariants are checked on every built-in face
+  // (EveryBuiltinFaceGivesAValidNet).
   p.brace = Bracing::none;
   const GridRun none = grid_project(p, face, quiet);
   std::printf("[ value    ] unbraced: %d rods, aligned %.1f %%, %.1f %% in range, min angle %.1f deg\n",
               none.quality.rods, 100 * none.alignment.aligned_share_10deg, 100 * none.quality.rods_in_range,
               none.quality.min_angle_deg);
   EXPECT_GE(none.quality.rods_in_range, 0.95);
-  EXPECT_GE(none.alignment.aligned_share_10deg, 0.65);
+  EXPECT_GE(none.alignment.aligned_share_10deg, 0.85);
+  EXPECT_GE(none.quality.min_angle_deg, 25.0);
   ASSERT_TRUE(none.net);
   EXPECT_EQ(none.net->centred_cells, 0);
 

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <functional>
 #include <limits>
 #include <queue>
 #include <sstream>
@@ -12,6 +11,7 @@
 #include <utility>
 
 #include "forcegrid/core/errors.h"
+#include "forcegrid/meshing/panel_corner.h"
 #include "forcegrid/meshing/quality.h"
 
 namespace forcegrid {
@@ -20,9 +20,6 @@ namespace {
 //! A new node closer than this multiple of the target size to a front node is refused: the
 //! triangle then closes on the existing node, which keeps converging fronts from making short rods.
 constexpr double kNodeClearance = 0.75;
-
-//! The most sides of a hole that AdvancingFrontOptions::close_holes closes without a new node.
-constexpr int kMaxHoleSides = 6;
 
 //! Where a front segment cannot advance, the triangles with a corner within kRecoveryRadius target
 //! sizes of it (times the number of tries there) are taken out and that patch meshed again, at most
@@ -194,6 +191,7 @@ class Front {
   }
 
   FrontMesh run(Progress& progress) {
+    input_segments_ = segments_.size();
     const double expected = std::max(1.0, expected_triangles(face_.area(), opt_.size.h));
     const size_t limit = static_cast<size_t>(20.0 * expected_triangles(face_.area(), opt_.size.h_min)) + 10000;
     size_t steps = 0;
@@ -258,6 +256,7 @@ class Front {
   int recoveries_ = 0;
   std::vector<std::pair<Vec3, int>> recovered_at_;  //!< where recoveries were made, and how often there
   size_t input_nodes_ = 0;
+  size_t input_segments_ = 0;  //!< the segments given (boundary and constraints), before the front's own
 
   //! Takes out the triangles with a corner near the segment that could not advance (the radius grows
   //! with each try at the same place) and puts their sides back into the front, constraint sides on
@@ -550,8 +549,9 @@ class Front {
   //! Triangles that close the hole bounded by the front cycle q (counter-clockwise in (u,v)) without
   //! a new node: of the triangulations whose triangles are counter-clockwise, hold no corner of the
   //! hole and face the way the surface does, the one of least total diagonal length in 3D, every
-  //! diagonal at most h_max (dynamic programming over the polygon). Empty if there is none.
-  std::vector<std::array<int, 3>> hole_triangles(const std::vector<int>& q) const {
+  //! diagonal at most h_max unless any_length (dynamic programming over the polygon). Empty if there
+  //! is none.
+  std::vector<std::array<int, 3>> hole_triangles(const std::vector<int>& q, bool any_length) const {
     const int k = static_cast<int>(q.size());
     auto uv = [&](int i) -> const Vec2& { return mesh_.uv[q[i]]; };
     auto triangle_ok = [&](int i, int j, int l) {
@@ -567,7 +567,7 @@ class Front {
     auto diagonal = [&](int i, int j) {
       if (j == i + 1 || (i == 0 && j == k - 1)) return 0.0;  // a side of the hole
       const double len = (mesh_.xyz[q[i]] - mesh_.xyz[q[j]]).norm();
-      return len <= opt_.size.h_max ? len : inf;
+      return len <= opt_.size.h_max || any_length ? len : inf;
     };
     // cost[i][j]: the best triangulation of the polygon q[i..j] closed by the chord i-j.
     std::vector<std::vector<double>> cost(k, std::vector<double>(k, inf));
@@ -626,37 +626,46 @@ class Front {
     return ok;
   }
 
-  //! Closes the base a->b where it bounds a small hole of the front (4 to kMaxHoleSides sides, a
+  //! Closes the base a->b where it bounds a small hole of the front (4 to max_hole_sides sides, a
   //! cell of the principal net) with triangles on its corners only, by hole_triangles.
   bool close_hole(int id) {
     const int a = segments_[id].a;
-    std::vector<int> cycle{a, segments_[id].b};
-    std::vector<int> best;
-    // Depth-first along front segments for the shortest cycle back to a.
-    std::function<void()> walk = [&]() {
-      if (!best.empty() && cycle.size() >= best.size()) return;
-      for (int sid : outgoing_[cycle.back()]) {
+    // The face of the front to the left of a -> b: at each node the segment that turns most to the
+    // left, until it comes back to a (a hole) or has more sides than a hole may have.
+    const size_t max_sides = static_cast<size_t>(opt_.max_hole_sides);
+    std::vector<int> best{a, segments_[id].b};
+    while (true) {
+      const int u = best[best.size() - 2], v = best.back();
+      const Vec2 in = mesh_.uv[v] - mesh_.uv[u];
+      int next = -1;
+      double most = -4.0;
+      for (int sid : outgoing_[v]) {
         const Segment& s = segments_[sid];
-        if (!s.alive) continue;
-        if (s.b == a && cycle.size() >= 4) {
-          best = cycle;
-          return;
-        }
-        if (cycle.size() >= static_cast<size_t>(kMaxHoleSides) ||
-            std::find(cycle.begin(), cycle.end(), s.b) != cycle.end())
-          continue;
-        cycle.push_back(s.b);
-        walk();
-        cycle.pop_back();
+        if (!s.alive || s.b == u) continue;
+        const Vec2 out = mesh_.uv[s.b] - mesh_.uv[v];
+        const double turn = std::atan2(in.x() * out.y() - in.y() * out.x(), in.dot(out));
+        if (turn > most) most = turn, next = s.b;
       }
-    };
-    walk();
-    if (best.empty()) return false;
+      if (next < 0) return false;
+      if (next == a) break;
+      if (best.size() >= max_sides || std::find(best.begin(), best.end(), next) != best.end()) return false;
+      best.push_back(next);
+    }
+    if (best.size() < 4) return false;
     for (size_t i = 0; i < best.size(); ++i)  // a diagonal that is front itself: the cycle is no hole
       for (size_t j = i + 2; j < best.size(); ++j)
         if ((i > 0 || j + 1 < best.size()) && (segment(best[i], best[j]) >= 0 || segment(best[j], best[i]) >= 0))
           return false;
-    std::vector<std::array<int, 3>> triangles = hole_triangles(best);
+    // A cell of the net (every side given: boundary or trajectory) whose braces go afterwards may
+    // take diagonals of any length, if it makes a panel without a reflex corner; a hole the front
+    // made keeps them within h_max.
+    bool net_cell = opt_.braces_any_length;
+    for (size_t i = 0; i < best.size() && net_cell; ++i) {
+      const int u = best[(i + best.size() - 1) % best.size()], v = best[i], w = best[(i + 1) % best.size()];
+      net_cell = static_cast<size_t>(segment(v, w)) < input_segments_ &&
+                 inner_angle(mesh_.xyz[u], mesh_.xyz[v], mesh_.xyz[w], normal_[v]) <= kMaxPanelAngle;
+    }
+    std::vector<std::array<int, 3>> triangles = hole_triangles(best, net_cell);
     if (triangles.empty()) {
       // No brace within h_max: a cell whose diagonals are longer than h_max has half-diagonals above
       // h_max / 2 (at least h_min wherever h_max >= 2 h_min), so a node at its middle can join every

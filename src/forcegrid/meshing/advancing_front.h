@@ -33,13 +33,17 @@ struct AdvancingFrontOptions {
   int layer_cap = 1 << 30;
   //! Existing front nodes within this multiple of the target size of the base midpoint are candidates.
   double search_radius = 1.6;
-  //! A base that bounds a small hole of the front (4 to 6 sides: a cell of the principal net) closes
-  //! it with triangles on its corners, the diagonals as short as can be and none above h_max (a
-  //! quadrilateral: its shorter diagonal, one brace per cell).
+  //! A base that bounds a small hole of the front (4 to max_hole_sides sides: a cell of the principal
+  //! net) closes it with triangles on its corners, the diagonals as short as can be and none above
+  //! h_max (a quadrilateral: its shorter diagonal, one brace per cell).
   bool close_holes = false;
+  int max_hole_sides = 6;
   //! A small hole with no such brace (its diagonals longer than h_max) gets a node inside, joined to
   //! every corner by a rod within [h_min, h_max], where one can be placed (else the front fills it).
   bool centre_wide_holes = false;
+  //! The braces are taken out afterwards (the principal net's brace = "none"): a small hole is closed
+  //! on its corners whatever the length of its diagonals, so that it stays one panel, never filled.
+  bool braces_any_length = false;
 };
 
 struct FrontMesh {

@@ -527,10 +527,11 @@ NearestPiece nearest_piece(const std::vector<Piece>& pieces, const SizeField& si
 //! it would cross, or meet, another) is carried onto it: the nearest point there becomes a node of
 //! both (a fixed point of the other piece), and end_nodes holds it; two free ends that face each
 //! other share one node (shared_end: it does not give way to a crossing next to it), on a third piece
-//! where one passes as close. Returns how many ends were carried.
-int carry_free_ends(const Face& face, const SizeField& size, const std::vector<Piece>& pieces, Layout& layout,
-                    std::vector<std::vector<FixedPoint>>& fixed, std::vector<std::array<int, 2>>& end_nodes,
-                    std::vector<std::array<char, 2>>& shared_end) {
+//! where one passes as close; an end near no piece is cut back where cut_free_ends asks. Returns how
+//! many ends were carried.
+int carry_free_ends(const Face& face, const SizeField& size, const std::vector<Piece>& pieces, bool cut_free_ends,
+                    Layout& layout, std::vector<std::vector<FixedPoint>>& fixed,
+                    std::vector<std::array<int, 2>>& end_nodes, std::vector<std::array<char, 2>>& shared_end) {
   int carried = 0;
   // A node on piece j at chord b, fraction r, a fixed point of it; or, where j already has a fixed
   // point within kMergeDistance there, that point's node (reuse_near) or none (-1).
@@ -553,7 +554,10 @@ int carry_free_ends(const Face& face, const SizeField& size, const std::vector<P
       const Vec3& x = side == 0 ? p.xyz.front() : p.xyz.back();
       const NearestPiece near = nearest_piece(pieces, size, x, i, i);
       const auto& [best_j, best_b, best_r] = near;
-      if (best_j == pieces.size()) continue;
+      if (best_j == pieces.size()) {
+        if (cut_free_ends) end_nodes[i][side] = kCutBack;
+        continue;
+      }
       const Piece& Q = pieces[best_j];
       ++carried;
       // Two free ends that face each other meet at one node, the end of both (neither gives way).
@@ -664,7 +668,7 @@ std::vector<int> open_chain(const Piece& p, size_t i, std::vector<FixedPoint> f,
 }  // namespace
 
 GuideLayout lay_out_guides(const Face& face, const SizeField& size, const std::vector<GuideCurve>& curves,
-                           double clearance) {
+                           double clearance, bool cut_free_ends) {
   const double spacing = std::max(1e-9, size.h_min / 8.0);
   BoundaryLocator locator(face, spacing);
   Layout layout(face, size);
@@ -676,7 +680,7 @@ GuideLayout lay_out_guides(const Face& face, const SizeField& size, const std::v
 
   std::vector<std::array<int, 2>> end_nodes(pieces.size(), {-1, -1});
   std::vector<std::array<char, 2>> shared_end(pieces.size(), {0, 0});
-  out.carried_ends = carry_free_ends(face, size, pieces, layout, fixed, end_nodes, shared_end);
+  out.carried_ends = carry_free_ends(face, size, pieces, cut_free_ends, layout, fixed, end_nodes, shared_end);
 
   // Each piece: its fixed points in order, close ones joined, the spans between divided.
   std::vector<std::vector<int>> chains;

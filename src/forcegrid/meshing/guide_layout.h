@@ -35,8 +35,10 @@ struct GuideLayout {
 };
 
 //! clearance: how close, in sizes, a curve may run to the boundary, along a seam or alongside an
-//! earlier curve before it is cut there.
+//! earlier curve before it is cut there. cut_free_ends: an end that meets nothing (no other curve
+//! within 0.5 h) is cut back to the last node before it (the principal net: no line ends inside a
+//! cell), else it stays a free end and the front meshes round it.
 GuideLayout lay_out_guides(const Face& face, const SizeField& size, const std::vector<GuideCurve>& curves,
-                           double clearance = 0.6);
+                           double clearance = 0.6, bool cut_free_ends = false);
 
 }  // namespace forcegrid

@@ -8,7 +8,7 @@ namespace forcegrid {
 GuidedMesh mesh_surface_guided(const Face& face, const GuidedMeshOptions& o, const std::vector<GuideCurve>& curves,
                                Progress& progress) {
   check_size(face, o.mesh.size);
-  const GuideLayout layout = lay_out_guides(face, o.mesh.size, curves, o.clearance);
+  const GuideLayout layout = lay_out_guides(face, o.mesh.size, curves, o.clearance, o.cut_free_ends);
   const BoundaryDivision division = divide_boundary(face, o.mesh.size, layout.pins);
 
   // Constraint nodes: the layout's nodes that some chain uses; pinned ones are boundary nodes.

@@ -16,6 +16,7 @@ struct GuidedMeshOptions {
   double boundary_kind = 10.0;   //!< v of segments advanced from the boundary
   double layer_factor = 10.0;    //!< R [m]
   double clearance = 0.6;        //!< lay_out_guides' clearance [sizes]
+  bool cut_free_ends = false;    //!< lay_out_guides' cut_free_ends
 };
 
 struct GuidedMesh {

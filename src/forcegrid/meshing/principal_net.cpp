@@ -6,6 +6,7 @@
 #include <set>
 
 #include "forcegrid/core/union_find.h"
+#include "forcegrid/meshing/panel_corner.h"
 
 namespace forcegrid {
 
@@ -38,6 +39,7 @@ NetCells net_cells(const Grid& grid) {
   std::map<int, std::vector<int>> members;  // by representative, in triangle order
   for (size_t t = 0; t < grid.triangles.size(); ++t) members[clusters.find(static_cast<int>(t))].push_back(t);
 
+  const std::vector<Vec3> normals = node_normals(grid);
   NetCells out;
   for (const auto& [rep, tris] : members) {
     // The cluster's outline: its triangles' edges that no other of its triangles has, a -> b as
@@ -71,6 +73,10 @@ NetCells net_cells(const Grid& grid) {
         cycle.push_back(it->second);
       }
       simple = cycle.size() == edges.size();
+      for (size_t k = 0; k < cycle.size() && simple; ++k) {  // a panel without a reflex corner
+        const int u = cycle[(k + cycle.size() - 1) % cycle.size()], v = cycle[k], w = cycle[(k + 1) % cycle.size()];
+        simple = inner_angle(grid.xyz[u], grid.xyz[v], grid.xyz[w], normals[v]) <= kMaxPanelAngle;
+      }
     }
     if (simple) {
       out.cells.push_back(std::move(cycle));

@@ -30,8 +30,10 @@ double principal_stop_ratio(const SizeField& size);
 constexpr double kNetClearance = 0.65;
 
 //! The cells of a braced net: clusters of triangles joined across interior rods (braces) with no
-//! node inside, outlined by trajectory and boundary rods, of 4 to kMaxCellSides sides.
-constexpr size_t kMaxCellSides = 6;
+//! node inside and no reflex corner, outlined by trajectory and boundary rods, of 4 to kMaxCellSides
+//! sides. Most have four corners: the other sides are cut by a division of a long side, a line
+//! ending on it, or a line cut back (two cells in one). The front closes holes of as many sides.
+constexpr int kMaxCellSides = 10;
 struct NetCells {
   std::vector<std::vector<int>> cells;           //!< each cell's corners, counter-clockwise in (u,v)
   std::vector<std::vector<int>> cell_triangles;  //!< each cell's triangles (indices into grid.triangles)

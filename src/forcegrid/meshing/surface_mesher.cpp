@@ -216,7 +216,9 @@ SurfaceMesh mesh_surface(const Face& face, const MeshOptions& options, const Bou
   af.layer_factor = options.layer_factor_per_h * options.size.h;
   af.layer_cap = options.layer_cap;
   af.close_holes = options.close_holes;
+  af.max_hole_sides = options.max_hole_sides;
   af.centre_wide_holes = options.centre_wide_holes;
+  af.braces_any_length = options.braces_any_length;
   progress.begin("advancing front");
   FrontMesh mesh = advance_front(face, std::move(f.uv), std::move(f.xyz), f.segments, af, progress);
   progress.end();

@@ -20,7 +20,9 @@ struct MeshOptions {
   bool optimize = true;
   int optimize_rounds = 4;
   bool close_holes = false;        //!< see AdvancingFrontOptions::close_holes
+  int max_hole_sides = 6;          //!< see AdvancingFrontOptions::max_hole_sides
   bool centre_wide_holes = false;  //!< see AdvancingFrontOptions::centre_wide_holes
+  bool braces_any_length = false;  //!< see AdvancingFrontOptions::braces_any_length
   bool rods_in_range = false;      //!< see OptimizeOptions::rods_in_range
 };
 

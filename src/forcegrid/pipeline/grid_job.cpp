@@ -107,8 +107,11 @@ GridRun grid_project(const Project& p, const Face& face, Analysis analysis, Prog
     o.mesh.size.h = cell;
     o.mesh.close_holes = true;
     o.mesh.rods_in_range = true;
-    o.mesh.centre_wide_holes = p.brace == Bracing::diagonal;  // a panel of brace = "none" stays open
+    o.mesh.centre_wide_holes = p.brace == Bracing::diagonal;
+    o.mesh.braces_any_length = p.brace == Bracing::none;  // its braces go: a wide cell is one panel too
+    o.mesh.max_hole_sides = kMaxCellSides;
     o.clearance = kNetClearance;
+    o.cut_free_ends = true;  // a line's end inside a cell would leave a dangling rod and the front's fill round it
   }
   // Without membrane force there is no flow to follow: the plain grid, as `forcegrid mesh` makes it.
   const bool plain = r.trace.analysis.membrane_free || p.layout == GridLayout::plain;

@@ -31,9 +31,11 @@ void print_guided_summary(const Project& p, const GridRun& r, const std::string&
     std::string sides;
     for (const auto& [k, count] : r.net->cells_by_sides)
       sides += (sides.empty() ? "" : ", ") + std::to_string(k) + ": " + std::to_string(count);
-    std::printf("net: cells %.3g m, %s; cells by sides %s; %d closed round a node inside; %d fill triangles\n",
-                r.net->cell_m, r.net->brace == Bracing::none ? "each a panel" : "braced", sides.c_str(),
-                r.net->centred_cells, r.net->fill_triangles);
+    std::printf(
+        "net: cells %.3g m, %s; cells by sides %s (%d of four corners); %d closed round a node inside; %d fill "
+        "triangles\n",
+        r.net->cell_m, r.net->brace == Bracing::none ? "each a panel" : "braced", sides.c_str(),
+        r.net->four_corner_cells, r.net->centred_cells, r.net->fill_triangles);
   }
   if (!r.trace.analysis.membrane_free)
     std::printf(

@@ -32,6 +32,7 @@ TEST(NetCells, AnEightCornerCellWithStraightCornersIsOneCell) {
   const NetCells cells = net_cells(g);
   ASSERT_EQ(cells.cells.size(), 1u);
   EXPECT_EQ(cells.cells[0].size(), 8u);
+  EXPECT_EQ(cell_corners(g, cells.cells[0], node_normals(g)), 4) << "a quad with nodes on its sides";
 }
 
 TEST(NetCells, AClusterWithAReflexCornerIsNoCell) {

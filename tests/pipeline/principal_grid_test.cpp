@@ -12,6 +12,7 @@
 #include "forcegrid/meshing/principal_net.h"
 #include "forcegrid/pipeline/grid_job.h"
 #include "meshing/grid_invariants.h"
+#include "quadgrid/quad_invariants.h"
 
 namespace forcegrid {
 namespace {
@@ -108,6 +109,18 @@ TEST(PrincipalGrid, EveryBuiltinFaceGivesAValidNet) {
         off_net += !net.count({std::min(a, b), std::max(a, b)});
       }
     EXPECT_EQ(off_net, 0) << "of " << sides << " panel sides";
+
+    // The net laid out for brace = "none": its cells closed whatever their diagonals, then each
+    // one panel; every panel positive and facing with the surface, and the invariants on the
+    // panels cut into triangles.
+    const Project pn = builtin_project(name, "brace = \"none\"\n");
+    const GridRun rn = grid_project(pn, face, quiet);
+    for (const auto& problem : testing::check_quad_grid(face, rn.guided.mesh.grid, p.grid.h))
+      ADD_FAILURE() << "unbraced: " << problem;
+    std::printf("[ value    ] %s unbraced: %zu rods, %zu panels, aligned %.1f %%, in range %.1f %%\n", name.c_str(),
+                rn.guided.mesh.grid.rods.size(), rn.guided.mesh.grid.polygons.size(),
+                100 * rn.alignment.aligned_share_10deg, 100 * rn.quality.rods_in_range);
+    EXPECT_GT(rn.alignment.aligned_share_10deg, r.alignment.aligned_share_10deg) << "no braces across the cells";
   }
 }
 
@@ -164,7 +177,7 @@ TEST(PrincipalGrid, SunValleyFollowsBothDirections) {
   EXPECT_GE(r.alignment.aligned_share_d1_10deg, 0.2);
   EXPECT_GE(r.alignment.aligned_share_d2_10deg, 0.2);
   // The smallest angle, 25 degrees (25.1: the optimisation's node inside the slivers next
-  // to short trajectory rods, docs/meshing.md §4), and its 95 % of rods in [h_min, h_max] (0.954:
+  // to short trajectory rods, docs/meshing.md §4), and its 95 % of rods in [h_min, h_max] (0.964:
   // the cells too wide for a brace closed round a node inside, docs/principal-grid.md §4).
   EXPECT_GE(q.rods_in_range, 0.95);
   EXPECT_GE(q.min_angle_deg, 25.0);
@@ -172,7 +185,7 @@ TEST(PrincipalGrid, SunValleyFollowsBothDirections) {
   EXPECT_GT(r.net->centred_cells, 0);
 
   // brace = "none": the cells are panels (none is centred), a cell too wide for a brace one panel
-  // too; the bars are 0.85 aligned and 0.95 in range (0.865 and 0.962, docs/principal-
+  // too; the bars are 0.85 aligned and 0.95 in range (0.917 and 0.974, docs/principal-
   // grid.md). The panels' own invariants are checked on every built-in face
   // (EveryBuiltinFaceGivesAValidNet).
   p.brace = Bracing::none;
@@ -185,11 +198,15 @@ TEST(PrincipalGrid, SunValleyFollowsBothDirections) {
   EXPECT_GE(none.quality.min_angle_deg, 25.0);
   ASSERT_TRUE(none.net);
   EXPECT_EQ(none.net->centred_cells, 0);
+  // Panels of more than four sides are quads with nodes on their sides (1063 of 1073 have four
+  // corners).
+  EXPECT_GE(none.net->four_corner_cells, 0.95 * static_cast<double>(none.guided.mesh.grid.polygons.size()));
 
-  // Under the example's own guiding combination (0.81 G + 0.83 W): 25.1 degrees and 0.951 in range
-  // since the net's lines keep 0.65 cells clear of the boundary (24.1 degrees at 0.6: a thin cell
-  // between the boundary and a line 1.25 m from it); aligned 0.491, below the 0.50
-  // (docs/principal-grid.md: the trade of the centred cells).
+  // Under the example's own guiding combination (0.81 G + 0.83 W): 25.6 degrees and 0.957 in range
+  // (the net's lines keep 0.65 cells clear of the boundary: 24.1 degrees at 0.6, a thin cell
+  // between the boundary and a line 1.25 m from it); aligned 0.494, below the 0.50
+  // (docs/principal-grid.md: the trade of the centred cells). Unbraced: 0.910 aligned, 0.972 in
+  // range.
   Project example = read_project(std::string(FORCEGRID_SOURCE_DIR) + "/examples/sun_valley.toml");
   example.layout = GridLayout::principal;
   const GridRun own = grid_project(example, face, quiet);
@@ -201,6 +218,10 @@ TEST(PrincipalGrid, SunValleyFollowsBothDirections) {
   EXPECT_GE(own.quality.min_angle_deg, 25.0);
   EXPECT_GE(own.quality.rods_in_range, 0.95);
   EXPECT_GE(own.alignment.aligned_share_10deg, 0.48);
+  example.brace = Bracing::none;
+  const GridRun own_none = grid_project(example, face, quiet);
+  EXPECT_GE(own_none.alignment.aligned_share_10deg, 0.85);
+  EXPECT_GE(own_none.quality.rods_in_range, 0.95);
 }
 
 }  // namespace

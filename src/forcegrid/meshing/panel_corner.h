@@ -15,6 +15,10 @@ inline double inner_angle(const Vec3& u, const Vec3& v, const Vec3& w, const Vec
   return a >= 0 ? a : a + 2.0 * M_PI;
 }
 
+//! A corner of a panel's outline counts as one where the outline turns by more than 20 degrees
+//! (an angle inside below 160 degrees); a node on a straight side does not.
+constexpr double kMaxSideAngle = M_PI - 20.0 * M_PI / 180.0;
+
 //! The largest angle inside a panel left whole: straight, and 10 degrees of slack for a corner that
 //! only a division of a side or a line ending on it made.
 constexpr double kMaxPanelAngle = M_PI + 10.0 * M_PI / 180.0;

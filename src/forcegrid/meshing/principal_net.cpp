@@ -88,6 +88,15 @@ NetCells net_cells(const Grid& grid) {
   return out;
 }
 
+int cell_corners(const Grid& grid, const std::vector<int>& cell, const std::vector<Vec3>& normals) {
+  int corners = 0;
+  for (size_t k = 0; k < cell.size(); ++k) {
+    const int u = cell[(k + cell.size() - 1) % cell.size()], v = cell[k], w = cell[(k + 1) % cell.size()];
+    corners += inner_angle(grid.xyz[u], grid.xyz[v], grid.xyz[w], normals[v]) < kMaxSideAngle;
+  }
+  return corners;
+}
+
 void remove_braces(Grid& grid) {
   const NetCells cells = net_cells(grid);
   std::vector<char> merged(grid.triangles.size(), 0);

@@ -44,6 +44,10 @@ struct NetCells {
 };
 NetCells net_cells(const Grid& grid);
 
+//! How many of a cell's nodes are corners (kMaxSideAngle, meshing/panel_corner.h): four for a quad
+//! with nodes on its sides. normals: node_normals(grid).
+int cell_corners(const Grid& grid, const std::vector<int>& cell, const std::vector<Vec3>& normals);
+
 //! `brace = "none"`: every net cell becomes one panel (grid.polygons) and its braces go; the other
 //! triangles stay. Rods are rebuilt (trajectory tags kept).
 void remove_braces(Grid& grid);

@@ -44,14 +44,19 @@ const char* method_name(GridLayout layout, bool membrane_free) {
 }
 
 NetFigures net_figures(const Grid& g, double cell, Bracing brace) {
-  NetFigures n{cell, brace, {}, 0, 0};
+  NetFigures n{cell, brace, {}, 0, 0, 0};
+  const std::vector<Vec3> normals = node_normals(g);
+  auto count = [&](const std::vector<int>& c) {
+    ++n.cells_by_sides[static_cast<int>(c.size())];
+    n.four_corner_cells += cell_corners(g, c, normals) == 4;
+  };
   if (brace == Bracing::diagonal) {
     const NetCells cells = net_cells(g);
-    for (const auto& c : cells.cells) ++n.cells_by_sides[static_cast<int>(c.size())];
+    for (const auto& c : cells.cells) count(c);
     n.centred_cells = cells.centred_cells;
     n.fill_triangles = cells.other_triangles;
   } else {
-    for (const auto& q : g.polygons) ++n.cells_by_sides[static_cast<int>(q.size())];
+    for (const auto& q : g.polygons) count(q);
     n.fill_triangles = static_cast<int>(g.triangles.size());
   }
   return n;
@@ -66,6 +71,7 @@ nlohmann::json net_section(const NetFigures& n) {
           {"brace", name_of(n.brace)},
           {"cells_by_sides", sides},
           {"quad_cells", quads == n.cells_by_sides.end() ? 0 : quads->second},
+          {"four_corner_cells", n.four_corner_cells},
           {"centred_cells", n.centred_cells},
           {"fill_triangles", n.fill_triangles}};
 }

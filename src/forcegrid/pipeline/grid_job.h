@@ -23,6 +23,7 @@ struct NetFigures {
   double cell_m = 0;
   Bracing brace = Bracing::diagonal;
   std::map<int, int> cells_by_sides;
+  int four_corner_cells = 0;  //!< cells whose outline turns at four of its nodes (cell_corners)
   int centred_cells = 0;
   int fill_triangles = 0;
 };

@@ -400,6 +400,7 @@ void write_tables(std::ostream& o, const nlohmann::json& report) {
               {"mean_alignment_deg", "mean alignment [&deg;]"},
               {"trajectory.rods", "trajectory rods"},
               {"net.quad_cells", "net: quad cells"},
+              {"net.four_corner_cells", "net: cells of four corners"},
               {"net.centred_cells", "net: cells closed round a node inside"},
               {"net.fill_triangles", "net: fill triangles"},
               {"field.singular_points", "singular points of the field"},

@@ -7,6 +7,7 @@
 
 #include "forcegrid/pipeline/grid_job.h"
 #include "meshing/grid_invariants.h"
+#include "quadgrid/quad_invariants.h"
 #include "support/random_faces.h"
 
 namespace forcegrid {
@@ -102,7 +103,9 @@ TEST_P(RandomPipeline, FinishesWithAValidGridAndAFrameInEquilibrium) {
 }
 
 // The principal layout on the same faces: the net of both families, filled and braced, keeps every
-// invariant wherever its lines run (poles, seams, holes, free edges, isotropic points).
+// invariant wherever its lines run (poles, seams, holes, free edges, isotropic points); unbraced
+// (brace = "none", its cells panels) so do its panels. (All 200 generated faces at this size and the
+// 50 with a pole at 1.5, 2 and 2.5 times their size gave valid unbraced nets, 2026-12-18.)
 TEST_P(RandomPipeline, PrincipalLayoutGivesAValidGrid) {
   on_each_face(GetParam(), [](const testing::RandomFace& rf, double h, Project p) {
     p.layout = GridLayout::principal;
@@ -111,7 +114,12 @@ TEST_P(RandomPipeline, PrincipalLayoutGivesAValidGrid) {
     std::printf("[ value    ] %s principal, rods %.3g m: %zu rods, aligned %.1f %%, min angle %.1f deg\n",
                 rf.description.c_str(), h, r.guided.mesh.grid.rods.size(), 100 * r.alignment.aligned_share_10deg,
                 r.quality.min_angle_deg);
-    return testing::check_grid(rf.face, r.guided.mesh.grid, h);
+    std::vector<std::string> problems = testing::check_grid(rf.face, r.guided.mesh.grid, h);
+    p.brace = Bracing::none;
+    const GridRun none = grid_project(p, rf.face, quiet);
+    for (auto& problem : testing::check_quad_grid(rf.face, none.guided.mesh.grid, h))
+      problems.push_back("unbraced: " + problem);
+    return problems;
   });
 }
 

@@ -31,6 +31,9 @@ std::vector<std::array<int, 2>> panel_edges(const Grid& grid) {
 
 namespace {
 
+//! A triangle whose smallest angle is below this [rad] (0.5 degrees) is flat.
+constexpr double kFlatAngle = 0.5 * M_PI / 180.0;
+
 //! Ear clipping of one polygon in the plane of its Newell normal: the triangles of a simple
 //! polygon, convex or not (a fan from the first corner where no ear is found).
 void clip_ears(const Grid& grid, const std::vector<int>& p, std::vector<std::array<int, 3>>& out) {
@@ -76,6 +79,33 @@ void clip_ears(const Grid& grid, const std::vector<int>& p, std::vector<std::arr
     left.erase(left.begin() + best);
   }
   for (size_t k = 1; k + 1 < left.size(); ++k) out.push_back({p[left[0]], p[left[k]], p[left[k + 1]]});
+  // A corner on a straight side that was never a tip's neighbour is left to the last triangle, which
+  // is then flat (its three corners on one line): flipped with the triangle across its long side, the
+  // corner gets a diagonal of its own, where that makes both triangles fatter than the flat one.
+  const size_t first = out.size() - (p.size() - 2);
+  auto at = [&](int node) -> const Vec2& { return q[std::find(p.begin(), p.end(), node) - p.begin()]; };
+  for (size_t t = first; t < out.size(); ++t) {
+    if (smallest_angle(at(out[t][0]), at(out[t][1]), at(out[t][2])) > kFlatAngle) continue;
+    int k = 0;  // b: the corner opposite the longest side, c -> a as the triangle runs
+    double longest = -1;
+    for (int i = 0; i < 3; ++i)
+      if (const double l = (at(out[t][(i + 2) % 3]) - at(out[t][(i + 1) % 3])).squaredNorm(); l > longest)
+        longest = l, k = i;
+    const int b = out[t][k], c = out[t][(k + 1) % 3], a = out[t][(k + 2) % 3];
+    for (size_t u = first; u < out.size(); ++u)
+      for (int m = 0; m < 3 && u != t; ++m) {
+        if (out[u][m] != a || out[u][(m + 1) % 3] != c) continue;  // the triangle across c -> a
+        const int x = out[u][(m + 2) % 3];
+        if (cross(at(a), at(b), at(x)) > 0 && cross(at(b), at(c), at(x)) > 0 &&
+            std::min(smallest_angle(at(a), at(b), at(x)), smallest_angle(at(b), at(c), at(x))) >
+                smallest_angle(at(a), at(b), at(c))) {
+          out[t] = {a, b, x};
+          out[u] = {b, c, x};
+        }
+        u = out.size();
+        break;
+      }
+  }
 }
 
 }  // namespace

@@ -18,6 +18,20 @@ double principal_stop_ratio(const SizeField& size) {
   return std::clamp(kNetSpacingMargin * size.h_min / principal_cell_size(size), 0.5, 0.95);
 }
 
+namespace {
+
+//! The angle inside a cell (counter-clockwise) at each of its nodes.
+std::vector<double> inner_angles(const Grid& grid, const std::vector<int>& cell, const std::vector<Vec3>& normals) {
+  std::vector<double> angles;
+  for (size_t k = 0; k < cell.size(); ++k) {
+    const int u = cell[(k + cell.size() - 1) % cell.size()], v = cell[k], w = cell[(k + 1) % cell.size()];
+    angles.push_back(inner_angle(grid.xyz[u], grid.xyz[v], grid.xyz[w], normals[v]));
+  }
+  return angles;
+}
+
+}  // namespace
+
 NetCells net_cells(const Grid& grid) {
   auto rod_of = [&](int a, int b) {
     const std::array<int, 2> key{std::min(a, b), std::max(a, b)};
@@ -73,10 +87,8 @@ NetCells net_cells(const Grid& grid) {
         cycle.push_back(it->second);
       }
       simple = cycle.size() == edges.size();
-      for (size_t k = 0; k < cycle.size() && simple; ++k) {  // a panel without a reflex corner
-        const int u = cycle[(k + cycle.size() - 1) % cycle.size()], v = cycle[k], w = cycle[(k + 1) % cycle.size()];
-        simple = inner_angle(grid.xyz[u], grid.xyz[v], grid.xyz[w], normals[v]) <= kMaxPanelAngle;
-      }
+      for (double angle : inner_angles(grid, cycle, normals))
+        simple = simple && angle <= kMaxPanelAngle;  // none reflex
     }
     if (simple) {
       out.cells.push_back(std::move(cycle));
@@ -90,10 +102,7 @@ NetCells net_cells(const Grid& grid) {
 
 int cell_corners(const Grid& grid, const std::vector<int>& cell, const std::vector<Vec3>& normals) {
   int corners = 0;
-  for (size_t k = 0; k < cell.size(); ++k) {
-    const int u = cell[(k + cell.size() - 1) % cell.size()], v = cell[k], w = cell[(k + 1) % cell.size()];
-    corners += inner_angle(grid.xyz[u], grid.xyz[v], grid.xyz[w], normals[v]) < kMaxSideAngle;
-  }
+  for (double angle : inner_angles(grid, cell, normals)) corners += angle < kMaxSideAngle;
   return corners;
 }
 

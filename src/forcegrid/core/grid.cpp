@@ -58,6 +58,7 @@ void clip_ears(const Grid& grid, const std::vector<int>& p, std::vector<std::arr
     };
     return std::min({angle(b - a, c - a), angle(a - b, c - b), angle(a - c, b - c)});
   };
+  std::vector<std::array<int, 3>> cut;  // corners as indices into p
   while (left.size() > 3) {
     const size_t n = left.size();
     long best = -1;
@@ -75,37 +76,36 @@ void clip_ears(const Grid& grid, const std::vector<int>& p, std::vector<std::arr
     }
     if (best < 0) break;
     const size_t k = static_cast<size_t>(best);
-    out.push_back({p[left[(k + n - 1) % n]], p[left[k]], p[left[(k + 1) % n]]});
+    cut.push_back({left[(k + n - 1) % n], left[k], left[(k + 1) % n]});
     left.erase(left.begin() + best);
   }
-  for (size_t k = 1; k + 1 < left.size(); ++k) out.push_back({p[left[0]], p[left[k]], p[left[k + 1]]});
+  for (size_t k = 1; k + 1 < left.size(); ++k) cut.push_back({left[0], left[k], left[k + 1]});
   // A corner on a straight side that was never a tip's neighbour is left to the last triangle, which
   // is then flat (its three corners on one line): flipped with the triangle across its long side, the
   // corner gets a diagonal of its own, where that makes both triangles fatter than the flat one.
-  const size_t first = out.size() - (p.size() - 2);
-  auto at = [&](int node) -> const Vec2& { return q[std::find(p.begin(), p.end(), node) - p.begin()]; };
-  for (size_t t = first; t < out.size(); ++t) {
-    if (smallest_angle(at(out[t][0]), at(out[t][1]), at(out[t][2])) > kFlatAngle) continue;
+  for (size_t t = 0; t < cut.size(); ++t) {
+    if (smallest_angle(q[cut[t][0]], q[cut[t][1]], q[cut[t][2]]) > kFlatAngle) continue;
     int k = 0;  // b: the corner opposite the longest side, c -> a as the triangle runs
     double longest = -1;
     for (int i = 0; i < 3; ++i)
-      if (const double l = (at(out[t][(i + 2) % 3]) - at(out[t][(i + 1) % 3])).squaredNorm(); l > longest)
+      if (const double l = (q[cut[t][(i + 2) % 3]] - q[cut[t][(i + 1) % 3]]).squaredNorm(); l > longest)
         longest = l, k = i;
-    const int b = out[t][k], c = out[t][(k + 1) % 3], a = out[t][(k + 2) % 3];
-    for (size_t u = first; u < out.size(); ++u)
+    const int b = cut[t][k], c = cut[t][(k + 1) % 3], a = cut[t][(k + 2) % 3];
+    for (size_t u = 0; u < cut.size(); ++u)
       for (int m = 0; m < 3 && u != t; ++m) {
-        if (out[u][m] != a || out[u][(m + 1) % 3] != c) continue;  // the triangle across c -> a
-        const int x = out[u][(m + 2) % 3];
-        if (cross(at(a), at(b), at(x)) > 0 && cross(at(b), at(c), at(x)) > 0 &&
-            std::min(smallest_angle(at(a), at(b), at(x)), smallest_angle(at(b), at(c), at(x))) >
-                smallest_angle(at(a), at(b), at(c))) {
-          out[t] = {a, b, x};
-          out[u] = {b, c, x};
+        if (cut[u][m] != a || cut[u][(m + 1) % 3] != c) continue;  // the triangle across c -> a
+        const int x = cut[u][(m + 2) % 3];
+        if (cross(q[a], q[b], q[x]) > 0 && cross(q[b], q[c], q[x]) > 0 &&
+            std::min(smallest_angle(q[a], q[b], q[x]), smallest_angle(q[b], q[c], q[x])) >
+                smallest_angle(q[a], q[b], q[c])) {
+          cut[t] = {a, b, x};
+          cut[u] = {b, c, x};
         }
-        u = out.size();
+        u = cut.size();
         break;
       }
   }
+  for (const auto& t : cut) out.push_back({p[t[0]], p[t[1]], p[t[2]]});
 }
 
 }  // namespace

@@ -32,7 +32,9 @@ std::vector<double> inner_angles(const Grid& grid, const std::vector<int>& cell,
 
 }  // namespace
 
-NetCells net_cells(const Grid& grid) {
+NetCells net_cells(const Grid& grid) { return net_cells(grid, node_normals(grid)); }
+
+NetCells net_cells(const Grid& grid, const std::vector<Vec3>& normals) {
   auto rod_of = [&](int a, int b) {
     const std::array<int, 2> key{std::min(a, b), std::max(a, b)};
     return static_cast<int>(std::lower_bound(grid.rods.begin(), grid.rods.end(), key) - grid.rods.begin());
@@ -53,7 +55,6 @@ NetCells net_cells(const Grid& grid) {
   std::map<int, std::vector<int>> members;  // by representative, in triangle order
   for (size_t t = 0; t < grid.triangles.size(); ++t) members[clusters.find(static_cast<int>(t))].push_back(t);
 
-  const std::vector<Vec3> normals = node_normals(grid);
   NetCells out;
   for (const auto& [rep, tris] : members) {
     // The cluster's outline: its triangles' edges that no other of its triangles has, a -> b as

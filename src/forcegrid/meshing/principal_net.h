@@ -43,6 +43,8 @@ struct NetCells {
   int centred_cells = 0;
 };
 NetCells net_cells(const Grid& grid);
+//! The same with the grid's node_normals already at hand.
+NetCells net_cells(const Grid& grid, const std::vector<Vec3>& normals);
 
 //! How many of a cell's nodes are corners (kMaxSideAngle, meshing/panel_corner.h): four for a quad
 //! with nodes on its sides. normals: node_normals(grid).

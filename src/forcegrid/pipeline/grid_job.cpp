@@ -51,7 +51,7 @@ NetFigures net_figures(const Grid& g, double cell, Bracing brace) {
     n.four_corner_cells += cell_corners(g, c, normals) == 4;
   };
   if (brace == Bracing::diagonal) {
-    const NetCells cells = net_cells(g);
+    const NetCells cells = net_cells(g, normals);
     for (const auto& c : cells.cells) count(c);
     n.centred_cells = cells.centred_cells;
     n.fill_triangles = cells.other_triangles;

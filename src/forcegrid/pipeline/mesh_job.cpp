@@ -32,15 +32,19 @@ Coverage check_grid(const Face& face, const Grid& grid, const QualityOptions& q,
     std::snprintf(s, sizeof s, format, x);
     return std::string(s);
   };
+  auto point = [](const Vec3& x) {
+    char s[96];
+    std::snprintf(s, sizeof s, "(%.3f, %.3f, %.3f)", x.x(), x.y(), x.z());
+    return std::string(s);
+  };
   if (!c.area_ok())
     progress.warn("the grid's panels cover " + num(100 * c.area_ratio, "%.1f") +
                   " % of the face's area (flat panels on " + "this curvature explain " +
                   num(100 * c.chordal_deficit, "%.2f") + " % less): parts are left " + "uncovered or covered twice");
   if (c.gap_nodes > 0)
     progress.warn(std::to_string(c.gap_nodes) +
-                  " boundary node(s) of the grid lie on no boundary of the face (one at (" +
-                  num(c.first_gap.x(), "%.3f") + ", " + num(c.first_gap.y(), "%.3f") + ", " +
-                  num(c.first_gap.z(), "%.3f") + ")): the grid leaves a gap or a T-junction there");
+                  " boundary node(s) of the grid lie on no boundary of the face (one at " + point(c.first_gap) +
+                  "): the grid leaves a gap or a T-junction there");
   double shortest = 1e300;
   Vec3 where = Vec3::Zero();
   int below_half = 0;
@@ -51,9 +55,8 @@ Coverage check_grid(const Face& face, const Grid& grid, const QualityOptions& q,
   }
   if (below_half > 0)
     progress.warn(std::to_string(below_half) + " rod(s) are shorter than half of h_min = " + num(q.h_min, "%g") +
-                  " m (the shortest " + num(shortest, "%.4g") + " m, at (" + num(where.x(), "%.3f") + ", " +
-                  num(where.y(), "%.3f") + ", " + num(where.z(), "%.3f") +
-                  ")): a detail of the face smaller than the grid, or guide lines that meet closer than it");
+                  " m (the shortest " + num(shortest, "%.4g") + " m, at " + point(where) +
+                  "): a detail of the face smaller than the grid, or guide lines that meet closer than it");
   return c;
 }
 

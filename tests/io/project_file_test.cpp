@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "forcegrid/core/errors.h"
+#include "forcegrid/core/predicate.h"
 
 namespace forcegrid {
 namespace {
@@ -83,6 +84,21 @@ TEST(ProjectFile, ErrorsNameFileLineAndKey) {
   e = error_of("[surface]\nsource = \"builtin:dome\"\n[[load]]\ntype = \"earthquake\"\n");
   EXPECT_NE(e.find("load.type must be"), std::string::npos) << e;
   EXPECT_THROW(read_project("/nonexistent/project.toml"), InvalidInput);
+}
+
+TEST(ProjectFile, WhereJoinsComparisonsByAndBeforeOr) {
+  // "x < 1 or x > 9 and z > 0": the two short edges of a 10 m roof, the far one only above z = 0.
+  const NodePredicate p = parse_predicate("x < 1 or x > 9 and z > 0");
+  EXPECT_TRUE(p(Vec3(0.5, 3, -1)));   // the first group alone
+  EXPECT_TRUE(p(Vec3(9.5, 3, 1)));    // the second group, both comparisons
+  EXPECT_FALSE(p(Vec3(9.5, 3, -1)));  // the second group's 'and' fails; not the first
+  EXPECT_FALSE(p(Vec3(5, 3, 1)));     // neither
+  for (const char* bad : {"x < 1 or", "or x < 1", "x < 1 xor y > 2", "x < 1 or or y > 2"}) {
+    std::string e =
+        error_of(std::string("[surface]\nsource = \"builtin:dome\"\n[[support]]\nwhere = \"") + bad + "\"\n");
+    EXPECT_NE(e.find(":4:"), std::string::npos) << bad << ": " << e;
+    EXPECT_NE(e.find("predicate"), std::string::npos) << bad << ": " << e;
+  }
 }
 
 TEST(ProjectFile, IndexListsTakeWholeNumbersInRange) {
@@ -222,6 +238,8 @@ TEST(ProjectFile, EveryNameACombinationUsesMustExist) {
                 .find("p.toml:22: combination.kind must be uls or sls"),
             std::string::npos);
   EXPECT_NE(error("[[combination]]\nname = \"U\"\n").find("needs factors = { LOAD = factor, ... }"), std::string::npos);
+  // A factor written beside the name, as a single [combination] table takes it: the message says where it goes.
+  EXPECT_NE(error("[[combination]]\nname = \"U\"\nG = 1.35\n").find("factors = { G = 1.35, ... }"), std::string::npos);
   EXPECT_NE(error("[[combination]]\nname = \"U\"\nkind = \"sls\"\nfactors = { G = 1 }\n")
                 .find("every combination is kind = \"sls\": at least one must be \"uls\""),
             std::string::npos);

@@ -140,7 +140,7 @@ TEST(CalculixPeer, SunValleyPrincipalDirectionsAgree) {
   p.surface = "builtin:sun-valley";
   p.material = {2.1e8, 0.3, 0.1, 1e-3};
   SupportSpec s;
-  s.select.where = NodePredicate{{{2, "<", 0.01}}};
+  s.select.where = NodePredicate{{{{2, "<", 0.01}}}};
   s.select.describe = "bottom";
   p.supports = {s};
   LoadSpec g, w;

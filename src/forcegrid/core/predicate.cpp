@@ -12,8 +12,10 @@ NodePredicate parse_predicate(const std::string& text) {
   std::istringstream in(text);
   std::string word;
   auto fail = [&](const std::string& why) {
-    throw InvalidInput("predicate '" + text + "': " + why + " (write e.g. \"z < 0.01 and x > 2\")");
+    throw InvalidInput("predicate '" + text + "': " + why +
+                       " (write e.g. \"z < 0.01 and x > 2\" or \"x < 1 or x > 9\")");
   };
+  p.any.emplace_back();
   while (true) {
     Comparison c;
     std::string axis, op, value;
@@ -30,9 +32,12 @@ NodePredicate parse_predicate(const std::string& text) {
       used = 0;
     }
     if (used != value.size() || !std::isfinite(c.value)) fail("'" + value + "' is not a finite number");
-    p.all.push_back(c);
+    p.any.back().push_back(c);
     if (!(in >> word)) break;
-    if (word != "and") fail("expected 'and', found '" + word + "'");
+    if (word == "or")
+      p.any.emplace_back();
+    else if (word != "and")
+      fail("expected 'and' or 'or', found '" + word + "'");
   }
   return p;
 }

@@ -508,6 +508,13 @@ void read_combination(const toml::table& root, const Reader& r, Project& p) {
   } else {
     for (const toml::table* t : tables_of(root, r, "combination")) {
       const size_t index = written.size() + 1;
+      for (const auto& [k, v] : *t)  // a factor written beside name and kind, as [combination] takes them
+        if (const std::string key(k.str()); key != "name" && key != "kind" && key != "factors" && v.is_number()) {
+          std::ostringstream factor;
+          factor << *v.value<double>();
+          r.fail(&v, "unknown key '" + key + "' in [[combination]]: a load's factor goes in factors = { " + key +
+                         " = " + factor.str() + ", ... }");
+        }
       r.only(*t, "[[combination]]", {"name", "kind", "factors"});
       WrittenCombination c;
       c.spec.name = r.text(*t, "name", "C" + std::to_string(index), "combination");

@@ -17,8 +17,10 @@ forcegrid_test(meshing_tests
   SOURCES meshing/quality_test.cpp meshing/boundary_division_test.cpp meshing/surface_mesher_test.cpp
           meshing/guided_mesher_test.cpp meshing/alignment_test.cpp meshing/coverage_test.cpp
           meshing/boundary_selection_test.cpp meshing/optimize_test.cpp meshing/advancing_front_test.cpp
-          meshing/principal_net_test.cpp
-  LIBS forcegrid::meshing forcegrid::io)
+          meshing/principal_net_test.cpp support/test_shapes.cpp
+  LIBS forcegrid::meshing forcegrid::io ${FORCEGRID_OCCT_LIBS})
+target_include_directories(meshing_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+target_compile_options(meshing_tests PRIVATE -Wno-array-bounds)
 forcegrid_test(io_tests
   SOURCES io/cad_files_test.cpp io/grid_files_test.cpp io/output_dir_test.cpp io/project_file_test.cpp io/field_readers_test.cpp
           io/catalogue_file_test.cpp

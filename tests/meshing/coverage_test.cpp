@@ -4,9 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 
 #include "forcegrid/geometry/builtin_surfaces.h"
+#include "forcegrid/io/cad_files.h"
 #include "forcegrid/meshing/surface_mesher.h"
+#include "support/test_shapes.h"
 
 namespace forcegrid {
 namespace {
@@ -63,6 +66,52 @@ TEST(Coverage, TheChordalDeficitOfAVaultIsWhatItsFlatPanelsMiss) {
   // angles, so the deficit is below that and of its order.
   EXPECT_LT(c.chordal_deficit, 4.0 / 100 / 24 * 1.2);
   EXPECT_GT(c.chordal_deficit, 0.2 * 4.0 / 100 / 24);
+  EXPECT_TRUE(c.area_ok());
+}
+
+// The area between a circle of radius r and the n-gon inscribed in it: pi r^2 - (n / 2) r^2 sin(2 pi / n).
+double lens_area(double r, int n) { return M_PI * r * r - 0.5 * n * r * r * std::sin(2 * M_PI / n); }
+
+// The number of grid rods along the face's boundary loop nearest to the point at distance r from c.
+int rods_on_circle(const Grid& g, const Vec3& c, double r) {
+  const std::vector<std::uint8_t> on_boundary = boundary_nodes(g);
+  int n = 0;
+  for (const auto& rod : g.rods)
+    n += on_boundary[rod[0]] && on_boundary[rod[1]] && std::abs((g.xyz[rod[0]] - c).norm() - r) < 1e-6 &&
+         std::abs((g.xyz[rod[1]] - c).norm() - r) < 1e-6;
+  return n;
+}
+
+TEST(Coverage, StraightRodsAcrossARoundHoleCoverTheLensesBesideIt) {
+  // A flat plate: no panel misses any area, and the only difference is the hole's n chords, each
+  // of which covers the lens between it and the circle (a new user's roof with a skylight warned
+  // that 0.7 % of its area was covered twice). The deficit is negative, the lenses' area within 10 %.
+  const std::string path = (std::filesystem::temp_directory_path() / "forcegrid_plate_with_hole.brep").string();
+  testing::write_plate_with_round_hole(path, 20, 3);
+  const Face plate = load_surface(path);
+  const Grid g = mesh(plate, 2.0).grid;
+  const Coverage c = measure_coverage(plate, g, 0.015);
+  const int n = rods_on_circle(g, Vec3(10, 10, 0), 3);
+  ASSERT_GE(n, 8);
+  const double lens_share = lens_area(3, n) / plate.area();  // if the hole's chords are about equal
+  EXPECT_NEAR(c.area_ratio - 1, lens_share, 0.1 * lens_share);
+  EXPECT_NEAR(-c.chordal_deficit, c.area_ratio - 1, 0.1 * lens_share);
+  EXPECT_GT(c.area_ratio - 1, 0.005);  // beyond the old, curvature-only tolerance: no warning now
+  EXPECT_TRUE(c.area_ok());
+}
+
+TEST(Coverage, StraightRodsAlongADiscsEdgeMissTheLensesOutsideThem) {
+  // A convex edge: the rods' polygon lies inside it, and the deficit is positive.
+  const std::string path = (std::filesystem::temp_directory_path() / "forcegrid_disc.brep").string();
+  testing::write_disc(path, 10);
+  const Face disc = load_surface(path);
+  const Grid g = mesh(disc, 2.0).grid;
+  const Coverage c = measure_coverage(disc, g, 0.015);
+  const int n = rods_on_circle(g, Vec3::Zero(), 10);
+  ASSERT_GE(n, 25);
+  const double lens_share = lens_area(10, n) / disc.area();
+  EXPECT_NEAR(1 - c.area_ratio, lens_share, 0.1 * lens_share);
+  EXPECT_NEAR(c.chordal_deficit, 1 - c.area_ratio, 0.1 * lens_share);
   EXPECT_TRUE(c.area_ok());
 }
 

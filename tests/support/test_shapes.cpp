@@ -67,6 +67,19 @@ void write_torus(const std::string& path, double R, double r) {
   write(BRepBuilderAPI_MakeFace(surface, 1e-7).Face(), path);
 }
 
+void write_plate_with_round_hole(const std::string& path, double a, double r) {
+  BRepBuilderAPI_MakeFace face(polygon_face({gp_Pnt(0, 0, 0), gp_Pnt(a, 0, 0), gp_Pnt(a, a, 0), gp_Pnt(0, a, 0)}));
+  const gp_Circ circle(gp_Ax2(gp_Pnt(a / 2, a / 2, 0), gp::DZ()), r);
+  face.Add(TopoDS::Wire(BRepBuilderAPI_MakeWire(BRepBuilderAPI_MakeEdge(circle).Edge()).Wire().Reversed()));
+  write(face.Face(), path);
+}
+
+void write_disc(const std::string& path, double r) {
+  const gp_Circ circle(gp_Ax2(gp::Origin(), gp::DZ()), r);
+  write(BRepBuilderAPI_MakeFace(BRepBuilderAPI_MakeWire(BRepBuilderAPI_MakeEdge(circle).Edge()).Wire(), true).Face(),
+        path);
+}
+
 void write_small_square(const std::string& path, double s, double z) {
   write(polygon_face({gp_Pnt(0, 0, z), gp_Pnt(s, 0, z), gp_Pnt(s, s, z), gp_Pnt(0, s, z)}), path);
 }

@@ -14,6 +14,10 @@ void write_cylinder_with_seam_holes(const std::string& path, double R = 5, doubl
 void write_tilted_plate(const std::string& path, double a = 20);
 //! A square plate a by a whose corner at (a, a) is cut off by a chamfer of length c (a sliver edge).
 void write_plate_with_chamfer(const std::string& path, double a = 20, double c = 0.004);
+//! A square plate a by a in z = 0 with a round hole of radius r in its middle.
+void write_plate_with_round_hole(const std::string& path, double a = 20, double r = 3);
+//! A flat disc of radius r in z = 0 round the origin.
+void write_disc(const std::string& path, double r = 10);
 //! A closed face without boundary: a torus (R, r) around z.
 void write_torus(const std::string& path, double R = 10, double r = 3);
 //! A face of a few millimetres: a square s by s [m] at height z.

@@ -39,8 +39,9 @@ Coverage check_grid(const Face& face, const Grid& grid, const QualityOptions& q,
   };
   if (!c.area_ok())
     progress.warn("the grid's panels cover " + num(100 * c.area_ratio, "%.1f") +
-                  " % of the face's area (flat panels on " + "this curvature explain " +
-                  num(100 * c.chordal_deficit, "%.2f") + " % less): parts are left " + "uncovered or covered twice");
+                  " % of the face's area, where flat panels on its curvature and straight rods along its edges "
+                  "explain " +
+                  num(100 * (1 - c.chordal_deficit), "%.1f") + " %: parts are left uncovered or covered twice");
   if (c.gap_nodes > 0)
     progress.warn(std::to_string(c.gap_nodes) +
                   " boundary node(s) of the grid lie on no boundary of the face (one at " + point(c.first_gap) +

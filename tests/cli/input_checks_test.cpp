@@ -229,6 +229,27 @@ TEST(InputChecks, AMembraneFreeShellIsNotTracedAndGetsThePlainGrid) {
   EXPECT_EQ(j["grid"]["method"], "advancing_front");
 }
 
+TEST(InputChecks, AGuidedGridWithoutATrajectoryInItIsWarnedOf) {
+  // A lampshade (a cone frustum 8 m high, 10 m slant) hung from its top ring: the default spacing of
+  // the trajectories, 8 h = 16 m, leaves room for one hoop, beside the free rim, which the grid
+  // keeps clear of. The grid is then the plain front, and the run says so; at 5 m it is guided.
+  fs::path dir = fresh("lampshade");
+  fs::create_directories(dir);
+  write_cone_frustum((dir / "cone.brep").string());
+  const std::string project =
+      "[surface]\nsource = \"cone.brep\"\n[grid]\nsize = 2\n[[support]]\nwhere = \"z > 7.99\"\n"
+      "type = \"pinned\"\n[[load]]\nname = \"G\"\ntype = \"self_weight\"\nvalue = 0.5\n";
+  Result r = run("grid " + write(dir, "p.toml", project).string() + " --out " + (dir / "g").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("spacing = 16 m put no rod into the grid"), std::string::npos) << r.err;
+  EXPECT_EQ(report(dir / "g")["grid"]["trajectory"]["rods"].get<int>(), 0);
+  r = run("grid " + write(dir, "p5.toml", project + "[trajectories]\nspacing = 5\n").string() + " --out " +
+          (dir / "g5").string());
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err.find("put no rod into the grid"), std::string::npos) << r.err;
+  EXPECT_GT(report(dir / "g5")["grid"]["trajectory"]["rods"].get<int>(), 0);
+}
+
 TEST(InputChecks, ASliverEdgeMakesNoShortRodAndItsCornerStaysSelectable) {
   // A 20 m plate with a 4 mm chamfer at one corner (edge 2).
   fs::path dir = fresh("sliver");

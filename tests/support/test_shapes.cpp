@@ -7,6 +7,7 @@
 #include <BRepLib.hxx>
 #include <BRepTools.hxx>
 #include <Geom2d_Circle.hxx>
+#include <Geom_ConicalSurface.hxx>
 #include <Geom_CylindricalSurface.hxx>
 #include <Geom_ToroidalSurface.hxx>
 #include <TopExp_Explorer.hxx>
@@ -60,6 +61,13 @@ void write_plate_with_chamfer(const std::string& path, double a, double c) {
   const double d = c / std::sqrt(2.0);
   write(polygon_face({gp_Pnt(0, 0, 0), gp_Pnt(a, 0, 0), gp_Pnt(a, a - d, 0), gp_Pnt(a - d, a, 0), gp_Pnt(0, a, 0)}),
         path);
+}
+
+void write_cone_frustum(const std::string& path, double r0, double r1, double h) {
+  // The cone's parameters: u the angle round z, v the distance along a generator from the circle of radius r0.
+  const double semi_angle = std::atan2(r1 - r0, h), slant = std::hypot(h, r1 - r0);
+  Handle(Geom_ConicalSurface) surface = new Geom_ConicalSurface(gp_Ax3(gp::Origin(), gp::DZ()), semi_angle, r0);
+  write(BRepBuilderAPI_MakeFace(surface, 0, 2 * M_PI, 0, slant, 1e-7).Face(), path);
 }
 
 void write_torus(const std::string& path, double R, double r) {

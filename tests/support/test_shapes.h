@@ -18,6 +18,8 @@ void write_plate_with_chamfer(const std::string& path, double a = 20, double c =
 void write_plate_with_round_hole(const std::string& path, double a = 20, double r = 3);
 //! A flat disc of radius r in z = 0 round the origin.
 void write_disc(const std::string& path, double r = 10);
+//! The lateral face of a cone frustum round z: radius r0 at z = 0, r1 at z = h (a lampshade).
+void write_cone_frustum(const std::string& path, double r0 = 10, double r1 = 4, double h = 8);
 //! A closed face without boundary: a torus (R, r) around z.
 void write_torus(const std::string& path, double R = 10, double r = 3);
 //! A face of a few millimetres: a square s by s [m] at height z.

@@ -1,6 +1,7 @@
 #include "forcegrid/pipeline/grid_job.h"
 
 #include <chrono>
+#include <cstdio>
 
 #include "forcegrid/core/stopwatch.h"
 #include "forcegrid/io/cad_files.h"
@@ -138,6 +139,14 @@ GridRun grid_project(const Project& p, const Face& face, Analysis analysis, Prog
 
   int trajectory_rods = 0;
   for (RodTag t : g.rod_tags) trajectory_rods += t == RodTag::trajectory;
+  if (!plain && p.layout == GridLayout::guided && trajectory_rods == 0) {
+    // The guided layout without a trajectory in it is the plain front: say so, and what would help.
+    char s[64];
+    std::snprintf(s, sizeof s, "%.3g", r.trace.target_spacing_m);
+    progress.warn(std::to_string(r.trace.curves.size()) + " trajectory curve(s) at [trajectories] spacing = " + s +
+                  " m put no rod into the grid (too few, too short or too near the boundary for this face): the grid "
+                  "follows no force flow; a smaller spacing gives it more curves");
+  }
   int chain_segments = 0;
   for (const auto& c : r.guided.curve_nodes) chain_segments += static_cast<int>(c.size()) - 1;
   const auto& opt = r.guided.mesh.optimization;

@@ -63,8 +63,11 @@ forcegrid_test(report_tests SOURCES report/browser_test.cpp LIBS nlohmann_json::
 target_compile_definitions(report_tests PRIVATE FORCEGRID_BIN="$<TARGET_FILE:forcegrid>"
                                                FORCEGRID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(report_tests forcegrid)
-forcegrid_test(quadgrid_tests SOURCES quadgrid/quadgrid_test.cpp quadgrid/planarize_test.cpp LIBS forcegrid::quadgrid forcegrid::io)
+forcegrid_test(quadgrid_tests SOURCES quadgrid/quadgrid_test.cpp quadgrid/planarize_test.cpp support/test_shapes.cpp
+  LIBS forcegrid::quadgrid forcegrid::io ${FORCEGRID_OCCT_LIBS})
 target_include_directories(quadgrid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(quadgrid_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})
+target_compile_options(quadgrid_tests PRIVATE -Wno-array-bounds)
 forcegrid_test(quadgrid_property_tests SOURCES quadgrid/random_quadgrid_test.cpp support/random_faces.cpp
   LIBS forcegrid::quadgrid forcegrid::geometry ${FORCEGRID_OCCT_LIBS})
 target_include_directories(quadgrid_property_tests SYSTEM PRIVATE ${OpenCASCADE_INCLUDE_DIR})

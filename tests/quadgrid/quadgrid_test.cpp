@@ -13,12 +13,14 @@
 #include <map>
 
 #include "forcegrid/geometry/builtin_surfaces.h"
+#include "forcegrid/io/cad_files.h"
 #include "forcegrid/io/grid_readers.h"
 #include "forcegrid/io/grid_writers.h"
 #include "forcegrid/quadgrid/lattice.h"
 #include "forcegrid/quadgrid/quad_quality.h"
 #include "meshing/grid_invariants.h"
 #include "quadgrid/quad_invariants.h"
+#include "support/test_shapes.h"
 
 namespace forcegrid {
 namespace {
@@ -92,6 +94,30 @@ TEST(QuadGrid, APlateIsCutIntoExactSquares) {
     EXPECT_LT(q.quality.rod_length_deviation, 1e-6) << flat;
     EXPECT_NEAR(q.quality.rod_length_mean, 2.0, 1e-6) << flat;
     EXPECT_NEAR(q.quality.planarity, 1.0, 1e-12) << flat;
+  }
+}
+
+TEST(QuadGrid, TheDefaultLatticeRunsAlongAStraightBoundaryTheIsoLinesCross) {
+  // An L-shaped plate 30 m across without its 14 m corner square, on a plane whose parameter axes
+  // are turned by 30 degrees (and by 0): either way the lattice runs along the edges, 15 x 8 + 8 x 7
+  // squares of 2 m, none trimmed. Along the turned iso-lines every boundary cell was trimmed.
+  for (double turn : {30.0, 0.0}) {
+    const std::string path = (std::filesystem::temp_directory_path() / "forcegrid_l_plate.brep").string();
+    testing::write_l_plate(path, turn);
+    const Face face = load_surface(path);
+    Progress quiet;
+    const DiscreteSurface s = discrete_surface(face, 0.7, quiet);
+    QuadGridOptions o;
+    o.spacing = 2.0;
+    const QuadGrid q = make_quad_grid(face, s, o);
+    print("L-shaped plate, parameters turned by " + std::to_string(turn), q);
+    EXPECT_EQ(q.along_boundary, turn != 0) << turn;
+    EXPECT_EQ(q.quality.quads, 176) << turn;
+    EXPECT_EQ(q.quality.other_cells, 0) << turn;
+    EXPECT_LT(q.quality.shape_index_max_deg, 1e-3) << turn;
+    EXPECT_LT(q.quality.rod_length_deviation, 1e-3) << turn;
+    EXPECT_NEAR(q.quality.rod_length_mean, 2.0, 1e-3) << turn;
+    for (const auto& problem : testing::check_quad_grid(face, q.grid, 2.0)) ADD_FAILURE() << turn << ": " << problem;
   }
 }
 

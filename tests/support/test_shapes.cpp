@@ -9,6 +9,7 @@
 #include <Geom2d_Circle.hxx>
 #include <Geom_ConicalSurface.hxx>
 #include <Geom_CylindricalSurface.hxx>
+#include <Geom_Plane.hxx>
 #include <Geom_ToroidalSurface.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
@@ -61,6 +62,17 @@ void write_plate_with_chamfer(const std::string& path, double a, double c) {
   const double d = c / std::sqrt(2.0);
   write(polygon_face({gp_Pnt(0, 0, 0), gp_Pnt(a, 0, 0), gp_Pnt(a, a - d, 0), gp_Pnt(a - d, a, 0), gp_Pnt(0, a, 0)}),
         path);
+}
+
+void write_l_plate(const std::string& path, double turn_deg, double a, double c) {
+  const double t = turn_deg * M_PI / 180;
+  Handle(Geom_Plane) plane = new Geom_Plane(gp_Ax3(gp::Origin(), gp::DZ(), gp_Dir(std::cos(t), std::sin(t), 0)));
+  BRepBuilderAPI_MakePolygon outline;
+  for (const gp_Pnt& p :
+       {gp_Pnt(0, 0, 0), gp_Pnt(a, 0, 0), gp_Pnt(a, c, 0), gp_Pnt(c, c, 0), gp_Pnt(c, a, 0), gp_Pnt(0, a, 0)})
+    outline.Add(p);
+  outline.Close();
+  write(BRepBuilderAPI_MakeFace(plane, outline.Wire(), true).Face(), path);
 }
 
 void write_cone_frustum(const std::string& path, double r0, double r1, double h) {

@@ -120,6 +120,87 @@ std::array<std::vector<Vec2>, 2> straight_guides(const std::array<std::vector<Ve
   return {std::vector<Vec2>{o1 - reach * d, o1 + reach * d}, std::vector<Vec2>{o2 - reach * n, o2 + reach * n}};
 }
 
+//! The share of the face's real boundary (seams left out) in the plane xy that runs within 2 degrees
+//! of direction theta or of its perpendicular [rad], for each theta of boundary_directions' candidates.
+struct BoundaryDirections {
+  std::vector<std::pair<Vec2, Vec2>> edges;  //!< the real boundary's edges in the plane
+  double length = 0;                         //!< their total length
+  //! The share of the length within 2 degrees of theta or theta + 90 degrees.
+  double share(double theta) const {
+    constexpr double kQuarter = M_PI / 2, kWithin = 2.0 * M_PI / 180;
+    double along = 0;
+    for (const auto& [a, b] : edges) {
+      const Vec2 e = b - a;
+      double off = std::fmod(std::atan2(e.y(), e.x()) - theta, kQuarter);
+      if (off < 0) off += kQuarter;
+      if (std::min(off, kQuarter - off) <= kWithin) along += e.norm();
+    }
+    return length > 0 ? along / length : 0;
+  }
+};
+
+BoundaryDirections boundary_directions(const DiscreteSurface& s, const std::vector<Vec2>& xy) {
+  BoundaryDirections b;
+  for (const auto& loop : s.loops)
+    for (size_t i = 0; i < loop.size(); ++i) {
+      const int u = loop[i], v = loop[(i + 1) % loop.size()];
+      if (!s.on_boundary[u] || !s.on_boundary[v] || (s.on_seam[u] && s.on_seam[v])) continue;
+      b.edges.emplace_back(xy[u], xy[v]);
+      b.length += (xy[v] - xy[u]).norm();
+    }
+  return b;
+}
+
+//! The default guides (the face's middle iso-lines, straight in the plane along d) turned to its
+//! boundary's edges where at least half of the real boundary runs straight along two perpendicular
+//! directions that the iso-lines cross (an L-shaped or rectangular plan on a surface whose
+//! parametrisation runs across it, as a filled patch's does), and less than half as much of it along
+//! d: the lattice's lines then run along the edges, and with fit through the boundary's extremes
+//! along both directions. Returns whether it turned them.
+bool guides_along_boundary(const DiscreteSurface& s, const std::vector<Vec2>& xy, bool fit,
+                           std::array<std::vector<Vec2>, 2>& guides, double& s1, double& s2) {
+  const BoundaryDirections b = boundary_directions(s, xy);
+  if (b.edges.empty()) return false;
+  const Vec2 d0 = guides[0].back() - guides[0].front();
+  const double iso = std::atan2(d0.y(), d0.x());
+  double best = iso, most = b.share(iso);
+  const double along_iso = most;
+  for (const auto& [a, c] : b.edges) {
+    const Vec2 e = c - a;
+    if (const double theta = std::atan2(e.y(), e.x()), share = b.share(theta); share > most + 1e-12)
+      best = theta, most = share;
+  }
+  if (most < 0.5 || along_iso >= 0.5 * most) return false;
+  // Of the two perpendicular directions, the one nearer guide 1's, pointing its way.
+  Vec2 d(std::cos(best), std::sin(best));
+  if (std::abs(d.dot(d0.normalized())) < std::sqrt(0.5)) d = Vec2(-d.y(), d.x());
+  if (d.dot(d0) < 0) d = -d;
+  const Vec2 n(-d.y(), d.x());
+  Vec2 origin = guides[0].front();  // the guides' crossing, as straight_guides laid them out
+  {
+    const Vec2 a = guides[0].front(), e = guides[0].back() - a, c = guides[1].front(), f = guides[1].back() - c;
+    const double det = cross2(e, f);
+    if (std::abs(det) > 1e-12) origin = a + cross2(c - a, f) / det * e;
+  }
+  double reach = 0, lo_n = 1e300, hi_n = -1e300, lo_d = 1e300, hi_d = -1e300;
+  for (const auto& [a, c] : b.edges)
+    for (const Vec2& x : {a, c}) {
+      reach = std::max(reach, (x - origin).norm());
+      lo_n = std::min(lo_n, (x - origin).dot(n)), hi_n = std::max(hi_n, (x - origin).dot(n));
+      lo_d = std::min(lo_d, (x - origin).dot(d)), hi_d = std::max(hi_d, (x - origin).dot(d));
+    }
+  reach = 10 * reach + 1;
+  Vec2 o1 = origin, o2 = origin;
+  if (fit) {
+    s1 = (hi_n - lo_n) / std::max(1.0, std::round((hi_n - lo_n) / s1));
+    o1 = origin + lo_n * n;
+    s2 = (hi_d - lo_d) / std::max(1.0, std::round((hi_d - lo_d) / s2));
+    o2 = origin + lo_d * d;
+  }
+  guides = {std::vector<Vec2>{o1 - reach * d, o1 + reach * d}, std::vector<Vec2>{o2 - reach * n, o2 + reach * n}};
+  return true;
+}
+
 }  // namespace
 
 std::array<std::vector<Vec2>, 2> middle_iso_lines(const Face& face) {
@@ -279,7 +360,8 @@ void grid_from_plane(const Face& face, const DiscreteSurface& cut, const Discret
                      const std::vector<Vec2>& xy, const QuadGridOptions& o, bool snap_onto_seams, QuadGrid& r) {
   auto t0 = Clock::now();
   SurfaceLocator locate(cut, face.periods());
-  const auto uv_guides = o.guides_uv[0].empty() || o.guides_uv[1].empty() ? middle_iso_lines(face) : o.guides_uv;
+  const bool default_guides = o.guides_uv[0].empty() || o.guides_uv[1].empty();
+  const auto uv_guides = default_guides ? middle_iso_lines(face) : o.guides_uv;
   std::array<std::vector<Vec2>, 2> guides;
   for (int k = 0; k < 2; ++k) {
     guides[k] = guide_in_plane(uv_guides[k], locate, s, xy);
@@ -291,7 +373,14 @@ void grid_from_plane(const Face& face, const DiscreteSurface& cut, const Discret
   lo.snap_onto_seams = snap_onto_seams;
   lo.close_boundary_cells = o.close_boundary_cells;
   lo.boundary_rows = o.boundary_rows;
-  if (!o.offset_lines) guides = straight_guides(guides, o.fit_spacing, lo.s1, lo.s2);
+  if (!o.offset_lines) {
+    guides = straight_guides(guides, o.fit_spacing, lo.s1, lo.s2);
+    double s1 = o.spacing, s2 = o.spacing_across > 0 ? o.spacing_across : o.spacing;
+    if (default_guides && guides_along_boundary(s, xy, o.fit_spacing, guides, s1, s2)) {
+      lo.s1 = s1, lo.s2 = s2;
+      r.along_boundary = true;
+    }
+  }
   r.spacing = {lo.s1, lo.s2};
   Lattice lattice = lay_out_lattice(s, xy, guides, lo);
   r.folded_triangles = lattice.folded_triangles;

@@ -44,8 +44,11 @@ struct QuadGrid {
   QuadQuality quality;              //!< of the quad grid (before any triangulation)
   FlatteningDistortion distortion;  //!< of the plane the lattice was laid out in
   int folded_triangles = 0;
-  bool seams_closed = false;                   //!< laid out on the surface with its seams closed (seams_closed)
-  Vec2 spacing{0, 0};                          //!< s and s2 as laid out (after fitting) [m]
+  bool seams_closed = false;  //!< laid out on the surface with its seams closed (seams_closed)
+  Vec2 spacing{0, 0};         //!< s and s2 as laid out (after fitting) [m]
+  //! The default guides (middle iso-lines) were turned to the boundary's straight edges, which they
+  //! cross (docs/quadgrid.md, Method item 3).
+  bool along_boundary = false;
   std::vector<UnreachedLoop> unreached_loops;  //!< holes no lattice line reaches (Lattice)
   Fairing fairing;                             //!< the rods evened out on the surface (fair)
   double flatten_s = 0, lattice_s = 0;

@@ -227,6 +227,21 @@ combination = "G+W+S (S/y+, W/-y)"
   EXPECT_EQ(parse_project(kLoads, "r.toml").combinations.size(), 6u);
 }
 
+TEST(ProjectFile, AnAreaLoadNeedsItsValueAndGravityLoadsActDownward) {
+  // A snow load without value was a load of 0 kN/m^2 (dropped, with exit 0); snow of -0.8 lifted the roof.
+  const std::string head = "[surface]\nsource = \"builtin:dome\"\n[[support]]\nloops = [0]\n[[load]]\nname = \"S\"\n";
+  EXPECT_EQ(parse_error(head + "type = \"snow\"\n", "p.toml"), "p.toml:5: a snow load needs value = q [kN/m^2]");
+  EXPECT_EQ(parse_error(head + "type = \"wind\"\ndirection = [1, 0, 0]\n", "p.toml"),
+            "p.toml:5: a wind load needs value = q [kN/m^2]");
+  EXPECT_EQ(parse_error(head + "type = \"snow\"\nvalue = -0.8\n", "p.toml"),
+            "p.toml:8: load.value of a snow load must not be negative (it acts downward, along -z, by definition)");
+  EXPECT_NE(parse_error(head + "type = \"self_weight\"\nvalue = -1\n", "p.toml").find("must not be negative"),
+            std::string::npos);
+  // Wind suction is negative pressure; a point load carries its vector.
+  EXPECT_EQ(parse_error(head + "type = \"wind\"\nvalue = -0.5\n", "p.toml"), "");
+  EXPECT_EQ(parse_error(head + "type = \"point\"\npoint = [0, 0, 10]\nvector = [0, 0, -5]\n", "p.toml"), "");
+}
+
 TEST(ProjectFile, EveryNameACombinationUsesMustExist) {
   auto error = [](const std::string& more) { return parse_error(std::string(kLoads) + more, "p.toml"); };
   EXPECT_EQ(error("[[combination]]\nname = \"U\"\nfactors = { G = 1.35, Q = 1.5 }\n"),

@@ -386,7 +386,15 @@ void read_loads(const toml::table& root, const Reader& r, Project& p) {
     if (spec.type == LoadType::point && !l->get("point")) r.fail(l, "a point load needs point = [x, y, z]");
     if (spec.type == LoadType::line && !spec.select.where && spec.select.loops.empty() && spec.select.edges.empty())
       r.fail(l, "a line load needs where, loops or edges");
-    for (LoadSpec& one : expand_load(*l, r, spec)) {
+    std::vector<LoadSpec> expanded = expand_load(*l, r, spec);
+    // An area load without its value would be a load of nothing: a dropped load, silently.
+    if (spec.type != LoadType::point && spec.type != LoadType::line && !l->get("value"))
+      r.fail(l, "a " + std::string(name_of(spec.type)) + " load needs value = q [kN/m^2]");
+    // Self-weight and snow act downward by definition: a negative value would lift the roof.
+    if ((spec.type == LoadType::self_weight || spec.type == LoadType::snow) && spec.value < 0)
+      r.fail(l->get("value"), "load.value of a " + std::string(name_of(spec.type)) +
+                                  " load must not be negative (it acts downward, along -z, by definition)");
+    for (LoadSpec& one : expanded) {
       p.loads.push_back(std::move(one));
       table_of.push_back(l);
     }

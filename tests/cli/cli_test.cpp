@@ -531,9 +531,31 @@ TEST(Cli, FrameSizesAnyGridAndCompareSetsTwoGridsSideBySide) {
   Result wrong = run("frame " + project + " --grid " + (dir / "elsewhere" / "grid.obj").string() + " --out " +
                      (dir / "g").string());
   EXPECT_EQ(wrong.code, 2);
-  EXPECT_NE(wrong.err.find("selects no boundary node"), std::string::npos) << wrong.err;
+  EXPECT_NE(wrong.err.find("outside the surface's bounding box"), std::string::npos) << wrong.err;
   EXPECT_EQ(lines(wrong.err), 1) << wrong.err;
   EXPECT_FALSE(fs::exists(dir / "g"));
+  // The dome's own grid written in millimetres (a grid exported by another program in its units):
+  // refused for frame and compare alike, with the scale named, never sized 1000 times too large.
+  {
+    std::ifstream in(dir / "plain" / "grid.obj");
+    std::ofstream mm(dir / "mm.obj");
+    for (std::string line; std::getline(in, line);) {
+      std::istringstream words(line);
+      std::string kind;
+      double x, y, z;
+      if (words >> kind && kind == "v" && words >> x >> y >> z)
+        mm << "v " << 1000 * x << " " << 1000 * y << " " << 1000 * z << "\n";
+      else
+        mm << line << "\n";
+    }
+  }
+  for (const std::string& command : {"frame " + project + " --grid ", "compare " + project + " --against "}) {
+    Result mm = run(command + (dir / "mm.obj").string() + " --out " + (dir / "g").string());
+    EXPECT_EQ(mm.code, 2) << command;
+    EXPECT_NE(mm.err.find("about 1000 times as large: written in millimetres?"), std::string::npos) << mm.err;
+    EXPECT_EQ(lines(mm.err), 1) << mm.err;
+    EXPECT_FALSE(fs::exists(dir / "g"));
+  }
 }
 
 TEST(Cli, ExportInpWritesTheCalculixDeckAndUnknownFormatsAreOneLine) {

@@ -2,7 +2,11 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <initializer_list>
+#include <utility>
 
+#include "forcegrid/core/errors.h"
 #include "forcegrid/core/stopwatch.h"
 #include "forcegrid/io/cad_files.h"
 #include "forcegrid/io/frame_writers.h"
@@ -15,8 +19,45 @@
 
 namespace forcegrid {
 
+namespace {
+
+//! Refuses a grid that is not on the face: a node outside the face's bounding box by more than 2 %
+//! of its diagonal and one rod (flat panels lie within it). Grids exported in other units are the
+//! usual cause, and the message names the scale between the two.
+void check_on_face(const std::string& path, const Face& face, const Grid& g, double h) {
+  const Box3 box = face.bounding_box();
+  const double slack = 0.02 * box.diagonal() + h;
+  double worst = 0;
+  Vec3 where = Vec3::Zero(), lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+  for (const Vec3& x : g.xyz) {
+    const double out = (x - x.cwiseMax(box.min).cwiseMin(box.max)).norm();
+    if (out > worst) worst = out, where = x;
+    lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
+  }
+  if (worst <= slack) return;
+  char text[512];
+  std::snprintf(text, sizeof text,
+                "%s: a node at (%.6g, %.6g, %.6g) lies %.4g m outside the surface's bounding box (%.4g, %.4g, "
+                "%.4g)-(%.4g, %.4g, %.4g): this is not a grid of the project's surface",
+                path.c_str(), where.x(), where.y(), where.z(), worst, box.min.x(), box.min.y(), box.min.z(),
+                box.max.x(), box.max.y(), box.max.z());
+  std::string message = text;
+  const double scale = (hi - lo).norm() / std::max(box.diagonal(), 1e-300);
+  for (const auto& [factor, units] : std::initializer_list<std::pair<double, const char*>>{
+           {1000, "millimetres"}, {100, "centimetres"}, {1 / 0.0254, "inches"}, {1 / 0.3048, "feet"}})
+    if (std::abs(scale / factor - 1) < 0.05) {
+      std::snprintf(text, sizeof text, " (it is about %.4g times as large: written in %s? forcegrid reads metres)",
+                    factor, units);
+      message += text;
+    }
+  throw InvalidInput(message);
+}
+
+}  // namespace
+
 Grid read_foreign_grid(const std::string& path, const Face& face, const SizeField& size) {
   Grid g = read_grid(path);
+  check_on_face(path, face, g, size.h);
   // A node within 1 % of the shortest rod of the boundary counts as on it (meshers put boundary
   // nodes on the CAD curves; OBJ files round them).
   locate_on_boundary(face, g, 0.01 * size.h_min);

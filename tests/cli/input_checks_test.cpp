@@ -385,6 +385,14 @@ TEST(InputChecks, PointsOffTheSurfaceAreWarnedOf) {
   EXPECT_NE(r.err.find("the point load acts at the nearest node, 30"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("trajectories.seeds: a seed lies"), std::string::npos) << r.err;
   EXPECT_EQ(report(dir / "out")["warnings"].size(), 2u);
+  // A point in millimetres (the crown at 10 000 mm) lies farther than twice the dome's size: refused.
+  for (const char* table : {"[[load]]\nname = \"P\"\ntype = \"point\"\npoint = [0, 0, 10000]\nvector = [0, 0, -10]\n",
+                            "[[support]]\npoints = [[0, 0, 10000]]\ntype = \"pinned\"\n"}) {
+    Result far = run("analyze " + write(dir, "far.toml", kDome + table).string() + " --out " + (dir / "far").string());
+    EXPECT_EQ(far.code, 2) << table;
+    EXPECT_NE(far.err.find("more than twice the surface's size"), std::string::npos) << far.err;
+    EXPECT_FALSE(fs::exists(dir / "far"));
+  }
 }
 
 TEST(InputChecks, AFrameTheCatalogueCannotStiffenIsSaidFirst) {

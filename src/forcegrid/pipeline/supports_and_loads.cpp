@@ -4,9 +4,26 @@
 #include <string>
 
 #include "forcegrid/core/area_loads.h"
+#include "forcegrid/core/errors.h"
 #include "forcegrid/meshing/boundary_selection.h"
 
 namespace forcegrid {
+namespace {
+
+//! A point given for a support or a point load may lie off the surface (it acts at the nearest
+//! node, and the run warns), but not farther than twice the surface's size: that is a point of
+//! something else, most often written in other units (millimetres).
+void refuse_far_point(const std::string& what, double distance, const Grid& grid) {
+  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
+  for (const Vec3& x : grid.xyz) lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
+  const double size = grid.xyz.empty() ? 0 : (hi - lo).norm();
+  if (distance > 2 * size)
+    throw InvalidInput(what + " lies " + std::to_string(distance) + " m from the nearest node of the surface, " +
+                       "more than twice the surface's size (" + std::to_string(size) +
+                       " m across): coordinates are in metres (millimetres?)");
+}
+
+}  // namespace
 
 Restraints support_restraints(const Project& p, const Grid& grid, const std::function<Vec3(int)>& normal_at,
                               double tolerance, Progress* progress) {
@@ -17,6 +34,7 @@ Restraints support_restraints(const Project& p, const Grid& grid, const std::fun
     const std::vector<int> nodes = select_nodes(grid, s.select, &point_distance);
     r.report.push_back({{"selection", s.select.describe}, {"nodes", nodes.size()}});
     if (!s.select.points.empty()) {
+      refuse_far_point(s.select.describe + ": a support point", point_distance, grid);
       r.report.back()["point_distance_m"] = point_distance;
       if (point_distance > tolerance && progress)
         progress->warn(s.select.describe + ": a support point lies " + std::to_string(point_distance) +
@@ -66,6 +84,7 @@ std::vector<NodalLoad> nodal_loads(const Project& p, const Grid& grid, const std
     } else if (l.type == LoadType::point) {
       const int best = nearest_node(grid.xyz, l.point);
       c.nodal[best] += l.vector;
+      refuse_far_point(l.describe + ": the point load's point", (grid.xyz[best] - l.point).norm(), grid);
       if (const double d = (grid.xyz[best] - l.point).norm(); d > tolerance && progress)
         progress->warn(l.describe + ": the point load acts at the nearest node, " + std::to_string(d) +
                        " m from the point given (more than the FE size " + std::to_string(tolerance) + " m)");

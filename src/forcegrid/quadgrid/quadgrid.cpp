@@ -365,7 +365,10 @@ void grid_from_plane(const Face& face, const DiscreteSurface& cut, const Discret
   std::array<std::vector<Vec2>, 2> guides;
   for (int k = 0; k < 2; ++k) {
     guides[k] = guide_in_plane(uv_guides[k], locate, s, xy);
-    if (guides[k].size() < 2) throw InvalidInput("guide line " + std::to_string(k + 1) + " does not cross the surface");
+    if (guides[k].size() < 2)
+      throw InvalidInput("quadgrid: guide line " + std::to_string(k + 1) +
+                         " does not cross the surface (guide_lines are points on or near the face in metres, "
+                         "guide_lines_uv in its parameters)");
   }
   LatticeOptions lo;
   lo.s1 = o.spacing;

@@ -556,6 +556,35 @@ TEST(Cli, FrameSizesAnyGridAndCompareSetsTwoGridsSideBySide) {
     EXPECT_EQ(lines(mm.err), 1) << mm.err;
     EXPECT_FALSE(fs::exists(dir / "g"));
   }
+  // Half of the dome's grid (the panels whose corners all lie at x < 0): compared, carrying half the
+  // loads, but never silently: warned of and reported with its cover.
+  {
+    std::ifstream in(dir / "plain" / "grid.obj");
+    std::ofstream half(dir / "half.obj");
+    std::vector<double> x;
+    for (std::string line; std::getline(in, line);) {
+      std::istringstream words(line);
+      std::string kind;
+      words >> kind;
+      if (kind == "v") {
+        double vx;
+        words >> vx;
+        x.push_back(vx);
+      } else if (kind == "f") {
+        bool west = true;
+        for (std::string corner; words >> corner;) west &= x[std::stoul(corner.substr(0, corner.find('/'))) - 1] < 1e-9;
+        if (!west) continue;
+      }
+      half << line << "\n";
+    }
+  }
+  Result halved =
+      run("compare " + project + " --against " + (dir / "half.obj").string() + " --out " + (dir / "h").string());
+  ASSERT_EQ(halved.code, 0) << halved.err;
+  EXPECT_NE(halved.err.find("the panels of the other grid"), std::string::npos) << halved.err;
+  const auto cover = nlohmann::json::parse(slurp(dir / "h" / "report.json"))["compare"]["other"]["cover"];
+  EXPECT_NEAR(cover["area_ratio"].get<double>(), 0.5, 0.05) << cover;
+  EXPECT_GT(cover["gap_nodes"].get<int>(), 0) << cover;
 }
 
 TEST(Cli, ExportInpWritesTheCalculixDeckAndUnknownFormatsAreOneLine) {

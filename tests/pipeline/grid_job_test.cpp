@@ -36,7 +36,8 @@ TEST(GridJob, ARodShorterThanHalfOfHMinIsWarnedOfWithItsPlace) {
   EXPECT_TRUE(c.area_ok());
   ASSERT_EQ(quiet.warnings().size(), 1u);
   EXPECT_EQ(quiet.warnings()[0],
-            "1 rod(s) are shorter than half of h_min = 1.5 m (the shortest 0.3 m, at (0.150, 0.000, 0.000)): a detail "
+            "1 rod(s) of the grid are shorter than half of h_min = 1.5 m (the shortest 0.3 m, at (0.150, 0.000, "
+            "0.000)): a detail "
             "of the face smaller than the grid, or guide lines that meet closer than it");
 }
 

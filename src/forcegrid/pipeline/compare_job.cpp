@@ -120,6 +120,10 @@ GridRun run_compare_job(const Project& p, const std::string& other_path, const s
   FrameRun theirs = frame_project(p, other);
   progress.end();
   warn_if_unsafe(ours, progress);
+  // The other grid carries the loads of the panels it has: one that leaves part of the face bare
+  // is compared carrying less, which the warning and the report say.
+  const QualityOptions qo{p.grid.h, p.grid.h_min, p.grid.h_max};
+  const Coverage other_cover = check_grid(face, other, qo, progress, 0, "the other grid (" + other_path + ")");
 
   write_grid_files(mesh.grid, out);
   write_frame_files(p, mesh.grid, ours, out);
@@ -131,6 +135,7 @@ GridRun run_compare_job(const Project& p, const std::string& other_path, const s
   nlohmann::json& c = report["compare"];
   c["forcegrid"] = compare_row(ours, "forcegrid trajectory-guided grid");
   c["other"] = compare_row(theirs, other_path);
+  c["other"]["cover"] = coverage_section(other_cover);
   auto ratio = [](const nlohmann::json& a, const nlohmann::json& b) {
     if (!a.is_number() || !b.is_number() || b.get<double>() == 0) return nlohmann::json(nullptr);
     return nlohmann::json(a.get<double>() / b.get<double>());

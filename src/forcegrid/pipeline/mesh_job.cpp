@@ -24,8 +24,8 @@ void write_grid_files(const Grid& grid, const StagedOutput& out) {
   write_msh(grid, out.path("grid.msh"));
 }
 
-Coverage check_grid(const Face& face, const Grid& grid, const QualityOptions& q, Progress& progress,
-                    double off_surface) {
+Coverage check_grid(const Face& face, const Grid& grid, const QualityOptions& q, Progress& progress, double off_surface,
+                    const std::string& whose) {
   const Coverage c = measure_coverage(face, grid, 0.01 * q.h_min + off_surface);
   auto num = [](double x, const char* format) {
     char s[32];
@@ -38,14 +38,14 @@ Coverage check_grid(const Face& face, const Grid& grid, const QualityOptions& q,
     return std::string(s);
   };
   if (!c.area_ok())
-    progress.warn("the grid's panels cover " + num(100 * c.area_ratio, "%.1f") +
+    progress.warn("the panels of " + whose + " cover " + num(100 * c.area_ratio, "%.1f") +
                   " % of the face's area, where flat panels on its curvature and straight rods along its edges "
                   "explain " +
                   num(100 * (1 - c.chordal_deficit), "%.1f") + " %: parts are left uncovered or covered twice");
   if (c.gap_nodes > 0)
-    progress.warn(std::to_string(c.gap_nodes) +
-                  " boundary node(s) of the grid lie on no boundary of the face (one at " + point(c.first_gap) +
-                  "): the grid leaves a gap or a T-junction there");
+    progress.warn(std::to_string(c.gap_nodes) + " boundary node(s) of " + whose +
+                  " lie on no boundary of the face (one at " + point(c.first_gap) +
+                  "): it leaves a gap or a T-junction there");
   double shortest = 1e300;
   Vec3 where = Vec3::Zero();
   int below_half = 0;
@@ -55,8 +55,8 @@ Coverage check_grid(const Face& face, const Grid& grid, const QualityOptions& q,
     below_half += l < 0.5 * q.h_min;
   }
   if (below_half > 0)
-    progress.warn(std::to_string(below_half) + " rod(s) are shorter than half of h_min = " + num(q.h_min, "%g") +
-                  " m (the shortest " + num(shortest, "%.4g") + " m, at " + point(where) +
+    progress.warn(std::to_string(below_half) + " rod(s) of " + whose + " are shorter than half of h_min = " +
+                  num(q.h_min, "%g") + " m (the shortest " + num(shortest, "%.4g") + " m, at " + point(where) +
                   "): a detail of the face smaller than the grid, or guide lines that meet closer than it");
   return c;
 }

@@ -34,9 +34,10 @@ void write_grid_files(const Grid& grid, const class StagedOutput& out);
 //! The checks of a grid against its face: its cover (area_ratio, chordal_deficit, gap_nodes:
 //! meshing/coverage.h); warns where the grid does not cover the face as it should, or where rods
 //! are shorter than half of h_min. off_surface: how far the grid's nodes were moved off the face on
-//! purpose (planar quads) [m]; boundary nodes that far off its boundary are no gap.
+//! purpose (planar quads) [m]; boundary nodes that far off its boundary are no gap. whose: what the
+//! warnings call the grid.
 Coverage check_grid(const Face& face, const Grid& grid, const QualityOptions& q, Progress& progress,
-                    double off_surface = 0);
+                    double off_surface = 0, const std::string& whose = "the grid");
 
 //! Quality of any grid file (OBJ or MSH), judged with the same ruler as forcegrid's own grids; with
 //! a principal-direction field (stress.csv), its alignment too.

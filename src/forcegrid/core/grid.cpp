@@ -166,19 +166,31 @@ std::vector<int> node_valence(const Grid& grid) {
   return valence;
 }
 
-std::vector<std::uint8_t> boundary_nodes(const Grid& grid) {
+std::vector<std::array<int, 2>> boundary_edges(const Grid& grid) {
   std::vector<std::array<int, 2>> edges = panel_edges(grid);
   for (auto& e : edges)
     if (e[0] > e[1]) std::swap(e[0], e[1]);
   std::sort(edges.begin(), edges.end());
-  std::vector<std::uint8_t> on_boundary(grid.xyz.size(), 0);
+  std::vector<std::array<int, 2>> once;
   for (size_t i = 0; i < edges.size();) {
     size_t j = i;
     while (j < edges.size() && edges[j] == edges[i]) ++j;
-    if (j - i == 1) on_boundary[edges[i][0]] = on_boundary[edges[i][1]] = 1;
+    if (j - i == 1) once.push_back(edges[i]);
     i = j;
   }
+  return once;
+}
+
+std::vector<std::uint8_t> boundary_nodes(const Grid& grid) {
+  std::vector<std::uint8_t> on_boundary(grid.xyz.size(), 0);
+  for (const auto& e : boundary_edges(grid)) on_boundary[e[0]] = on_boundary[e[1]] = 1;
   return on_boundary;
+}
+
+Box3 bounding_box(const std::vector<Vec3>& points) {
+  Box3 box{Vec3::Constant(1e300), Vec3::Constant(-1e300)};
+  for (const Vec3& x : points) box.min = box.min.cwiseMin(x), box.max = box.max.cwiseMax(x);
+  return box;
 }
 
 double surface_area(const Grid& grid) {

@@ -59,8 +59,14 @@ int nearest_node(const std::vector<Vec3>& xyz, const Vec3& x);
 //! Number of rods meeting at each node: #nodes.
 std::vector<int> node_valence(const Grid& grid);
 
+//! The boundary rods: edges (a < b) of exactly one panel, sorted.
+std::vector<std::array<int, 2>> boundary_edges(const Grid& grid);
+
 //! Nodes lying on a boundary rod (an edge of exactly one panel): #nodes flags.
 std::vector<std::uint8_t> boundary_nodes(const Grid& grid);
+
+//! The smallest box holding every point (min above max when there is none).
+Box3 bounding_box(const std::vector<Vec3>& points);
 
 //! Sum of the panel areas in model space [m^2].
 double surface_area(const Grid& grid);

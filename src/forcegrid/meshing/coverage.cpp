@@ -23,9 +23,7 @@ double chordal_deficit(const Face& face, const Grid& g, const BoundaryLocator& l
                        const std::vector<std::uint8_t>& on_face_boundary) {
   if (g.uv.size() != g.xyz.size()) return 0;
   const std::vector<std::array<int, 3>> triangles = panel_triangles(g);
-  std::map<std::pair<int, int>, int> uses;  // chord (a < b) -> panel triangles it is a side of
-  for (const auto& t : triangles)
-    for (int k = 0; k < 3; ++k) ++uses[{std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3])}];
+  const std::vector<std::array<int, 2>> boundary = boundary_edges(g);  // sorted, a < b
   const Vec2 periods = face.periods();
   std::map<std::pair<int, int>, Vec3> mid;  // chord (a < b) -> its midpoint on the surface
   auto midpoint = [&](int a, int b) {
@@ -33,7 +31,8 @@ double chordal_deficit(const Face& face, const Grid& g, const BoundaryLocator& l
     auto [it, fresh] = mid.try_emplace(chord, Vec3::Zero());
     if (!fresh) return it->second;
     const Vec3 middle = 0.5 * (g.xyz[a] + g.xyz[b]);
-    if (uses[chord] == 1 && on_face_boundary[a] && on_face_boundary[b]) {
+    if (on_face_boundary[a] && on_face_boundary[b] &&
+        std::binary_search(boundary.begin(), boundary.end(), std::array<int, 2>{chord.first, chord.second})) {
       // A rod of the grid's boundary between two points of the face's: the boundary curve beside
       // it, if the curve passes within half the rod's length (not across a corner of the face).
       const BoundaryHit hit = locator.nearest(middle);

@@ -28,12 +28,9 @@ void check_on_face(const std::string& path, const Face& face, const Grid& g, dou
   const Box3 box = face.bounding_box();
   const double slack = 0.02 * box.diagonal() + h;
   double worst = 0;
-  Vec3 where = Vec3::Zero(), lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
-  for (const Vec3& x : g.xyz) {
-    const double out = (x - x.cwiseMax(box.min).cwiseMin(box.max)).norm();
-    if (out > worst) worst = out, where = x;
-    lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
-  }
+  Vec3 where = Vec3::Zero();
+  for (const Vec3& x : g.xyz)
+    if (const double out = (x - x.cwiseMax(box.min).cwiseMin(box.max)).norm(); out > worst) worst = out, where = x;
   if (worst <= slack) return;
   char text[512];
   std::snprintf(text, sizeof text,
@@ -42,7 +39,7 @@ void check_on_face(const std::string& path, const Face& face, const Grid& g, dou
                 path.c_str(), where.x(), where.y(), where.z(), worst, box.min.x(), box.min.y(), box.min.z(),
                 box.max.x(), box.max.y(), box.max.z());
   std::string message = text;
-  const double scale = (hi - lo).norm() / std::max(box.diagonal(), 1e-300);
+  const double scale = bounding_box(g.xyz).diagonal() / std::max(box.diagonal(), 1e-300);
   for (const auto& [factor, units] : std::initializer_list<std::pair<double, const char*>>{
            {1000, "millimetres"}, {100, "centimetres"}, {1 / 0.0254, "inches"}, {1 / 0.3048, "feet"}})
     if (std::abs(scale / factor - 1) < 0.05) {

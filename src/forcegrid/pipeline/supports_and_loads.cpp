@@ -14,9 +14,7 @@ namespace {
 //! node, and the run warns), but not farther than twice the surface's size: that is a point of
 //! something else, most often written in other units (millimetres).
 void refuse_far_point(const std::string& what, double distance, const Grid& grid) {
-  Vec3 lo = Vec3::Constant(1e300), hi = Vec3::Constant(-1e300);
-  for (const Vec3& x : grid.xyz) lo = lo.cwiseMin(x), hi = hi.cwiseMax(x);
-  const double size = grid.xyz.empty() ? 0 : (hi - lo).norm();
+  const double size = grid.xyz.empty() ? 0 : bounding_box(grid.xyz).diagonal();
   if (distance > 2 * size)
     throw InvalidInput(what + " lies " + std::to_string(distance) + " m from the nearest node of the surface, " +
                        "more than twice the surface's size (" + std::to_string(size) +

@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <tuple>
 
@@ -79,12 +80,14 @@ std::vector<int> merge_close(std::vector<Vec3>& xyz, double tol) {
   return index;
 }
 
-//! The straight guides of the rectangular lattice: guide 1's mean direction (principal axis of its
-//! points) and its perpendicular, through the place where the two guide lines come closest. With
-//! fit, each spacing is changed (by less than half a cell over a guide line's length) so that a
-//! whole number of cells spans the guide line across it, from one of its ends.
-std::array<std::vector<Vec2>, 2> straight_guides(const std::array<std::vector<Vec2>, 2>& g, bool fit, double& s1,
-                                                 double& s2) {
+//! Where the two straight lines of a rectangular lattice cross, and the first one's direction.
+struct LatticeFrame {
+  Vec2 origin, d;
+};
+
+//! Guide 1's mean direction (principal axis of its points, pointing along the guide as given),
+//! through the place where the two guide lines come closest.
+LatticeFrame guide_frame(const std::array<std::vector<Vec2>, 2>& g) {
   double best = 1e300;
   Vec2 origin = g[0].front();
   for (const Vec2& a : g[0])
@@ -96,36 +99,45 @@ std::array<std::vector<Vec2>, 2> straight_guides(const std::array<std::vector<Ve
   for (const Vec2& a : g[0]) cov += (a - mean) * (a - mean).transpose();
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
   Vec2 d = eig.eigenvectors().col(1);
-  if ((g[0].back() - g[0].front()).dot(d) < 0) d = -d;  // along the guide as given
-  const Vec2 n(-d.y(), d.x());
+  if ((g[0].back() - g[0].front()).dot(d) < 0) d = -d;
+  return {origin, d};
+}
+
+//! The two straight lines of the rectangular lattice in frame f, along d and along its
+//! perpendicular n, reaching well past every point given. With fit, each spacing is changed (by
+//! less than half a cell) so that a whole number of cells spans the points `across` along n (lines
+//! along d, s1) and the points `along` along d (lines along n, s2), the lines through their
+//! extremes on one side; without, both lines pass through the origin.
+std::array<std::vector<Vec2>, 2> lattice_lines(const LatticeFrame& f, const std::vector<Vec2>& across,
+                                               const std::vector<Vec2>& along, bool fit, double& s1, double& s2) {
+  const Vec2 &origin = f.origin, &d = f.d, n(-d.y(), d.x());
   double reach = 0;
-  for (const auto& line : g)
-    for (const Vec2& a : line) reach = std::max(reach, (a - origin).norm());
+  for (const auto* points : {&along, &across})
+    for (const Vec2& a : *points) reach = std::max(reach, (a - origin).norm());
   reach = 10 * reach + 1;
   Vec2 o1 = origin, o2 = origin;  // points the two lines pass through
   if (fit) {
-    // Lines along guide 1 are spaced across it, along guide 2, and the other way round.
-    auto extent = [&](const std::vector<Vec2>& line, const Vec2& axis, double& lo, double& hi) {
+    auto extent = [&](const std::vector<Vec2>& points, const Vec2& axis, double& lo, double& hi) {
       lo = 1e300, hi = -1e300;
-      for (const Vec2& a : line) lo = std::min(lo, (a - origin).dot(axis)), hi = std::max(hi, (a - origin).dot(axis));
+      for (const Vec2& a : points) lo = std::min(lo, (a - origin).dot(axis)), hi = std::max(hi, (a - origin).dot(axis));
     };
     double lo, hi;
-    extent(g[1], n, lo, hi);
+    extent(across, n, lo, hi);
     s1 = (hi - lo) / std::max(1.0, std::round((hi - lo) / s1));
     o1 = origin + lo * n;
-    extent(g[0], d, lo, hi);
+    extent(along, d, lo, hi);
     s2 = (hi - lo) / std::max(1.0, std::round((hi - lo) / s2));
     o2 = origin + lo * d;
   }
   return {std::vector<Vec2>{o1 - reach * d, o1 + reach * d}, std::vector<Vec2>{o2 - reach * n, o2 + reach * n}};
 }
 
-//! The share of the face's real boundary (seams left out) in the plane xy that runs within 2 degrees
-//! of direction theta or of its perpendicular [rad], for each theta of boundary_directions' candidates.
+//! The face's real boundary (seams left out) in the plane xy, and how much of it runs along a
+//! pair of perpendicular directions.
 struct BoundaryDirections {
   std::vector<std::pair<Vec2, Vec2>> edges;  //!< the real boundary's edges in the plane
   double length = 0;                         //!< their total length
-  //! The share of the length within 2 degrees of theta or theta + 90 degrees.
+  //! The share of the length within 2 degrees of theta or theta + 90 degrees [rad].
   double share(double theta) const {
     constexpr double kQuarter = M_PI / 2, kWithin = 2.0 * M_PI / 180;
     double along = 0;
@@ -136,6 +148,12 @@ struct BoundaryDirections {
       if (std::min(off, kQuarter - off) <= kWithin) along += e.norm();
     }
     return length > 0 ? along / length : 0;
+  }
+  //! The edges' ends.
+  std::vector<Vec2> points() const {
+    std::vector<Vec2> out;
+    for (const auto& [a, b] : edges) out.push_back(a), out.push_back(b);
+    return out;
   }
 };
 
@@ -151,54 +169,26 @@ BoundaryDirections boundary_directions(const DiscreteSurface& s, const std::vect
   return b;
 }
 
-//! The default guides (the face's middle iso-lines, straight in the plane along d) turned to its
-//! boundary's edges where at least half of the real boundary runs straight along two perpendicular
-//! directions that the iso-lines cross (an L-shaped or rectangular plan on a surface whose
-//! parametrisation runs across it, as a filled patch's does), and less than half as much of it along
-//! d: the lattice's lines then run along the edges, and with fit through the boundary's extremes
-//! along both directions. Returns whether it turned them.
-bool guides_along_boundary(const DiscreteSurface& s, const std::vector<Vec2>& xy, bool fit,
-                           std::array<std::vector<Vec2>, 2>& guides, double& s1, double& s2) {
-  const BoundaryDirections b = boundary_directions(s, xy);
-  if (b.edges.empty()) return false;
-  const Vec2 d0 = guides[0].back() - guides[0].front();
-  const double iso = std::atan2(d0.y(), d0.x());
-  double best = iso, most = b.share(iso);
+//! The default guides' frame (the face's middle iso-lines) turned to its boundary's edges where at
+//! least half of the real boundary runs straight along two perpendicular directions that the
+//! iso-lines cross (an L-shaped or rectangular plan on a surface whose parametrisation runs across
+//! it, as a filled patch's does), and less than half as much of it along the iso-lines; nullopt
+//! where they are kept. The turned frame keeps the origin and takes the one of the two directions
+//! nearer the iso-lines', pointing their way.
+std::optional<LatticeFrame> frame_along_boundary(const BoundaryDirections& b, const LatticeFrame& iso) {
+  if (b.edges.empty()) return std::nullopt;
+  double best = std::atan2(iso.d.y(), iso.d.x()), most = b.share(best);
   const double along_iso = most;
   for (const auto& [a, c] : b.edges) {
     const Vec2 e = c - a;
     if (const double theta = std::atan2(e.y(), e.x()), share = b.share(theta); share > most + 1e-12)
       best = theta, most = share;
   }
-  if (most < 0.5 || along_iso >= 0.5 * most) return false;
-  // Of the two perpendicular directions, the one nearer guide 1's, pointing its way.
+  if (most < 0.5 || along_iso >= 0.5 * most) return std::nullopt;
   Vec2 d(std::cos(best), std::sin(best));
-  if (std::abs(d.dot(d0.normalized())) < std::sqrt(0.5)) d = Vec2(-d.y(), d.x());
-  if (d.dot(d0) < 0) d = -d;
-  const Vec2 n(-d.y(), d.x());
-  Vec2 origin = guides[0].front();  // the guides' crossing, as straight_guides laid them out
-  {
-    const Vec2 a = guides[0].front(), e = guides[0].back() - a, c = guides[1].front(), f = guides[1].back() - c;
-    const double det = cross2(e, f);
-    if (std::abs(det) > 1e-12) origin = a + cross2(c - a, f) / det * e;
-  }
-  double reach = 0, lo_n = 1e300, hi_n = -1e300, lo_d = 1e300, hi_d = -1e300;
-  for (const auto& [a, c] : b.edges)
-    for (const Vec2& x : {a, c}) {
-      reach = std::max(reach, (x - origin).norm());
-      lo_n = std::min(lo_n, (x - origin).dot(n)), hi_n = std::max(hi_n, (x - origin).dot(n));
-      lo_d = std::min(lo_d, (x - origin).dot(d)), hi_d = std::max(hi_d, (x - origin).dot(d));
-    }
-  reach = 10 * reach + 1;
-  Vec2 o1 = origin, o2 = origin;
-  if (fit) {
-    s1 = (hi_n - lo_n) / std::max(1.0, std::round((hi_n - lo_n) / s1));
-    o1 = origin + lo_n * n;
-    s2 = (hi_d - lo_d) / std::max(1.0, std::round((hi_d - lo_d) / s2));
-    o2 = origin + lo_d * d;
-  }
-  guides = {std::vector<Vec2>{o1 - reach * d, o1 + reach * d}, std::vector<Vec2>{o2 - reach * n, o2 + reach * n}};
-  return true;
+  if (std::abs(d.dot(iso.d)) < std::sqrt(0.5)) d = Vec2(-d.y(), d.x());
+  if (d.dot(iso.d) < 0) d = -d;
+  return LatticeFrame{iso.origin, d};
 }
 
 }  // namespace
@@ -377,12 +367,19 @@ void grid_from_plane(const Face& face, const DiscreteSurface& cut, const Discret
   lo.close_boundary_cells = o.close_boundary_cells;
   lo.boundary_rows = o.boundary_rows;
   if (!o.offset_lines) {
-    guides = straight_guides(guides, o.fit_spacing, lo.s1, lo.s2);
-    double s1 = o.spacing, s2 = o.spacing_across > 0 ? o.spacing_across : o.spacing;
-    if (default_guides && guides_along_boundary(s, xy, o.fit_spacing, guides, s1, s2)) {
-      lo.s1 = s1, lo.s2 = s2;
-      r.along_boundary = true;
+    // Guide 1's direction, fitted across guide 2 and along guide 1; the default guides turned to a
+    // straight boundary they cross are fitted between the boundary's extremes instead.
+    LatticeFrame frame = guide_frame(guides);
+    std::vector<Vec2> across = guides[1], along = guides[0];
+    if (default_guides) {
+      const BoundaryDirections b = boundary_directions(s, xy);
+      if (const std::optional<LatticeFrame> turned = frame_along_boundary(b, frame)) {
+        frame = *turned;
+        across = along = b.points();
+        r.along_boundary = true;
+      }
     }
+    guides = lattice_lines(frame, across, along, o.fit_spacing, lo.s1, lo.s2);
   }
   r.spacing = {lo.s1, lo.s2};
   Lattice lattice = lay_out_lattice(s, xy, guides, lo);

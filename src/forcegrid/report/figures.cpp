@@ -282,9 +282,7 @@ std::vector<std::vector<Vec3>> mode_polylines(const FigureData& d) {
   const Grid& g = d.grid;
   std::vector<std::vector<Vec3>> out;
   if (d.rod_mode.size() != g.rods.size() || g.xyz.empty()) return out;
-  Vec3 lo = g.xyz[0], hi = g.xyz[0];
-  for (const Vec3& p : g.xyz) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  const double scale = 0.05 * (hi - lo).norm();
+  const double scale = 0.05 * bounding_box(g.xyz).diagonal();
   for (size_t r = 0; r < g.rods.size(); ++r) {
     const std::vector<Vec3>& phi = d.rod_mode[r];
     const Vec3 a = g.xyz[g.rods[r][0]], b = g.xyz[g.rods[r][1]];
